@@ -1,0 +1,56 @@
+// Fitting the ASM to an image (section 2.1 of the paper, "matching"): detector box -> initial
+// shape -> multi-resolution profile search -> bounded shape fit -> convergence test.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "mien/shape/asm_model.hpp"
+
+namespace mien::shape {
+
+enum class ShapeFitMethod {
+  kRobust,   // Ceres: bounded b, Huber loss on each point's residual
+  kClassic,  // Cootes et al. 1995 closed-form alignment and projection, b clamped
+};
+const char* to_string(ShapeFitMethod m);
+ShapeFitMethod shape_fit_method_from_string(const std::string& s);
+
+enum class FitStatus { kConverged, kMaxIterations };
+const char* to_string(FitStatus s);
+
+struct FitOptions {
+  int max_iterations = 10;    // per pyramid level
+  double tolerance_px = 0.3;  // converged when the mean point move falls below this (level px)
+  BoundRule bound = BoundRule::kThreeSigma;
+  double k_sigma = 3.0;  // for kThreeSigma
+  ShapeFitMethod method = ShapeFitMethod::kRobust;
+  double huber_px = 2.0;       // Huber scale of the robust fit, in level pixels
+  int search_half_length = 0;  // 0: the model's
+  int levels = 0;              // 0: all of the model's levels
+  void validate() const;
+};
+
+struct FitResult {
+  Shape shape;  // image coordinates
+  FitStatus status = FitStatus::kMaxIterations;
+  int iterations = 0;                 // over all levels
+  double mean_move_px = 0.0;          // last iteration's mean point move, image pixels
+  Eigen::VectorXd b;                  // shape parameters
+  std::vector<int> level_iterations;  // coarsest first
+};
+
+// Searches from `start` (image coordinates). `gray` is an 8-bit grey image.
+FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+              const FitOptions& options = {});
+
+// The initial shape for a box of the given convention.
+Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource source);
+
+// The constrained fit alone (exposed for tests): pose and b with pose(mean + P b) ~ target, b
+// bounded by `limits`, starting from (pose, b).
+void fit_shape_robust(const ShapeModel& model, const Shape& target, const Eigen::VectorXd& limits,
+                      double huber_scale, Similarity& pose, Eigen::VectorXd& b,
+                      int max_iterations = 20);
+
+}  // namespace mien::shape

@@ -1,0 +1,47 @@
+// Landmark error metrics as the field reports them (300-W protocol; ANCHORS.md): NME over a
+// reference distance, CED curves, AUC and failure rate.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "mien/shape/scheme.hpp"
+#include "mien/shape/shape.hpp"
+
+namespace mien::shape {
+
+enum class NmeNormalisation {
+  kOuterCorners,  // distance between the outer eye corners (300-W "inter-ocular")
+  kPupils,        // distance between the eye centres ("inter-pupil")
+  kBoxDiagonal,   // diagonal of the true points' bounding box
+};
+const char* to_string(NmeNormalisation n);
+NmeNormalisation nme_normalisation_from_string(const std::string& s);
+
+double reference_distance(const Shape& truth, const Scheme& scheme, NmeNormalisation norm);
+
+// Mean point-to-point error over `points` (all when empty) divided by the reference distance.
+double nme(const Shape& pred, const Shape& truth, const Scheme& scheme, NmeNormalisation norm,
+           const std::vector<int>& points = {});
+
+constexpr double kMissing = std::numeric_limits<double>::infinity();
+
+struct ErrorSummary {
+  int n = 0;
+  double mean = 0.0;    // over the faces that have a prediction
+  double median = 0.0;  // over all faces, missing ones counted as infinite
+  double failure_rate_008 = 0.0, failure_rate_010 = 0.0;
+  double auc_008 = 0.0;
+  int missing = 0;
+};
+// `errors` holds one NME per face, kMissing for a face with no prediction.
+ErrorSummary summarise_errors(const std::vector<double>& errors);
+
+// Share of faces with error <= each threshold.
+std::vector<double> ced_curve(const std::vector<double>& errors,
+                              const std::vector<double>& thresholds);
+// Area under the CED from 0 to `limit`, divided by `limit`.
+double ced_auc(const std::vector<double>& errors, double limit);
+
+}  // namespace mien::shape

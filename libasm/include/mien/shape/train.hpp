@@ -1,0 +1,58 @@
+// Training the ASM (section 2.1 of the paper, "modelling"): Procrustes, PCA, profile models and
+// the detector-box mapping, from images with landmarks.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mien/parallel.hpp"
+#include "mien/shape/asm_model.hpp"
+#include "mien/shape/landmark_io.hpp"
+
+namespace mien::shape {
+
+struct TrainOptions {
+  ShapeModelOptions shape;
+  ProfileOptions profile;
+  DetectorConfig detector;
+  bool mirror = false;             // add every image flipped, through the scheme's mirror map
+  bool learn_detector_box = true;  // run the detector on every image (most of training's time)
+  int threads = 0;                 // 0: all cores
+  std::string producer = "libasm";
+  void validate() const;
+  std::string describe() const;  // "key=value ..." for the model file
+};
+
+struct SkippedSample {
+  std::string image;
+  std::string reason;
+};
+
+struct TrainReport {
+  int n_listed = 0;
+  int n_used = 0;                            // images whose shape and profiles were used
+  std::vector<SkippedSample> skipped;        // not used at all, with the reason
+  std::vector<std::string> detector_missed;  // used, but the detector did not find the face
+  int procrustes_iterations = 0;
+  bool procrustes_converged = false;
+  double seconds = 0.0;
+};
+
+struct TrainResult {
+  AsmModel model;
+  TrainReport report;
+};
+
+// Throws InvalidArgument if fewer than 2 usable images remain. Images that cannot be read or whose
+// landmarks are missing or malformed are skipped and reported, never fatal.
+TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
+                  const TrainOptions& options = {}, const ProgressFn& progress = nullptr);
+
+// FNV-1a 64-bit digest, as 16 hex digits.
+std::string fnv1a_hex(const std::string& data);
+
+// Mirrors a shape in an image of the given width (x -> width - 1 - x) and renumbers it through
+// the scheme's mirror map.
+Shape mirror_shape(const Shape& s, const Scheme& scheme, int image_width);
+
+}  // namespace mien::shape

@@ -1,0 +1,268 @@
+#include <Eigen/Core>
+#include <filesystem>
+// after Eigen
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+#include "mien/shape/asm_model.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mien::shape {
+namespace {
+
+constexpr const char* kFormat = "mien.asm_model";
+
+class Reader {
+ public:
+  Reader(const cv::FileNode& root, std::string path) : root_(root), path_(std::move(path)) {}
+
+  cv::FileNode node(const std::string& key) const { return at(root_, key); }
+
+  cv::FileNode at(const cv::FileNode& parent, const std::string& key) const {
+    cv::FileNode n = parent;
+    std::string rest = key;
+    while (true) {
+      const auto dot = rest.find('.');
+      n = n[rest.substr(0, dot)];
+      if (n.empty()) throw FormatError(path_ + ": missing key '" + key + "'");
+      if (dot == std::string::npos) return n;
+      rest = rest.substr(dot + 1);
+    }
+  }
+  std::string str(const std::string& key) const {
+    const cv::FileNode n = node(key);
+    if (!n.isString()) throw FormatError(path_ + ": key '" + key + "' must be a string");
+    return n.string();
+  }
+  int integer(const std::string& key) const {
+    const cv::FileNode n = node(key);
+    if (!n.isInt()) throw FormatError(path_ + ": key '" + key + "' must be an integer");
+    return static_cast<int>(n);
+  }
+  double real(const std::string& key) const {
+    const cv::FileNode n = node(key);
+    if (!n.isReal() && !n.isInt())
+      throw FormatError(path_ + ": key '" + key + "' must be a number");
+    return static_cast<double>(n);
+  }
+  Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const {
+    cv::Mat m;
+    try {
+      node(key) >> m;
+    } catch (const cv::Exception&) {
+      throw FormatError(path_ + ": key '" + key + "' is not a matrix");
+    }
+    if (m.empty()) throw FormatError(path_ + ": key '" + key + "' is not a matrix");
+    if ((rows >= 0 && m.rows != rows) || (cols >= 0 && m.cols != cols)) {
+      throw FormatError(path_ + ": key '" + key + "' is " + std::to_string(m.rows) + "x" +
+                        std::to_string(m.cols) + ", expected " + std::to_string(rows) + "x" +
+                        std::to_string(cols));
+    }
+    Eigen::MatrixXd e;
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    cv::cv2eigen(d, e);
+    if (!e.allFinite()) throw FormatError(path_ + ": key '" + key + "' has non-finite values");
+    return e;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  cv::FileNode root_;
+  std::string path_;
+};
+
+void write_matrix(cv::FileStorage& fs, const std::string& key, const Eigen::MatrixXd& e,
+                  bool as_float = false) {
+  cv::Mat m;
+  cv::eigen2cv(e, m);
+  if (as_float) m.convertTo(m, CV_32F);
+  fs << key << m;
+}
+
+void write_mapping(cv::FileStorage& fs, const std::string& key, const BoxMapping& m) {
+  fs << key << "{"
+     << "n_samples" << m.n_samples << "rms_error" << m.rms_error;
+  write_matrix(fs, "mean_in_box", m.mean_in_box.points());
+  fs << "}";
+}
+
+BoxMapping read_mapping(const Reader& r, const std::string& key, int n) {
+  BoxMapping m;
+  m.n_samples = r.integer(key + ".n_samples");
+  m.rms_error = r.real(key + ".rms_error");
+  m.mean_in_box = Shape(Points(r.matrix(key + ".mean_in_box", n, 2)));
+  return m;
+}
+
+}  // namespace
+
+void save_model(const std::string& path, const AsmModel& model) {
+  write_atomically(path, [&](const std::string& tmp) {
+    // FileStorage picks the format from the name: keep the .yml suffix on the temporary file.
+    const std::string yml = tmp + ".yml";
+    cv::FileStorage fs(yml, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw IoError(path + ": cannot write");
+    fs << "format" << kFormat << "format_version" << kAsmModelFormatVersion;
+    fs << "scheme" << model.scheme.name;
+    const TrainingInfo& i = model.info;
+    fs << "producer" << i.producer << "created" << i.created;
+    fs << "training"
+       << "{"
+       << "list_digest" << i.list_digest << "options" << i.options << "n_images" << i.n_images
+       << "n_used" << i.n_used << "mirrored" << int(i.mirrored) << "}";
+    fs << "scheme_definition"
+       << "{";
+    write_scheme(fs, model.scheme);
+    fs << "}";
+    const ShapeModel& sm = model.shape_model;
+    fs << "shape_model"
+       << "{"
+       << "n_modes" << sm.n_modes() << "total_variance" << sm.total_variance;
+    write_matrix(fs, "mean", sm.mean);
+    write_matrix(fs, "eigenvalues", sm.eigenvalues);
+    write_matrix(fs, "modes", sm.modes);
+    fs << "}";
+    const ProfileOptions& po = model.profiles.options;
+    fs << "profiles"
+       << "{"
+       << "kind" << to_string(po.kind) << "levels" << po.levels << "half_length" << po.half_length
+       << "search_half_length" << po.search_half_length << "face_rms_px" << po.face_rms_px
+       << "regularisation" << po.regularisation << "data"
+       << "[";
+    for (const auto& level : model.profiles.models) {
+      const int len = po.descriptor_length();
+      const int cov_size = int(level.front().inverse_cov.size());
+      Eigen::MatrixXd means(level.size(), len), icov(level.size(), cov_size);
+      for (size_t p = 0; p < level.size(); ++p) {
+        means.row(p) = level[p].mean.transpose();
+        icov.row(p) = Eigen::Map<const Eigen::RowVectorXd>(level[p].inverse_cov.data(), cov_size);
+      }
+      fs << "{";
+      write_matrix(fs, "means", means, true);
+      write_matrix(fs, "inverse_covariances", icov, true);
+      fs << "}";
+    }
+    fs << "]";
+    fs << "}";
+    const DetectorConfig& d = model.detector;
+    fs << "detector"
+       << "{"
+       << "cascade" << d.cascade << "scale_factor" << d.scale_factor << "min_neighbors"
+       << d.min_neighbors << "min_size_px" << d.min_size_px << "max_side_px" << d.max_side_px
+       << "}";
+    write_mapping(fs, "detector_box", model.detector_box);
+    write_mapping(fs, "points_box", model.points_box);
+    fs.release();
+    std::error_code ec;
+    fs::rename(yml, tmp, ec);
+    if (ec) throw IoError(path + ": cannot write: " + ec.message());
+  });
+}
+
+AsmModel load_model(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IoError(path + ": cannot open model: no such file");
+  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot open model: it is a folder");
+  cv::FileStorage in;
+  try {
+    // Read through memory so that the file's own suffix does not decide the parser.
+    in.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception&) {
+    throw FormatError(path + ": not a mien model (unreadable or truncated YAML)");
+  }
+  if (!in.isOpened()) throw FormatError(path + ": not a mien model (unreadable YAML)");
+  const Reader r(in.root(), path);
+  const cv::FileNode fmt = in.root()["format"];
+  if (fmt.empty() || !fmt.isString())
+    throw FormatError(path + ": not a mien model (no 'format' key)");
+  if (fmt.string() != kFormat) {
+    throw FormatError(path + ": format is '" + fmt.string() + "', expected '" + kFormat + "'");
+  }
+  const int version = r.integer("format_version");
+  if (version > kAsmModelFormatVersion || version < 1) {
+    throw FormatError(path + ": format_version " + std::to_string(version) +
+                      " is not one this build reads (1.." + std::to_string(kAsmModelFormatVersion) +
+                      ")");
+  }
+  AsmModel m;
+  m.scheme = read_scheme(r.node("scheme_definition"), path);
+  if (r.str("scheme") != m.scheme.name)
+    throw FormatError(path + ": key 'scheme' disagrees with its definition");
+  const int n = m.scheme.n_points;
+  m.info.producer = r.str("producer");
+  m.info.created = r.str("created");
+  m.info.list_digest = r.str("training.list_digest");
+  m.info.options = r.str("training.options");
+  m.info.n_images = r.integer("training.n_images");
+  m.info.n_used = r.integer("training.n_used");
+  m.info.mirrored = r.integer("training.mirrored") != 0;
+
+  const int t = r.integer("shape_model.n_modes");
+  if (t < 1 || t > 2 * n) throw FormatError(path + ": key 'shape_model.n_modes' out of range");
+  m.shape_model.total_variance = r.real("shape_model.total_variance");
+  m.shape_model.mean = r.matrix("shape_model.mean", 2 * n, 1);
+  m.shape_model.eigenvalues = r.matrix("shape_model.eigenvalues", t, 1);
+  m.shape_model.modes = r.matrix("shape_model.modes", 2 * n, t);
+
+  ProfileOptions& po = m.profiles.options;
+  try {
+    po.kind = profile_kind_from_string(r.str("profiles.kind"));
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'profiles.kind': " + e.what());
+  }
+  po.levels = r.integer("profiles.levels");
+  po.half_length = r.integer("profiles.half_length");
+  po.search_half_length = r.integer("profiles.search_half_length");
+  po.face_rms_px = r.real("profiles.face_rms_px");
+  po.regularisation = r.real("profiles.regularisation");
+  try {
+    po.validate();
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'profiles': " + e.what());
+  }
+  const cv::FileNode data = r.node("profiles.data");
+  if (!data.isSeq() || static_cast<int>(data.size()) != po.levels) {
+    throw FormatError(path + ": key 'profiles.data' must hold " + std::to_string(po.levels) +
+                      " levels");
+  }
+  const int len = po.descriptor_length();
+  const bool diagonal = po.kind == ProfileKind::kPatch;
+  const int cov_rows = diagonal ? len : len, cov_cols = diagonal ? 1 : len;
+  for (int l = 0; l < po.levels; ++l) {
+    const Reader lr(data[l], path);
+    const std::string prefix = "profiles.data[" + std::to_string(l) + "].";
+    Eigen::MatrixXd means, icov;
+    try {
+      means = lr.matrix("means", n, len);
+      icov = lr.matrix("inverse_covariances", n, cov_rows * cov_cols);
+    } catch (const FormatError& e) {
+      throw FormatError(std::string(e.what()) + " (in " + prefix + ")");
+    }
+    std::vector<PointProfileModel> level(n);
+    for (int p = 0; p < n; ++p) {
+      level[p].mean = means.row(p).transpose();
+      level[p].inverse_cov =
+          Eigen::Map<const Eigen::MatrixXd>(icov.row(p).eval().data(), cov_rows, cov_cols);
+    }
+    m.profiles.models.push_back(std::move(level));
+  }
+  m.detector.cascade = r.str("detector.cascade");
+  m.detector.scale_factor = r.real("detector.scale_factor");
+  m.detector.min_neighbors = r.integer("detector.min_neighbors");
+  m.detector.min_size_px = r.integer("detector.min_size_px");
+  m.detector.max_side_px = r.integer("detector.max_side_px");
+  try {
+    m.detector.validate();
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'detector': " + e.what());
+  }
+  m.detector_box = read_mapping(r, "detector_box", n);
+  m.points_box = read_mapping(r, "points_box", n);
+  return m;
+}
+
+}  // namespace mien::shape

@@ -1,0 +1,13 @@
+add_library(mien_cli STATIC common/cli.cpp common/plot.cpp common/draw.cpp)
+target_include_directories(mien_cli PUBLIC common)
+target_link_libraries(mien_cli PUBLIC mien::asm Boost::program_options opencv_imgcodecs opencv_imgproc)
+target_compile_definitions(mien_cli PRIVATE MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}" MIEN_VERSION="${PROJECT_VERSION}")
+
+function(mien_tool name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mien_cli nlohmann_json::nlohmann_json)
+endfunction()
+
+mien_tool(mien-asm-train mien-asm-train/main.cpp)
+mien_tool(mien-asm-fit mien-asm-fit/main.cpp)
+mien_tool(mien-eval mien-eval/main.cpp mien-eval/landmarks.cpp)

@@ -1,0 +1,124 @@
+#include "cli.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mien::cli {
+
+void add_common_options(po::options_description& desc, CommonOptions& common) {
+  desc.add_options()("help,h", "print this help and exit")(
+      "quiet,q", po::bool_switch(&common.quiet), "no progress output on stderr")(
+      "threads", po::value<int>(&common.threads)->default_value(0),
+      "worker threads (0: all cores)")(
+      "config", po::value<std::string>(&common.config),
+      "read further options from this file (key = value lines; the command line wins)");
+}
+
+bool parse(int argc, char** argv, const po::options_description& desc,
+           const po::positional_options_description* positional, po::variables_map& vm,
+           const std::string& usage_line, const CommonOptions&) {
+  try {
+    po::command_line_parser parser(argc, argv);
+    parser.options(desc);
+    if (positional) parser.positional(*positional);
+    po::store(parser.run(), vm);
+    if (vm.count("help")) {
+      std::cout << "usage: " << usage_line << "\n\n" << desc << "\n";
+      return false;
+    }
+    if (vm.count("config")) {
+      const std::string path = vm["config"].as<std::string>();
+      std::ifstream in(path);
+      if (!in) throw UsageError("--config " + path + ": cannot open");
+      po::store(po::parse_config_file(in, desc), vm);
+    }
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  return true;
+}
+
+int run(const std::string& tool, const std::function<int()>& body,
+        const po::options_description* desc, const std::string& usage_line) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": " << e.what() << "\n";
+    if (desc) std::cerr << "usage: " << usage_line << "\n(see " << tool << " --help)\n";
+    return kExitUsage;
+  } catch (const mien::InvalidArgument& e) {
+    std::cerr << tool << ": " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": " << e.what() << "\n";
+    return kExitFatal;
+  }
+}
+
+Progress::Progress(std::string tool, bool quiet)
+    : tool_(std::move(tool)), quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
+
+void Progress::operator()(const std::string& stage, int done, int total) {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (stage != stage_) {
+    stage_ = stage;
+    stage_start_ = now;
+    last_print_ = now - std::chrono::seconds(1);
+    if (!tty_) std::cerr << tool_ << ": " << stage << " (" << total << ")\n";
+  }
+  if (!tty_) return;
+  if (done < total && now - last_print_ < std::chrono::milliseconds(200)) return;
+  last_print_ = now;
+  const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+  const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+  std::fprintf(stderr, "\r%s: %s %d/%d  %.0fs elapsed, ETA %.0fs   ", tool_.c_str(), stage.c_str(),
+               done, total, elapsed, eta);
+  if (done >= total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+void Progress::message(const std::string& line) const {
+  if (!quiet_) std::cerr << tool_ << ": " << line << "\n";
+}
+
+std::string models_dir() {
+  if (const char* env = std::getenv("MIEN_MODELS_DIR")) return env;
+  return std::string(MIEN_SOURCE_DIR) + "/models";
+}
+
+std::string default_asm_model() { return models_dir() + "/asm_helen68.yml"; }
+
+void check_not_input(const std::string& output, const std::vector<std::string>& inputs) {
+  for (const auto& in : inputs) {
+    if (same_file(output, in)) {
+      throw UsageError("output " + output + " is the input " + in + ": refusing to overwrite it");
+    }
+  }
+}
+
+void ensure_output_dir(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw IoError(dir + ": cannot write outputs: it is a file, not a folder");
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(dir + ": cannot create output folder: " + ec.message());
+  if (access(dir.c_str(), W_OK) != 0)
+    throw IoError(dir + ": cannot write outputs: permission denied");
+}
+
+std::string version_string(const std::string& tool) { return tool + " " + MIEN_VERSION; }
+
+}  // namespace mien::cli

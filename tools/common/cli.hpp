@@ -1,0 +1,72 @@
+// What every mien tool shares: exit codes, error reporting, common options, progress, paths.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mien::cli {
+
+namespace po = boost::program_options;
+
+// Exit codes, the same for every tool (docs/cli.md).
+constexpr int kExitOk = 0;
+constexpr int kExitFatal = 1;       // an input or output problem stopped the tool
+constexpr int kExitUsage = 2;       // bad arguments: usage was printed
+constexpr int kExitSomeFailed = 3;  // a batch finished, but some items failed
+
+// Thrown for contradictory or missing arguments: printed with the usage, exit 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CommonOptions {
+  int threads = 0;
+  bool quiet = false;
+  std::string config;
+};
+
+// Adds --help, --quiet, --threads, --config to `desc`.
+void add_common_options(po::options_description& desc, CommonOptions& common);
+
+// Parses argv (and the --config file, whose values come after the command line's), handles
+// --help (prints usage, returns false). Throws UsageError for bad arguments.
+bool parse(int argc, char** argv, const po::options_description& desc,
+           const po::positional_options_description* positional, po::variables_map& vm,
+           const std::string& usage_line, const CommonOptions& common);
+
+// Runs the tool's body, turning exceptions into one line on stderr and the documented exit code.
+int run(const std::string& tool, const std::function<int()>& body,
+        const po::options_description* desc = nullptr, const std::string& usage_line = "");
+
+// Progress with count and ETA on a terminal, a line per stage otherwise; silent when quiet.
+class Progress {
+ public:
+  Progress(std::string tool, bool quiet);
+  void operator()(const std::string& stage, int done, int total);
+  void message(const std::string& line) const;
+
+ private:
+  std::string tool_;
+  bool quiet_;
+  bool tty_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point stage_start_;
+  std::chrono::steady_clock::time_point last_print_;
+};
+
+// The shipped model folder ($MIEN_MODELS_DIR or the source tree's models/).
+std::string models_dir();
+std::string default_asm_model();
+
+// Throws UsageError if `output` is the same file as any of `inputs`.
+void check_not_input(const std::string& output, const std::vector<std::string>& inputs);
+// Creates the folder (and parents); throws IoError naming it if that fails or it is not writable.
+void ensure_output_dir(const std::string& dir);
+
+std::string version_string(const std::string& tool);
+
+}  // namespace mien::cli

@@ -1,0 +1,107 @@
+#include "plot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+
+namespace mien::cli {
+namespace {
+
+const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127}};
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+std::string tick_label(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return buf;
+}
+
+double nice_step(double range) {
+  const double raw = range / 6.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (raw <= m * mag) return m * mag;
+  }
+  return 10.0 * mag;
+}
+
+void centred_text(cv::Mat& img, const std::string& s, cv::Point centre, double scale, int thick) {
+  int base = 0;
+  const cv::Size sz = cv::getTextSize(s, kFont, scale, thick, &base);
+  cv::putText(img, s, {centre.x - sz.width / 2, centre.y + sz.height / 2}, kFont, scale,
+              cv::Scalar::all(0), thick, cv::LINE_AA);
+}
+
+}  // namespace
+
+cv::Mat plot_curves(const std::vector<Curve>& curves, const PlotSpec& spec) {
+  cv::Mat img(spec.height, spec.width, CV_8UC3, cv::Scalar::all(255));
+  const int left = 90, right = 30, top = 50, bottom = 75;
+  const cv::Rect area(left, top, spec.width - left - right, spec.height - top - bottom);
+  auto to_px = [&](double x, double y) {
+    const double fx = (x - spec.x_min) / (spec.x_max - spec.x_min);
+    const double fy = (y - spec.y_min) / (spec.y_max - spec.y_min);
+    return cv::Point2d(area.x + fx * area.width, area.y + area.height - fy * area.height);
+  };
+  const double xs = nice_step(spec.x_max - spec.x_min), ys = nice_step(spec.y_max - spec.y_min);
+  for (double x = std::ceil(spec.x_min / xs) * xs; x <= spec.x_max + 1e-9; x += xs) {
+    const cv::Point2d p = to_px(x, spec.y_min);
+    cv::line(img, p, cv::Point2d(p.x, area.y), cv::Scalar::all(225), 1);
+    centred_text(img, tick_label(x), {int(p.x), area.y + area.height + 18}, 0.5, 1);
+  }
+  for (double y = std::ceil(spec.y_min / ys) * ys; y <= spec.y_max + 1e-9; y += ys) {
+    const cv::Point2d p = to_px(spec.x_min, y);
+    cv::line(img, p, cv::Point2d(area.x + area.width, p.y), cv::Scalar::all(225), 1);
+    const std::string s = tick_label(y);
+    int base = 0;
+    const cv::Size sz = cv::getTextSize(s, kFont, 0.5, 1, &base);
+    cv::putText(img, s, {area.x - sz.width - 8, int(p.y) + sz.height / 2}, kFont, 0.5,
+                cv::Scalar::all(0), 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, area, cv::Scalar::all(0), 1);
+  centred_text(img, spec.title, {spec.width / 2, 22}, 0.65, 2);
+  centred_text(img, spec.x_label, {area.x + area.width / 2, spec.height - 25}, 0.6, 1);
+  {
+    // y label, drawn horizontally then rotated.
+    int base = 0;
+    const cv::Size sz = cv::getTextSize(spec.y_label, kFont, 0.6, 1, &base);
+    cv::Mat label(sz.height + 10, sz.width + 10, CV_8UC3, cv::Scalar::all(255));
+    cv::putText(label, spec.y_label, {5, sz.height + 3}, kFont, 0.6, cv::Scalar::all(0), 1,
+                cv::LINE_AA);
+    cv::Mat rotated;
+    cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
+    const int y0 = std::max(0, area.y + area.height / 2 - rotated.rows / 2);
+    const int h = std::min(rotated.rows, img.rows - y0);
+    rotated(cv::Rect(0, 0, rotated.cols, h)).copyTo(img(cv::Rect(8, y0, rotated.cols, h)));
+  }
+  cv::Mat plot_area = img(area);
+  for (size_t c = 0; c < curves.size(); ++c) {
+    const cv::Scalar colour = kColours[c % 8];
+    std::vector<cv::Point> pts;
+    for (size_t i = 0; i < curves[c].x.size() && i < curves[c].y.size(); ++i) {
+      const cv::Point2d p = to_px(curves[c].x[i], curves[c].y[i]) - cv::Point2d(area.x, area.y);
+      pts.emplace_back(int(std::lround(p.x * 16)), int(std::lround(p.y * 16)));
+    }
+    if (pts.size() >= 2) {
+      cv::polylines(plot_area, pts, false, colour, 2, cv::LINE_AA, 4);
+    }
+    const int ly = area.y + 20 + int(c) * 22;
+    cv::line(img, {area.x + area.width - 260, ly}, {area.x + area.width - 230, ly}, colour, 3);
+    cv::putText(img, curves[c].label, {area.x + area.width - 222, ly + 5}, kFont, 0.5,
+                cv::Scalar::all(0), 1, cv::LINE_AA);
+  }
+  return img;
+}
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  std::vector<uchar> buf;
+  if (!cv::imencode(".png", image, buf)) throw IoError(path + ": cannot encode PNG");
+  write_text_atomically(path, std::string(buf.begin(), buf.end()));
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,27 @@
+// Line plots for papers (CED curves, ablation curves), drawn with OpenCV: labelled axes with
+// units, ticks, grid and a legend.
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+namespace mien::cli {
+
+struct Curve {
+  std::string label;
+  std::vector<double> x, y;
+};
+
+struct PlotSpec {
+  std::string title, x_label, y_label;
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  int width = 900, height = 640;
+};
+
+cv::Mat plot_curves(const std::vector<Curve>& curves, const PlotSpec& spec);
+
+// Writes a PNG atomically; throws IoError.
+void write_png(const std::string& path, const cv::Mat& image);
+
+}  // namespace mien::cli

@@ -1,0 +1,3 @@
+#pragma once
+
+int eval_landmarks(int argc, char** argv);
