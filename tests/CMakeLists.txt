@@ -1,1 +1,24 @@
-# filled in by later issues
+include(GoogleTest)
+
+add_library(mien_test_support STATIC support/synthetic.cpp)
+target_include_directories(mien_test_support PUBLIC support)
+target_link_libraries(mien_test_support PUBLIC mien::asm GTest::gtest opencv_imgcodecs)
+
+add_executable(mien_unit_tests
+  unit/test_similarity_procrustes.cpp
+  unit/test_shape_model.cpp
+  unit/test_shape_fit.cpp
+  unit/test_landmark_io.cpp
+  unit/test_scheme.cpp
+  unit/test_metrics.cpp
+  unit/test_asm_synthetic.cpp)
+target_link_libraries(mien_unit_tests PRIVATE mien_test_support GTest::gtest_main)
+gtest_discover_tests(mien_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp)
+target_link_libraries(mien_data_tests PRIVATE mien_test_support GTest::gtest_main)
+gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli.asm_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_asm_tools.sh
+  $<TARGET_FILE_DIR:mien-asm-fit> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.asm_tools PROPERTIES LABELS cli TIMEOUT 300)

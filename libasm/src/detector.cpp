@@ -86,6 +86,7 @@ Shape normalise_to_box(const Shape& s, const cv::Rect2d& box) {
 cv::Rect2d points_box(const Shape& s) { return s.bounding_box(); }
 
 int match_detection(const std::vector<cv::Rect2d>& detections, const Shape& truth) {
+  constexpr double kMinOverlap = 0.25;  // intersection over union with the points' box
   const cv::Rect2d tb = truth.bounding_box();
   const Eigen::RowVector2d c = truth.centroid();
   int best = -1;
@@ -98,7 +99,7 @@ int match_detection(const std::vector<cv::Rect2d>& detections, const Shape& trut
     const double ratio = d.width / std::max(tb.width, 1.0);
     if (!centred || ratio < 0.5 || ratio > 2.0) continue;
     const double overlap = (d & tb).area() / std::max((d | tb).area(), 1e-9);
-    if (overlap > best_overlap) {
+    if (overlap > std::max(best_overlap, kMinOverlap)) {
       best_overlap = overlap;
       best = static_cast<int>(i);
     }

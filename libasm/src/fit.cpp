@@ -92,6 +92,9 @@ Shape suggest_points(const ProfileModel& pm, int level, const cv::Mat& image,
   return y;
 }
 
+// Each search iteration moves the points a little: a few warm-started Gauss-Newton steps suffice.
+constexpr int kRobustIterations = 5;
+
 Similarity scaled(const Similarity& s, double f) { return {s.a * f, s.b * f, s.tx * f, s.ty * f}; }
 
 }  // namespace
@@ -140,7 +143,7 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
         pose = c.pose;
         b = c.b;
       } else {
-        fit_shape_robust(sm, y, limits, options.huber_px, pose, b);
+        fit_shape_robust(sm, y, limits, options.huber_px, pose, b, kRobustIterations);
       }
       const Shape next = pose.apply(sm.reconstruct(b));
       move = mean_point_distance(next, x) * (1 << level);

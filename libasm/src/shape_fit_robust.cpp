@@ -77,7 +77,7 @@ void fit_shape_robust(const ShapeModel& model, const Shape& target, const Eigen:
     }
   }
   ceres::Solver::Options opts;
-  opts.linear_solver_type = ceres::DENSE_QR;
+  opts.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   opts.max_num_iterations = max_iterations;
   opts.logging_type = ceres::SILENT;
   opts.minimizer_progress_to_stdout = false;

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   std::string model_path = cli::default_asm_model(), out, list, method = "robust",
               bound = "three-sigma", report_path;
   std::vector<std::string> images;
-  bool overlay = false, box_from_pts = false;
+  bool overlay = false, box_from_pts = false, match_truth = false;
   po::options_description desc("Options");
   desc.add_options()("model,m", po::value(&model_path)->default_value(model_path), "the ASM model")(
       "out,o", po::value(&out), "output folder: <stem>.pts per fitted image")(
@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
       "overlay", po::bool_switch(&overlay), "also write <stem>_overlay.png with the points drawn")(
       "box-from-pts", po::bool_switch(&box_from_pts),
       "start from the bounding box of each image's .pts instead of the detector (search alone)")(
+      "match-truth", po::bool_switch(&match_truth),
+      "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else the largest)")(
       "method", po::value(&method)->default_value(method),
       "shape fit: robust (Ceres, Huber, bounded) or classic")(
       "bound", po::value(&bound)->default_value(bound),
@@ -121,6 +123,14 @@ int main(int argc, char** argv) {
                   r.detect_ms = ms_since(t0);
                   if (faces.empty()) throw mien::IoError(e.image + ": no face found");
                   box = faces.front();
+                  if (match_truth) {
+                    const auto truth = load_landmarks(e, model.n_points());
+                    const int k = truth ? match_detection(faces, *truth) : -1;
+                    if (truth && k < 0) {
+                      throw mien::IoError(e.image + ": no detected face matches its .pts");
+                    }
+                    if (k >= 0) box = faces[k];
+                  }
                 }
                 const auto t1 = std::chrono::steady_clock::now();
                 const FitResult fit_result =

@@ -52,8 +52,9 @@ Shape place_in_box(const BoxMapping& mapping, const cv::Rect2d& box);
 Shape normalise_to_box(const Shape& s, const cv::Rect2d& box);
 // The box a .pts-derived start uses: the points' bounding box.
 cv::Rect2d points_box(const Shape& s);
-// The detection that belongs to the annotated face, if any: its centre within the shape's box and
-// its width within a factor 2 of the box's; the best overlapping one.
+// The detection that belongs to the annotated face, if any: its centre within a quarter of the
+// shape's box from the shape's centroid, its width within a factor 2 of the box's, and an
+// intersection over union of at least 0.25; the best overlapping one. -1 if none.
 int match_detection(const std::vector<cv::Rect2d>& detections, const Shape& truth);
 
 }  // namespace mien::shape

@@ -1,0 +1,25 @@
+// Synthetic shapes, schemes and images with known answers for the unit tests.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mien/error.hpp"
+#include "mien/shape/scheme.hpp"
+#include "mien/shape/shape.hpp"
+#include "mien/shape/similarity.hpp"
+
+namespace mien::test {
+
+// A closed ring of n points (a one-contour scheme, mirror map across the vertical axis).
+shape::Scheme ring_scheme(int n);
+// Points on an ellipse centred at (cx, cy), point 0 at the top, going clockwise.
+shape::Shape ellipse(int n, double cx, double cy, double rx, double ry);
+shape::Similarity random_similarity(std::mt19937& rng);
+// A fresh empty folder under the system temp dir.
+std::string temp_dir(const std::string& name);
+// $MIEN_DATA, or "" when the data tests must skip.
+std::string data_root();
+
+}  // namespace mien::test

@@ -1,0 +1,186 @@
+// The whole ASM on drawn images with known answers: a star whose corners are the landmarks.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/error.hpp"
+#include "mien/shape/fit.hpp"
+#include "mien/shape/train.hpp"
+#include "synthetic.hpp"
+
+using namespace mien::shape;
+
+namespace {
+
+constexpr int kPoints = 12;
+
+// Star corners: alternating outer and inner radius, point 0 at the top.
+Shape star(double cx, double cy, double r, double aspect, double angle) {
+  Shape s(kPoints);
+  for (int i = 0; i < kPoints; ++i) {
+    const double t = 2.0 * M_PI * i / kPoints + angle;
+    const double rr = (i % 2 == 0) ? r : 0.6 * r;
+    s.set(i, cx + rr * aspect * std::sin(t), cy - rr * std::cos(t));
+  }
+  return s;
+}
+
+cv::Mat draw(const Shape& s, std::mt19937& rng) {
+  cv::Mat img(220, 240, CV_8UC1, cv::Scalar(40));
+  std::vector<cv::Point> poly;
+  for (int i = 0; i < s.size(); ++i) poly.emplace_back(int(std::lround(s.x(i) * 16)), int(std::lround(s.y(i) * 16)));
+  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(200), cv::LINE_AA, 4);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  cv::Mat noise(img.size(), CV_8SC1);
+  cv::randn(noise, 0, 4);
+  cv::Mat out;
+  cv::add(img, noise, out, cv::noArray(), CV_8U);
+  (void)rng;
+  return out;
+}
+
+struct StarSet {
+  std::string dir;
+  std::vector<ListEntry> entries;
+  std::vector<Shape> truths;
+};
+
+StarSet make_set(const std::string& name, int count, unsigned seed) {
+  StarSet set;
+  set.dir = mien::test::temp_dir(name);
+  std::mt19937 rng(seed);
+  cv::theRNG().state = seed;
+  std::uniform_real_distribution<double> c(-12, 12), r(55, 70), a(0.85, 1.15), ang(-0.12, 0.12);
+  for (int i = 0; i < count; ++i) {
+    const Shape s = star(120 + c(rng), 110 + c(rng), r(rng), a(rng), ang(rng));
+    const std::string img = set.dir + "/star" + std::to_string(i) + ".png";
+    cv::imwrite(img, draw(s, rng));
+    write_pts(set.dir + "/star" + std::to_string(i) + ".pts", s);
+    set.entries.push_back({img, "", std::nullopt});
+    set.truths.push_back(s);
+  }
+  return set;
+}
+
+TrainOptions star_options(ProfileKind kind) {
+  TrainOptions o;
+  o.learn_detector_box = false;
+  o.profile.kind = kind;
+  o.profile.face_rms_px = 30;
+  o.profile.levels = 2;
+  o.profile.search_half_length = kind == ProfileKind::kPatch ? 3 : 5;
+  o.shape.variance_kept = 0.99;
+  o.threads = 2;
+  return o;
+}
+
+double fit_error(const AsmModel& m, const StarSet& test, ShapeFitMethod method) {
+  double sum = 0.0;
+  for (size_t i = 0; i < test.entries.size(); ++i) {
+    const cv::Mat gray = cv::imread(test.entries[i].image, cv::IMREAD_GRAYSCALE);
+    // Start 8% too large and shifted by (5, -4) px.
+    Shape start = test.truths[i];
+    const Eigen::RowVector2d c = start.centroid();
+    for (int p = 0; p < start.size(); ++p) {
+      start.set(p, c(0) + 1.08 * (start.x(p) - c(0)) + 5.0, c(1) + 1.08 * (start.y(p) - c(1)) - 4.0);
+    }
+    FitOptions fo;
+    fo.method = method;
+    sum += mean_point_distance(fit(m, gray, start, fo).shape, test.truths[i]);
+  }
+  return sum / test.entries.size();
+}
+
+class AsmOnStars : public ::testing::TestWithParam<ProfileKind> {};
+
+}  // namespace
+
+TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
+  const StarSet train_set = make_set("stars_train", 40, 1);
+  const StarSet test_set = make_set("stars_test", 8, 2);
+  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(GetParam()));
+  EXPECT_EQ(r.report.n_used, 40);
+  EXPECT_TRUE(r.report.skipped.empty());
+  // Starting about 7 px off, the search must come back to within 1.5 px (the stars are ~120 px).
+  for (ShapeFitMethod method : {ShapeFitMethod::kRobust, ShapeFitMethod::kClassic}) {
+    EXPECT_LT(fit_error(r.model, test_set, method), 1.5) << to_string(method);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars, ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(AsmModelFile, RoundTripGivesTheSameFit) {
+  const StarSet train_set = make_set("stars_io", 20, 3);
+  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const std::string path = train_set.dir + "/model.yml";
+  save_model(path, r.model);
+  const AsmModel back = load_model(path);
+  EXPECT_EQ(back.scheme.name, r.model.scheme.name);
+  EXPECT_EQ(back.shape_model.n_modes(), r.model.shape_model.n_modes());
+  EXPECT_EQ(back.info.list_digest, r.model.info.list_digest);
+  const cv::Mat gray = cv::imread(train_set.entries[0].image, cv::IMREAD_GRAYSCALE);
+  const Shape start = train_set.truths[0];
+  // Profiles are stored as float: the fits agree to well under a pixel.
+  EXPECT_LT(mean_point_distance(fit(r.model, gray, start).shape, fit(back, gray, start).shape), 0.05);
+}
+
+TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
+  const StarSet train_set = make_set("stars_bad", 10, 4);
+  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const std::string good = train_set.dir + "/model.yml";
+  save_model(good, r.model);
+  std::ifstream in(good);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto expect = [&](const std::string& content, const std::string& needle) {
+    const std::string path = train_set.dir + "/bad.yml";
+    std::ofstream(path) << content;
+    try {
+      load_model(path);
+      ADD_FAILURE() << "accepted a file that should fail with '" << needle << "'";
+    } catch (const mien::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect(text.substr(0, text.size() / 2), "");  // truncated
+  std::string foreign = text;
+  foreign.replace(foreign.find("mien.asm_model"), 14, "mien.fap_table");
+  expect(foreign, "expected 'mien.asm_model'");
+  std::string newer = text;
+  newer.replace(newer.find("format_version: 1"), 17, "format_version: 7");
+  expect(newer, "format_version 7");
+  std::string missing = text;
+  missing.replace(missing.find("total_variance"), 14, "total_varianze");
+  expect(missing, "shape_model.total_variance");
+  expect("%YAML:1.0\n---\nhello: 1\n", "no 'format' key");
+  expect("\x89PNG not yaml at all {{{", "");
+  EXPECT_THROW(load_model(train_set.dir + "/absent.yml"), mien::IoError);
+}
+
+TEST(Train, SkipsAndReportsBadSamples) {
+  StarSet set = make_set("stars_skip", 6, 5);
+  std::ofstream(set.dir + "/star0.pts") << "1 2\n";  // wrong point count
+  std::ofstream(set.dir + "/star1.png") << "not an image";
+  std::filesystem::remove(set.dir + "/star2.pts");
+  const TrainResult r = train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  EXPECT_EQ(r.report.n_used, 3);
+  ASSERT_EQ(r.report.skipped.size(), 3u);
+  EXPECT_NE(r.report.skipped[0].reason.find("expected 12"), std::string::npos) << r.report.skipped[0].reason;
+  EXPECT_NE(r.report.skipped[1].reason.find("not a readable image"), std::string::npos) << r.report.skipped[1].reason;
+  EXPECT_NE(r.report.skipped[2].reason.find("no landmarks"), std::string::npos) << r.report.skipped[2].reason;
+}
+
+TEST(Train, ThreadCountDoesNotChangeTheModel) {
+  const StarSet set = make_set("stars_threads", 12, 6);
+  TrainOptions one = star_options(ProfileKind::kNormal), two = one;
+  one.threads = 1;
+  two.threads = 2;
+  const AsmModel a = train(set.entries, mien::test::ring_scheme(kPoints), one).model;
+  const AsmModel b = train(set.entries, mien::test::ring_scheme(kPoints), two).model;
+  EXPECT_EQ((a.shape_model.modes - b.shape_model.modes).norm(), 0.0);
+  EXPECT_EQ((a.profiles.models[0][3].mean - b.profiles.models[0][3].mean).norm(), 0.0);
+}
