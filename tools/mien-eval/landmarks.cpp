@@ -147,7 +147,7 @@ int eval_landmarks(int argc, char** argv) {
           mien::write_text_atomically(out + "/ced.csv", c.str());
           std::ostringstream title;
           title << "CED, " << s.n << " faces: mean NME " << std::setprecision(4) << s.mean
-                << ", AUC@0.08 " << s.auc_008 << ", FR@0.08 " << s.failure_rate_008;
+                << ", AUC(0.08) " << s.auc_008 << ", failures(>0.08) " << s.failure_rate_008;
           cli::PlotSpec spec;
           spec.title = title.str();
           spec.x_label = std::string("NME (normalised by ") +

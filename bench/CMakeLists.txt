@@ -1,0 +1,3 @@
+add_executable(mien_bench_asm bench_asm.cpp)
+target_link_libraries(mien_bench_asm PRIVATE mien::asm benchmark::benchmark opencv_imgcodecs)
+target_compile_definitions(mien_bench_asm PRIVATE MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}")

@@ -1,0 +1,74 @@
+// Speed of the landmark stage: detection alone, the search alone (per face, one core) and training
+// per 100 HELEN images (needs MIEN_DATA). Run: build/bench/mien_bench_asm
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/shape/fit.hpp"
+#include "mien/shape/train.hpp"
+
+using namespace mien::shape;
+
+namespace {
+
+const std::string kSource = MIEN_SOURCE_DIR;
+
+struct Fixture {
+  AsmModel model = load_model(kSource + "/models/asm_helen68.yml");
+  cv::Mat gray = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_GRAYSCALE);
+  cv::Rect2d box;
+  Fixture() {
+    const auto faces = FaceDetector(model.detector).detect(gray);
+    if (!faces.empty()) box = faces.front();
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_Detect(benchmark::State& state) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.detect(f.gray));
+  state.SetLabel("512x512 image");
+}
+BENCHMARK(BM_Detect)->Unit(benchmark::kMillisecond);
+
+void BM_Fit(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (f.box.area() <= 0) {
+    state.SkipWithError("no face detected in the sample");
+    return;
+  }
+  FitOptions o;
+  o.method = state.range(0) == 0 ? ShapeFitMethod::kRobust : ShapeFitMethod::kClassic;
+  const Shape start = initial_shape(f.model, f.box, BoxSource::kDetector);
+  for (auto _ : state) benchmark::DoNotOptimize(fit(f.model, f.gray, start, o));
+  state.SetLabel(std::string("search only, ") + to_string(o.method) + " shape fit");
+}
+BENCHMARK(BM_Fit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_Train100(benchmark::State& state) {
+  const char* data = std::getenv("MIEN_DATA");
+  if (!data) {
+    state.SkipWithError("MIEN_DATA unset");
+    return;
+  }
+  std::vector<ListEntry> entries = scan_image_dir(std::string(data) + "/helen68/trainset");
+  entries.resize(100);
+  TrainOptions o;
+  o.learn_detector_box = state.range(0) != 0;
+  o.threads = 1;
+  const Scheme scheme = find_scheme("ibug68");
+  for (auto _ : state) benchmark::DoNotOptimize(train(entries, scheme, o));
+  state.SetLabel(o.learn_detector_box ? "100 images, with detector, 1 thread" : "100 images, no detector, 1 thread");
+}
+BENCHMARK(BM_Train100)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# End-to-end checks of mien-asm-train, mien-asm-fit and mien-eval on good and bad input: exit codes,
+# one-line messages naming the file, outputs present and inputs untouched.
+# usage: test_asm_tools.sh TOOLS_DIR SOURCE_DIR
+set -u
+tools=$1
+src=$2
+model="$src/models/asm_helen68.yml"
+sample="$src/data/samples/astronaut.png"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+check() {  # check NAME EXPECTED_CODE NEEDLE -- command...
+  local name=$1 want=$2 needle=$3
+  shift 4
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local got=$?
+  if [ "$got" != "$want" ]; then
+    echo "FAIL $name: exit $got, expected $want"; cat "$work/err.txt"; failures=$((failures + 1)); return
+  fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$work/out.txt" "$work/err.txt"; then
+    echo "FAIL $name: output lacks '$needle'"; cat "$work/err.txt"; failures=$((failures + 1)); return
+  fi
+  passes=$((passes + 1))
+}
+expect_file() {
+  if [ -s "$1" ]; then passes=$((passes + 1)); else echo "FAIL missing output $1"; failures=$((failures + 1)); fi
+}
+
+for t in mien-asm-train mien-asm-fit mien-eval; do
+  check "$t --help" 0 "usage" -- "$tools/$t" --help
+done
+check "train without --out" 2 "--out is required" -- "$tools/mien-asm-train" --data "$work"
+check "fit unknown option" 2 "unrecognised option" -- "$tools/mien-asm-fit" --out "$work/o" --bogus "$sample"
+check "fit bad method" 2 "unknown value 'sideways'" -- "$tools/mien-asm-fit" --out "$work/o" --method sideways "$sample"
+check "eval unknown command" 2 "unknown command" -- "$tools/mien-eval" frobnicate
+
+# Good input: the sample face is found and fitted.
+check "fit sample" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit" --overlay "$sample"
+expect_file "$work/fit/astronaut.pts"
+expect_file "$work/fit/astronaut_overlay.png"
+[ "$(grep -c '^[0-9.-]* [0-9.-]*$' "$work/fit/astronaut.pts")" = 68 ] && passes=$((passes + 1)) ||
+  { echo "FAIL astronaut.pts does not hold 68 points"; failures=$((failures + 1)); }
+
+# Bad images: the batch goes on, names each failure, exits 3.
+printf 'not an image' > "$work/text.jpg"
+head -c 3000 "$src/data/samples/astronaut.png" > "$work/cut.png"
+printf '\xff\xd8\xff\xe0 partial jpeg' > "$work/cut.jpg"
+"$tools/mien-asm-fit" --help >/dev/null
+python3 - "$work/blank.png" <<'PY' 2>/dev/null || cp "$sample" "$work/blank.png"
+import sys, zlib, struct
+w = h = 64
+raw = b''.join(b'\x00' + b'\x80' * w for _ in range(h))
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+PY
+check "fit batch with bad items" 3 "$work/missing.png: cannot read image: no such file" -- \
+  "$tools/mien-asm-fit" --model "$model" --out "$work/batch" "$sample" "$work/missing.png" "$work/text.jpg" "$work/cut.png" "$work/cut.jpg" "$work/blank.png"
+for needle in "$work/text.jpg: not a readable image" "$work/cut.png: not a readable image" "$work/cut.jpg: truncated JPEG" "$work/blank.png: no face found" "fitted 1 of 6"; do
+  grep -qF -- "$needle" "$work/out.txt" "$work/err.txt" && passes=$((passes + 1)) || { echo "FAIL batch lacks '$needle'"; failures=$((failures + 1)); }
+done
+expect_file "$work/batch/astronaut.pts"
+
+# Bad models.
+check "missing model" 1 "$work/nope.yml: cannot open model: no such file" -- "$tools/mien-asm-fit" --model "$work/nope.yml" --out "$work/o" "$sample"
+head -c 20000 "$model" > "$work/truncated.yml"
+check "truncated model" 1 "$work/truncated.yml" -- "$tools/mien-asm-fit" --model "$work/truncated.yml" --out "$work/o" "$sample"
+check "foreign model" 1 "format is 'mien.scheme'" -- "$tools/mien-asm-fit" --model "$src/models/schemes/ibug68.yml" --out "$work/o" "$sample"
+sed 's/^format_version: 1/format_version: 99/' "$model" > "$work/newer.yml"
+check "newer model" 1 "format_version 99" -- "$tools/mien-asm-fit" --model "$work/newer.yml" --out "$work/o" "$sample"
+
+# Unwritable output: --out is a file.
+touch "$work/afile"
+check "output is a file" 1 "$work/afile: cannot write outputs" -- "$tools/mien-asm-fit" --model "$model" --out "$work/afile" "$sample"
+
+# Output never overwrites input: fitting into the folder that holds the image's .pts.
+mkdir -p "$work/inplace" && cp "$sample" "$work/inplace/" && cp "$work/fit/astronaut.pts" "$work/inplace/"
+before=$(md5sum < "$work/inplace/astronaut.pts")
+check "refuse to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-fit" --model "$model" --out "$work/inplace" --list "$work/inplace" --box-from-pts
+[ "$(md5sum < "$work/inplace/astronaut.pts")" = "$before" ] && passes=$((passes + 1)) || { echo "FAIL input .pts changed"; failures=$((failures + 1)); }
+
+# Evaluation: a perfect prediction has NME 0; a bad truth file is named.
+mkdir -p "$work/truth" && cp "$sample" "$work/truth/" && cp "$work/fit/astronaut.pts" "$work/truth/"
+check "eval perfect" 0 "mean 0.0000" -- "$tools/mien-eval" landmarks --truth "$work/truth" --pred "$work/fit" --out "$work/eval"
+for f in report.json per_image.csv ced.csv ced.png; do expect_file "$work/eval/$f"; done
+mkdir -p "$work/truth67" && cp "$sample" "$work/truth67/"
+head -n 70 "$work/fit/astronaut.pts" | sed 's/^n_points: 68/n_points: 67/' > "$work/truth67/astronaut.pts"; echo "}" >> "$work/truth67/astronaut.pts"
+check "eval 67-point truth" 1 "has 67 points, expected 68" -- "$tools/mien-eval" landmarks --truth "$work/truth67" --pred "$work/fit"
+mkdir -p "$work/truthnan" && cp "$sample" "$work/truthnan/"
+sed '4s/.*/nan 12/' "$work/fit/astronaut.pts" > "$work/truthnan/astronaut.pts"
+check "eval NaN truth" 1 "$work/truthnan/astronaut.pts:4:" -- "$tools/mien-eval" landmarks --truth "$work/truthnan" --pred "$work/fit"
+check "eval missing pred folder" 1 "predictions folder does not exist" -- "$tools/mien-eval" landmarks --truth "$work/truth" --pred "$work/none"
+
+# Training end to end on two images (the sample and its fitted points, mirrored).
+mkdir -p "$work/train" && cp "$sample" "$work/train/a.png" && cp "$work/fit/astronaut.pts" "$work/train/a.pts"
+cp "$sample" "$work/train/b.png" && cp "$work/fit/astronaut.pts" "$work/train/b.pts"
+printf 'broken' > "$work/train/c.png" && cp "$work/fit/astronaut.pts" "$work/train/c.pts"
+check "train small" 0 "skipped: $work/train/c.png" -- "$tools/mien-asm-train" --data "$work/train" --mirror --out "$work/small.yml" --quiet
+expect_file "$work/small.yml"
+check "train refuses to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-train" --data "$work/train" --out "$work/train/a.pts" --quiet
+
+echo "$passes passed, $failures failed"
+[ "$failures" = 0 ]
