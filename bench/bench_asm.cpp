@@ -65,7 +65,8 @@ void BM_Train100(benchmark::State& state) {
   o.threads = 1;
   const Scheme scheme = find_scheme("ibug68");
   for (auto _ : state) benchmark::DoNotOptimize(train(entries, scheme, o));
-  state.SetLabel(o.learn_detector_box ? "100 images, with detector, 1 thread" : "100 images, no detector, 1 thread");
+  state.SetLabel(o.learn_detector_box ? "100 images, with detector, 1 thread"
+                                      : "100 images, no detector, 1 thread");
 }
 BENCHMARK(BM_Train100)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -9,7 +9,8 @@ using namespace mien::shape;
 TEST(RealFormats, DlibImglabExamples) {
   const std::string root = mien::test::data_root();
   if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
-  const auto images = read_imglab(root + "/formats/dlib_examples_faces/training_with_face_landmarks.xml");
+  const auto images =
+      read_imglab(root + "/formats/dlib_examples_faces/training_with_face_landmarks.xml");
   ASSERT_FALSE(images.empty());
   EXPECT_EQ(images[0].file, "2007_007763.jpg");
   ASSERT_FALSE(images[0].boxes.empty());

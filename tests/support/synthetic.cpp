@@ -1,9 +1,9 @@
 #include "synthetic.hpp"
 
-#include <cmath>
-#include <cstdlib>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 namespace mien::test {
@@ -41,7 +41,8 @@ shape::Similarity random_similarity(std::mt19937& rng) {
 
 std::string temp_dir(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path p = fs::temp_directory_path() / ("mien_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("mien_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();

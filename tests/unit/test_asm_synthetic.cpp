@@ -31,7 +31,8 @@ Shape star(double cx, double cy, double r, double aspect, double angle) {
 cv::Mat draw(const Shape& s, std::mt19937& rng) {
   cv::Mat img(220, 240, CV_8UC1, cv::Scalar(40));
   std::vector<cv::Point> poly;
-  for (int i = 0; i < s.size(); ++i) poly.emplace_back(int(std::lround(s.x(i) * 16)), int(std::lround(s.y(i) * 16)));
+  for (int i = 0; i < s.size(); ++i)
+    poly.emplace_back(int(std::lround(s.x(i) * 16)), int(std::lround(s.y(i) * 16)));
   cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(200), cv::LINE_AA, 4);
   cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
   cv::Mat noise(img.size(), CV_8SC1);
@@ -85,7 +86,8 @@ double fit_error(const AsmModel& m, const StarSet& test, ShapeFitMethod method) 
     Shape start = test.truths[i];
     const Eigen::RowVector2d c = start.centroid();
     for (int p = 0; p < start.size(); ++p) {
-      start.set(p, c(0) + 1.08 * (start.x(p) - c(0)) + 5.0, c(1) + 1.08 * (start.y(p) - c(1)) - 4.0);
+      start.set(p, c(0) + 1.08 * (start.x(p) - c(0)) + 5.0,
+                c(1) + 1.08 * (start.y(p) - c(1)) - 4.0);
     }
     FitOptions fo;
     fo.method = method;
@@ -101,7 +103,8 @@ class AsmOnStars : public ::testing::TestWithParam<ProfileKind> {};
 TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
   const StarSet train_set = make_set("stars_train", 40, 1);
   const StarSet test_set = make_set("stars_test", 8, 2);
-  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(GetParam()));
+  const TrainResult r =
+      train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(GetParam()));
   EXPECT_EQ(r.report.n_used, 40);
   EXPECT_TRUE(r.report.skipped.empty());
   // Starting about 7 px off, the search must come back to within 1.5 px (the stars are ~120 px).
@@ -110,12 +113,14 @@ TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars, ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch),
+INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars,
+                         ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(AsmModelFile, RoundTripGivesTheSameFit) {
   const StarSet train_set = make_set("stars_io", 20, 3);
-  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const TrainResult r =
+      train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
   const std::string path = train_set.dir + "/model.yml";
   save_model(path, r.model);
   const AsmModel back = load_model(path);
@@ -125,12 +130,14 @@ TEST(AsmModelFile, RoundTripGivesTheSameFit) {
   const cv::Mat gray = cv::imread(train_set.entries[0].image, cv::IMREAD_GRAYSCALE);
   const Shape start = train_set.truths[0];
   // Profiles are stored as float: the fits agree to well under a pixel.
-  EXPECT_LT(mean_point_distance(fit(r.model, gray, start).shape, fit(back, gray, start).shape), 0.05);
+  EXPECT_LT(mean_point_distance(fit(r.model, gray, start).shape, fit(back, gray, start).shape),
+            0.05);
 }
 
 TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
   const StarSet train_set = make_set("stars_bad", 10, 4);
-  const TrainResult r = train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const TrainResult r =
+      train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
   const std::string good = train_set.dir + "/model.yml";
   save_model(good, r.model);
   std::ifstream in(good);
@@ -166,12 +173,16 @@ TEST(Train, SkipsAndReportsBadSamples) {
   std::ofstream(set.dir + "/star0.pts") << "1 2\n";  // wrong point count
   std::ofstream(set.dir + "/star1.png") << "not an image";
   std::filesystem::remove(set.dir + "/star2.pts");
-  const TrainResult r = train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const TrainResult r =
+      train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
   EXPECT_EQ(r.report.n_used, 3);
   ASSERT_EQ(r.report.skipped.size(), 3u);
-  EXPECT_NE(r.report.skipped[0].reason.find("expected 12"), std::string::npos) << r.report.skipped[0].reason;
-  EXPECT_NE(r.report.skipped[1].reason.find("not a readable image"), std::string::npos) << r.report.skipped[1].reason;
-  EXPECT_NE(r.report.skipped[2].reason.find("no landmarks"), std::string::npos) << r.report.skipped[2].reason;
+  EXPECT_NE(r.report.skipped[0].reason.find("expected 12"), std::string::npos)
+      << r.report.skipped[0].reason;
+  EXPECT_NE(r.report.skipped[1].reason.find("not a readable image"), std::string::npos)
+      << r.report.skipped[1].reason;
+  EXPECT_NE(r.report.skipped[2].reason.find("no landmarks"), std::string::npos)
+      << r.report.skipped[2].reason;
 }
 
 TEST(Train, ThreadCountDoesNotChangeTheModel) {

@@ -25,7 +25,8 @@ TEST(Pts, RoundTripIsOneBasedOnDisk) {
   s.set(2, -1.0, 3.0);
   write_pts(dir + "/a.pts", s);
   const std::string text = read(dir + "/a.pts");
-  EXPECT_NE(text.find("version: 1\nn_points: 3\n{\n1.000 1.000\n11.250 21.500"), std::string::npos) << text;
+  EXPECT_NE(text.find("version: 1\nn_points: 3\n{\n1.000 1.000\n11.250 21.500"), std::string::npos)
+      << text;
   const Shape back = read_pts(dir + "/a.pts");
   EXPECT_LT((back.points() - s.points()).norm(), 1e-9);
 }
@@ -66,7 +67,8 @@ TEST(Imglab, RoundTripBoxesAndParts) {
   ImglabBox box;
   box.box = {10, 20, 30, 40};
   box.parts = mien::test::ellipse(5, 25, 40, 10, 12);
-  for (int i = 0; i < 5; ++i) box.parts.set(i, std::round(box.parts.x(i)), std::round(box.parts.y(i)));
+  for (int i = 0; i < 5; ++i)
+    box.parts.set(i, std::round(box.parts.x(i)), std::round(box.parts.y(i)));
   im.boxes.push_back(box);
   write_imglab(dir + "/set.xml", {im});
   const auto back = read_imglab(dir + "/set.xml");

@@ -38,9 +38,12 @@ TEST(Scheme, BrokenFilesNameTheProblem) {
   };
   expect_error("format: mien.asm_model\nformat_version: 1\n", "expected 'mien.scheme'");
   expect_error("format: mien.scheme\nformat_version: 9\nscheme: {}\n", "newer");
-  expect_error("format: mien.scheme\nformat_version: 1\nscheme: { name: x, n_points: 3, mirror: [1, 0] }\n",
-               "mirror has 2 entries");
-  expect_error("format: mien.scheme\nformat_version: 1\nscheme: { name: x, n_points: 3, mirror: [1, 2, 0] }\n",
-               "not symmetric");
+  expect_error(
+      "format: mien.scheme\nformat_version: 1\nscheme: { name: x, n_points: 3, mirror: [1, 0] }\n",
+      "mirror has 2 entries");
+  expect_error(
+      "format: mien.scheme\nformat_version: 1\nscheme: { name: x, n_points: 3, mirror: [1, 2, 0] "
+      "}\n",
+      "not symmetric");
   EXPECT_THROW(find_scheme("no_such_scheme"), mien::InvalidArgument);
 }

@@ -77,5 +77,6 @@ TEST(ShapeFit, RejectsWrongSizes) {
   Eigen::VectorXd b;
   EXPECT_THROW(fit_shape_robust(m, Shape(5), m.bounds(BoundRule::kThreeSigma), 1.0, p, b),
                mien::InvalidArgument);
-  EXPECT_THROW(fit_shape_classic(m, Shape(5), m.bounds(BoundRule::kThreeSigma)), mien::InvalidArgument);
+  EXPECT_THROW(fit_shape_classic(m, Shape(5), m.bounds(BoundRule::kThreeSigma)),
+               mien::InvalidArgument);
 }

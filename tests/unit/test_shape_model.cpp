@@ -23,8 +23,8 @@ KnownModes make_known_modes(int n, int count, unsigned seed) {
   std::normal_distribution<double> g(0.0, 1.0);
   Eigen::MatrixXd raw = Eigen::MatrixXd::Zero(2 * n, 2);
   for (int i = 0; i < n; ++i) {
-    raw(2 * i, 0) = std::cos(0.3 * i);       // a smooth x deformation
-    raw(2 * i + 1, 1) = std::sin(0.5 * i);   // a smooth y deformation
+    raw(2 * i, 0) = std::cos(0.3 * i);      // a smooth x deformation
+    raw(2 * i + 1, 1) = std::sin(0.5 * i);  // a smooth y deformation
   }
   // Keep the modes orthogonal to the mean and to each other (Gram-Schmidt).
   for (int j = 0; j < 2; ++j) {

@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
       "box-from-pts", po::bool_switch(&box_from_pts),
       "start from the bounding box of each image's .pts instead of the detector (search alone)")(
       "match-truth", po::bool_switch(&match_truth),
-      "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else the largest)")(
-      "method", po::value(&method)->default_value(method),
-      "shape fit: robust (Ceres, Huber, bounded) or classic")(
+      "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else "
+      "the largest)")("method", po::value(&method)->default_value(method),
+                      "shape fit: robust (Ceres, Huber, bounded) or classic")(
       "bound", po::value(&bound)->default_value(bound),
       "shape parameter bound: three-sigma (|b|<=3 sqrt(l)), paper (|b|<=sqrt(3) l) or none")(
       "max-iterations", po::value(&fo.max_iterations)->default_value(fo.max_iterations),
