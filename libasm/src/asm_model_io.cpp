@@ -231,7 +231,8 @@ AsmModel load_model(const std::string& path) {
   }
   const int len = po.descriptor_length();
   const bool diagonal = po.kind == ProfileKind::kPatch;
-  const int cov_rows = diagonal ? len : len, cov_cols = diagonal ? 1 : len;
+  // kPatch stores inverse variances (one column), kNormal the full inverse covariance.
+  const int cov_rows = len, cov_cols = diagonal ? 1 : len;
   for (int l = 0; l < po.levels; ++l) {
     const Reader lr(data[l], path);
     const std::string prefix = "profiles.data[" + std::to_string(l) + "].";
