@@ -28,7 +28,7 @@ Shape star(double cx, double cy, double r, double aspect, double angle) {
   return s;
 }
 
-cv::Mat draw(const Shape& s, std::mt19937& rng) {
+cv::Mat draw(const Shape& s) {
   cv::Mat img(220, 240, CV_8UC1, cv::Scalar(40));
   std::vector<cv::Point> poly;
   for (int i = 0; i < s.size(); ++i)
@@ -39,7 +39,6 @@ cv::Mat draw(const Shape& s, std::mt19937& rng) {
   cv::randn(noise, 0, 4);
   cv::Mat out;
   cv::add(img, noise, out, cv::noArray(), CV_8U);
-  (void)rng;
   return out;
 }
 
@@ -58,7 +57,7 @@ StarSet make_set(const std::string& name, int count, unsigned seed) {
   for (int i = 0; i < count; ++i) {
     const Shape s = star(120 + c(rng), 110 + c(rng), r(rng), a(rng), ang(rng));
     const std::string img = set.dir + "/star" + std::to_string(i) + ".png";
-    cv::imwrite(img, draw(s, rng));
+    cv::imwrite(img, draw(s));
     write_pts(set.dir + "/star" + std::to_string(i) + ".pts", s);
     set.entries.push_back({img, "", std::nullopt});
     set.truths.push_back(s);
@@ -96,6 +95,10 @@ double fit_error(const AsmModel& m, const StarSet& test, ShapeFitMethod method) 
   return sum / test.entries.size();
 }
 
+TrainResult train_patch_model(const StarSet& set) {
+  return train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+}
+
 class AsmOnStars : public ::testing::TestWithParam<ProfileKind> {};
 
 }  // namespace
@@ -119,8 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars,
 
 TEST(AsmModelFile, RoundTripGivesTheSameFit) {
   const StarSet train_set = make_set("stars_io", 20, 3);
-  const TrainResult r =
-      train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const TrainResult r = train_patch_model(train_set);
   const std::string path = train_set.dir + "/model.yml";
   save_model(path, r.model);
   const AsmModel back = load_model(path);
@@ -136,8 +138,7 @@ TEST(AsmModelFile, RoundTripGivesTheSameFit) {
 
 TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
   const StarSet train_set = make_set("stars_bad", 10, 4);
-  const TrainResult r =
-      train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  const TrainResult r = train_patch_model(train_set);
   const std::string good = train_set.dir + "/model.yml";
   save_model(good, r.model);
   std::ifstream in(good);
