@@ -5,6 +5,7 @@ add_library(mien_asm
   src/fit.cpp
   src/image_io.cpp
   src/landmark_io.cpp
+  src/landmarker.cpp
   src/metrics.cpp
   src/parallel.cpp
   src/procrustes.cpp
@@ -15,7 +16,8 @@ add_library(mien_asm
   src/shape_model.cpp
   src/similarity.cpp
   src/train.cpp
-  src/working_frame.cpp)
+  src/working_frame.cpp
+  src/yaml_file.cpp)
 add_library(mien::asm ALIAS mien_asm)
 target_include_directories(mien_asm PUBLIC include)
 target_link_libraries(mien_asm

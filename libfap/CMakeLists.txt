@@ -1,1 +1,15 @@
-# filled in by later issues
+add_library(mien_fap
+  src/evaluation.cpp
+  src/expression_set.cpp
+  src/face_frame.cpp
+  src/fap_table.cpp
+  src/fap_table_io.cpp
+  src/fapu.cpp
+  src/image_similarity.cpp
+  src/mesh.cpp
+  src/mouth.cpp
+  src/synthesis.cpp
+  src/warp.cpp)
+add_library(mien::fap ALIAS mien_fap)
+target_include_directories(mien_fap PUBLIC include)
+target_link_libraries(mien_fap PUBLIC mien::asm opencv_core opencv_imgproc Eigen3::Eigen)

@@ -1,6 +1,7 @@
-add_library(mien_cli STATIC common/cli.cpp common/plot.cpp common/draw.cpp)
+add_library(mien_cli STATIC common/cli.cpp common/plot.cpp common/draw.cpp
+  common/expression_data.cpp)
 target_include_directories(mien_cli PUBLIC common)
-target_link_libraries(mien_cli PUBLIC mien::asm Boost::program_options opencv_imgcodecs opencv_imgproc)
+target_link_libraries(mien_cli PUBLIC mien::asm mien::fap Boost::program_options opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(mien_cli PRIVATE MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}" MIEN_VERSION="${PROJECT_VERSION}")
 
 function(mien_tool name)
@@ -10,4 +11,5 @@ endfunction()
 
 mien_tool(mien-asm-train mien-asm-train/main.cpp)
 mien_tool(mien-asm-fit mien-asm-fit/main.cpp)
-mien_tool(mien-eval mien-eval/main.cpp mien-eval/landmarks.cpp)
+mien_tool(mien-eval mien-eval/main.cpp mien-eval/landmarks.cpp mien-eval/warp.cpp)
+mien_tool(mien-fap-learn mien-fap-learn/main.cpp)

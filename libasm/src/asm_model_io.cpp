@@ -1,5 +1,4 @@
 #include <Eigen/Core>
-#include <filesystem>
 // after Eigen
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -7,81 +6,14 @@
 #include "mien/atomic_file.hpp"
 #include "mien/error.hpp"
 #include "mien/shape/asm_model.hpp"
-
-namespace fs = std::filesystem;
+#include "mien/yaml_file.hpp"
 
 namespace mien::shape {
 namespace {
 
 constexpr const char* kFormat = "mien.asm_model";
 
-class Reader {
- public:
-  Reader(const cv::FileNode& root, std::string path) : root_(root), path_(std::move(path)) {}
-
-  cv::FileNode node(const std::string& key) const { return at(root_, key); }
-
-  cv::FileNode at(const cv::FileNode& parent, const std::string& key) const {
-    cv::FileNode n = parent;
-    std::string rest = key;
-    while (true) {
-      const auto dot = rest.find('.');
-      n = n[rest.substr(0, dot)];
-      if (n.empty()) throw FormatError(path_ + ": missing key '" + key + "'");
-      if (dot == std::string::npos) return n;
-      rest = rest.substr(dot + 1);
-    }
-  }
-  std::string str(const std::string& key) const {
-    const cv::FileNode n = node(key);
-    if (!n.isString()) throw FormatError(path_ + ": key '" + key + "' must be a string");
-    return n.string();
-  }
-  int integer(const std::string& key) const {
-    const cv::FileNode n = node(key);
-    if (!n.isInt()) throw FormatError(path_ + ": key '" + key + "' must be an integer");
-    return static_cast<int>(n);
-  }
-  double real(const std::string& key) const {
-    const cv::FileNode n = node(key);
-    if (!n.isReal() && !n.isInt())
-      throw FormatError(path_ + ": key '" + key + "' must be a number");
-    return static_cast<double>(n);
-  }
-  Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const {
-    cv::Mat m;
-    try {
-      node(key) >> m;
-    } catch (const cv::Exception&) {
-      throw FormatError(path_ + ": key '" + key + "' is not a matrix");
-    }
-    if (m.empty()) throw FormatError(path_ + ": key '" + key + "' is not a matrix");
-    if ((rows >= 0 && m.rows != rows) || (cols >= 0 && m.cols != cols)) {
-      throw FormatError(path_ + ": key '" + key + "' is " + std::to_string(m.rows) + "x" +
-                        std::to_string(m.cols) + ", expected " + std::to_string(rows) + "x" +
-                        std::to_string(cols));
-    }
-    Eigen::MatrixXd e;
-    cv::Mat d;
-    m.convertTo(d, CV_64F);
-    cv::cv2eigen(d, e);
-    if (!e.allFinite()) throw FormatError(path_ + ": key '" + key + "' has non-finite values");
-    return e;
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  cv::FileNode root_;
-  std::string path_;
-};
-
-void write_matrix(cv::FileStorage& fs, const std::string& key, const Eigen::MatrixXd& e,
-                  bool as_float = false) {
-  cv::Mat m;
-  cv::eigen2cv(e, m);
-  if (as_float) m.convertTo(m, CV_32F);
-  fs << key << m;
-}
+using Reader = YamlReader;
 
 void write_mapping(cv::FileStorage& fs, const std::string& key, const BoxMapping& m) {
   fs << key << "{"
@@ -101,11 +33,7 @@ BoxMapping read_mapping(const Reader& r, const std::string& key, int n) {
 }  // namespace
 
 void save_model(const std::string& path, const AsmModel& model) {
-  write_atomically(path, [&](const std::string& tmp) {
-    // FileStorage picks the format from the name: keep the .yml suffix on the temporary file.
-    const std::string yml = tmp + ".yml";
-    cv::FileStorage fs(yml, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) throw IoError(path + ": cannot write");
+  write_yaml_atomically(path, [&](cv::FileStorage& fs) {
     fs << "format" << kFormat << "format_version" << kAsmModelFormatVersion;
     fs << "scheme" << model.scheme.name;
     const TrainingInfo& i = model.info;
@@ -156,38 +84,13 @@ void save_model(const std::string& path, const AsmModel& model) {
        << "}";
     write_mapping(fs, "detector_box", model.detector_box);
     write_mapping(fs, "points_box", model.points_box);
-    fs.release();
-    std::error_code ec;
-    fs::rename(yml, tmp, ec);
-    if (ec) throw IoError(path + ": cannot write: " + ec.message());
   });
 }
 
 AsmModel load_model(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw IoError(path + ": cannot open model: no such file");
-  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot open model: it is a folder");
   cv::FileStorage in;
-  try {
-    // Read through memory so that the file's own suffix does not decide the parser.
-    in.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception&) {
-    throw FormatError(path + ": not a mien model (unreadable or truncated YAML)");
-  }
-  if (!in.isOpened()) throw FormatError(path + ": not a mien model (unreadable YAML)");
+  open_versioned(in, path, "model", kFormat, kAsmModelFormatVersion);
   const Reader r(in.root(), path);
-  const cv::FileNode fmt = in.root()["format"];
-  if (fmt.empty() || !fmt.isString())
-    throw FormatError(path + ": not a mien model (no 'format' key)");
-  if (fmt.string() != kFormat) {
-    throw FormatError(path + ": format is '" + fmt.string() + "', expected '" + kFormat + "'");
-  }
-  const int version = r.integer("format_version");
-  if (version > kAsmModelFormatVersion || version < 1) {
-    throw FormatError(path + ": format_version " + std::to_string(version) +
-                      " is not one this build reads (1.." + std::to_string(kAsmModelFormatVersion) +
-                      ")");
-  }
   AsmModel m;
   m.scheme = read_scheme(r.node("scheme_definition"), path);
   if (r.str("scheme") != m.scheme.name)

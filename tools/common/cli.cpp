@@ -1,9 +1,11 @@
 #include "cli.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -51,6 +53,13 @@ bool parse(int argc, char** argv, const po::options_description& desc,
 
 int run(const std::string& tool, const std::function<int()>& body,
         const po::options_description* desc, const std::string& usage_line) {
+#ifdef __GLIBC__
+  // Image buffers are large and short-lived: keep freed memory in the process instead of
+  // returning it to the kernel, whose page faults cost more than the work on this class of VM
+  // (measured: mien-eval warp on London, one thread, went from 24 s to 2.5 s).
+  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
   try {
     return body();
   } catch (const UsageError& e) {
@@ -120,5 +129,16 @@ void ensure_output_dir(const std::string& dir) {
 }
 
 std::string version_string(const std::string& tool) { return tool + " " + MIEN_VERSION; }
+
+std::string utc_timestamp() {
+  // SOURCE_DATE_EPOCH (reproducible-builds.org) makes outputs byte-identical across runs.
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = std::time_t(std::atoll(epoch));
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
 
 }  // namespace mien::cli

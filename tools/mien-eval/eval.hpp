@@ -1,3 +1,4 @@
 #pragma once
 
 int eval_landmarks(int argc, char** argv);
+int eval_warp(int argc, char** argv);

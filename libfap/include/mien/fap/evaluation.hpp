@@ -1,0 +1,43 @@
+// Leave-one-subject-out evaluation of FAP tables on a set with the same subjects neutral and
+// expressed: learn on the other subjects, synthesise from this subject's neutral face, compare
+// with the subject's real expression.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mien/fap/fap_table.hpp"
+
+namespace mien::fap {
+
+struct LosoOptions {
+  LearnOptions learn;
+  ApplyOptions apply;
+  std::vector<std::string> regions = {"mouth", "brows", "eyes"};  // scheme regions; plus "all"
+};
+
+struct LosoCase {
+  std::string subject, expression;
+  int neutral_index = -1, expressed_index = -1;  // into the evaluated set
+  shape::Shape synthesised;                      // image coordinates of the neutral photo
+  shape::Shape real_aligned;  // the real expression, moved onto the neutral by its rigid points
+  // Mean point error / outer-eye-corner distance of the neutral, per region and "all": of the
+  // synthesised shape, and of the neutral shape itself (the "no change" baseline).
+  std::map<std::string, double> error, baseline;
+};
+
+// One case per subject and expression (the subject's first neutral and first expressed image).
+// Subjects whose held-out training set lacks the expression (fewer than min_subjects others) are
+// left out. Throws InvalidArgument when no case can be made.
+std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
+                                            const std::vector<LabelledShape>& set,
+                                            const LosoOptions& options = {});
+
+// Region errors of `shape` against `truth`, normalised by `reference`'s outer eye corners.
+std::map<std::string, double> region_errors(const shape::Scheme& scheme, const shape::Shape& shape,
+                                            const shape::Shape& truth,
+                                            const shape::Shape& reference,
+                                            const std::vector<std::string>& regions);
+
+}  // namespace mien::fap

@@ -1,0 +1,39 @@
+// Labelled expression sets (section 2.2.2 of the paper learns from JAFFE): the three layouts the
+// toolkit reads, and the normalisation of expression names.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mien::fap {
+
+enum class SetLayout {
+  kAuto,      // a .csv file: manifest; a folder of folders: folders; else JAFFE names
+  kJaffe,     // KA.AN1.39.tiff: subject KA, expression AN, take 1, number 39
+  kFolders,   // <set>/<expression>/<subject>.<ext>: the same stem is the same person
+  kManifest,  // CSV: image,subject,expression[,landmarks]; paths relative to the CSV's folder
+};
+const char* to_string(SetLayout l);
+SetLayout set_layout_from_string(const std::string& s);
+
+// The canonical name of an expression: neutral, happy, sad, surprised, angry, disgusted,
+// fearful for the JAFFE codes (NE HA SA SU AN DI FE) and their usual synonyms (normal, smiling,
+// ...), case-insensitive; any other name is kept as given, lower-cased.
+std::string normalise_expression(const std::string& name);
+
+struct ExpressionSample {
+  std::string image;
+  std::string subject;
+  std::string expression;  // normalised
+  std::string landmarks;   // a .pts path, or empty: beside the image if present, else fit
+};
+
+// Reads the set at `path`. Throws IoError/FormatError naming the file or line for an unreadable
+// set, an unparsable name or manifest row, and InvalidArgument for an empty set.
+std::vector<ExpressionSample> read_expression_set(const std::string& path,
+                                                  SetLayout layout = SetLayout::kAuto);
+
+// The layout kAuto resolves to for `path`.
+SetLayout detect_layout(const std::string& path);
+
+}  // namespace mien::fap

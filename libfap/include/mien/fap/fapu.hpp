@@ -1,0 +1,43 @@
+// MPEG-4 face animation parameter units (eq 5 of the paper) and the unit each landmark moves in
+// (Table 1), for the three unit choices the toolkit offers for the ablation.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mien/shape/scheme.hpp"
+#include "mien/shape/shape.hpp"
+
+namespace mien::fap {
+
+enum class FapuMode {
+  kPaper,        // each FAP group's own unit (Table 1): MNSO, MWO, ENSO, ESO, IRISDO
+  kInterOcular,  // one unit for every moved point: ESO, the distance between the eye centres
+  kPixels,       // pixels of the normalised face (eye corners 100 px apart, see face_frame.hpp)
+};
+const char* to_string(FapuMode m);
+FapuMode fapu_mode_from_string(const std::string& s);
+
+// The name pixels-mode units carry in tables.
+constexpr const char* kPixelUnit = "px";
+
+// The value of every FAPU of `scheme` on `face` (eq 5), in the face's own frame. Throws
+// InvalidArgument naming the unit if one is not positive (a degenerate or upside-down face).
+std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const shape::Shape& face);
+
+// For every landmark and axis, the unit its displacement is measured in, or "" when no FAP group
+// moves it along that axis. The first group listing a point for an axis decides.
+struct PointUnits {
+  std::vector<std::string> x, y;
+};
+PointUnits point_units(const shape::Scheme& scheme, FapuMode mode);
+
+// The size of each point's unit on `face`: 0 where the point does not move.
+struct UnitSizes {
+  std::vector<double> x, y;
+};
+UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
+                     const shape::Shape& face);
+
+}  // namespace mien::fap

@@ -1,0 +1,15 @@
+// Image similarity inside a mask, for judging a synthesised expression photo against the real one.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace mien::fap {
+
+// Mean SSIM (Wang et al. 2004: 11x11 Gaussian window, sigma 1.5, K1 0.01, K2 0.03, L 255) of the
+// grey versions of `a` and `b` over the non-zero pixels of `mask`.
+double masked_ssim(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
+
+// PSNR in dB (peak 255) over the masked pixels and all channels; +inf for identical images.
+double masked_psnr(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
+
+}  // namespace mien::fap

@@ -1,0 +1,87 @@
+#include "mien/fap/evaluation.hpp"
+
+#include <set>
+
+#include "mien/error.hpp"
+#include "mien/fap/face_frame.hpp"
+
+namespace mien::fap {
+
+std::map<std::string, double> region_errors(const shape::Scheme& scheme, const shape::Shape& shape,
+                                            const shape::Shape& truth,
+                                            const shape::Shape& reference,
+                                            const std::vector<std::string>& regions) {
+  const auto& c = scheme.outer_eye_corners;
+  const double norm = (reference.points().row(c[0]) - reference.points().row(c[1])).norm();
+  if (!(norm > 0)) throw InvalidArgument("region_errors: the outer eye corners coincide");
+  auto error_on = [&](const std::vector<int>& idx) {
+    double sum = 0;
+    for (int i : idx) sum += (shape.points().row(i) - truth.points().row(i)).norm();
+    return sum / double(idx.size()) / norm;
+  };
+  std::map<std::string, double> out;
+  for (const auto& r : regions) {
+    const auto it = scheme.regions.find(r);
+    if (it == scheme.regions.end())
+      throw InvalidArgument("scheme " + scheme.name + " has no region '" + r + "'");
+    out[r] = error_on(it->second);
+  }
+  std::vector<int> all(scheme.n_points);
+  for (int i = 0; i < scheme.n_points; ++i) all[i] = i;
+  out["all"] = error_on(all);
+  return out;
+}
+
+std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
+                                            const std::vector<LabelledShape>& set,
+                                            const LosoOptions& options) {
+  options.apply.validate();
+  std::set<std::string> subjects;
+  for (const auto& s : set) subjects.insert(s.subject);
+  std::vector<LosoCase> cases;
+  for (const auto& subject : subjects) {
+    int neutral = -1;
+    std::map<std::string, int> expressed;  // the subject's first image of each expression
+    std::vector<LabelledShape> others;
+    for (size_t i = 0; i < set.size(); ++i) {
+      if (set[i].subject != subject) {
+        others.push_back(set[i]);
+      } else if (set[i].expression == "neutral") {
+        if (neutral < 0) neutral = int(i);
+      } else {
+        expressed.emplace(set[i].expression, int(i));
+      }
+    }
+    if (neutral < 0 || expressed.empty()) continue;
+    for (const auto& [expression, index] : expressed) {
+      LearnOptions lo = options.learn;
+      lo.expressions = {expression};
+      FapTable table;
+      try {
+        table = learn_fap_table(scheme, others, lo);
+      } catch (const InvalidArgument&) {
+        continue;  // too few other subjects show this expression
+      }
+      LosoCase c;
+      c.subject = subject;
+      c.expression = expression;
+      c.neutral_index = neutral;
+      c.expressed_index = index;
+      const shape::Shape& n = set[neutral].shape;
+      const shape::Shape& real = set[index].shape;
+      c.synthesised = apply_expression(table, table.expressions.front(), n, options.apply);
+      c.real_aligned = rigid_alignment(scheme, real, n).apply(real);
+      c.error = region_errors(scheme, c.synthesised, c.real_aligned, n, options.regions);
+      c.baseline = region_errors(scheme, n, c.real_aligned, n, options.regions);
+      cases.push_back(std::move(c));
+    }
+  }
+  if (cases.empty()) {
+    throw InvalidArgument(
+        "leave-one-subject-out: no subject has a neutral and an expressed face that the other "
+        "subjects also show");
+  }
+  return cases;
+}
+
+}  // namespace mien::fap

@@ -1,0 +1,199 @@
+#include "mien/fap/expression_set.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "mien/error.hpp"
+#include "mien/shape/landmark_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mien::fap {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n\"");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r\n\"");
+  return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> sorted_images(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && shape::is_image_path(e.path().string()))
+      out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<ExpressionSample> read_jaffe(const fs::path& dir) {
+  // Subject letters, a dot, the expression code with its take number, a dot, the image number.
+  static const std::regex name(R"(^([A-Za-z]+)\.([A-Za-z]{2})[0-9]*\.[0-9]+$)");
+  std::vector<ExpressionSample> out;
+  for (const auto& image : sorted_images(dir)) {
+    const std::string stem = fs::path(image).stem().string();
+    std::smatch m;
+    if (!std::regex_match(stem, m, name)) {
+      throw FormatError(image + ": not a JAFFE name (SUBJECT.EXPRn.NUMBER, e.g. KA.AN1.39.tiff)");
+    }
+    out.push_back({image, m[1].str(), normalise_expression(m[2].str()), ""});
+  }
+  return out;
+}
+
+std::vector<ExpressionSample> read_folders(const fs::path& dir) {
+  std::vector<fs::path> subdirs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory()) subdirs.push_back(e.path());
+  std::sort(subdirs.begin(), subdirs.end());
+  std::vector<ExpressionSample> out;
+  for (const auto& sub : subdirs) {
+    const std::string expression = normalise_expression(sub.filename().string());
+    for (const auto& image : sorted_images(sub))
+      out.push_back({image, fs::path(image).stem().string(), expression, ""});
+  }
+  return out;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+std::vector<ExpressionSample> read_manifest(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw IoError(csv.string() + ": cannot open manifest");
+  const fs::path base = csv.parent_path();
+  auto resolve = [&](const std::string& p) {
+    if (p.empty()) return p;
+    const fs::path q(p);
+    return q.is_absolute() ? p : (base / q).lexically_normal().string();
+  };
+  std::vector<ExpressionSample> out;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto cells = split_csv(t);
+    if (out.empty() && lower(cells[0]) == "image") continue;  // the header row
+    if (cells.size() < 3 || cells.size() > 4 || cells[0].empty() || cells[1].empty() ||
+        cells[2].empty()) {
+      throw FormatError(csv.string() + ":" + std::to_string(line_no) +
+                        ": expected image,subject,expression[,landmarks]");
+    }
+    out.push_back({resolve(cells[0]), cells[1], normalise_expression(cells[2]),
+                   cells.size() == 4 ? resolve(cells[3]) : ""});
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(SetLayout l) {
+  switch (l) {
+    case SetLayout::kAuto:
+      return "auto";
+    case SetLayout::kJaffe:
+      return "jaffe";
+    case SetLayout::kFolders:
+      return "folders";
+    case SetLayout::kManifest:
+      return "manifest";
+  }
+  return "?";
+}
+
+SetLayout set_layout_from_string(const std::string& s) {
+  for (SetLayout l :
+       {SetLayout::kAuto, SetLayout::kJaffe, SetLayout::kFolders, SetLayout::kManifest}) {
+    if (s == to_string(l)) return l;
+  }
+  throw InvalidArgument("layout '" + s + "': expected auto, jaffe, folders or manifest");
+}
+
+std::string normalise_expression(const std::string& name) {
+  static const std::map<std::string, std::string> synonyms = {
+      {"ne", "neutral"},
+      {"neutral", "neutral"},
+      {"normal", "neutral"},
+      {"ha", "happy"},
+      {"happy", "happy"},
+      {"smiling", "happy"},
+      {"smile", "happy"},
+      {"happiness", "happy"},
+      {"joy", "happy"},
+      {"sa", "sad"},
+      {"sad", "sad"},
+      {"sadness", "sad"},
+      {"su", "surprised"},
+      {"surprise", "surprised"},
+      {"surprised", "surprised"},
+      {"an", "angry"},
+      {"angry", "angry"},
+      {"anger", "angry"},
+      {"di", "disgusted"},
+      {"disgust", "disgusted"},
+      {"disgusted", "disgusted"},
+      {"fe", "fearful"},
+      {"fear", "fearful"},
+      {"fearful", "fearful"},
+      {"afraid", "fearful"},
+  };
+  const std::string key = lower(trim(name));
+  const auto it = synonyms.find(key);
+  return it == synonyms.end() ? key : it->second;
+}
+
+SetLayout detect_layout(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IoError(path + ": cannot open expression set: no such file");
+  if (!fs::is_directory(path, ec)) return SetLayout::kManifest;
+  for (const auto& e : fs::directory_iterator(path))
+    if (e.is_directory()) return SetLayout::kFolders;
+  return SetLayout::kJaffe;
+}
+
+std::vector<ExpressionSample> read_expression_set(const std::string& path, SetLayout layout) {
+  if (layout == SetLayout::kAuto) layout = detect_layout(path);
+  std::error_code ec;
+  const bool is_dir = fs::is_directory(path, ec);
+  if (!fs::exists(path, ec)) throw IoError(path + ": cannot open expression set: no such file");
+  if (layout == SetLayout::kManifest && is_dir)
+    throw IoError(path + ": a manifest must be a CSV file, this is a folder");
+  if (layout != SetLayout::kManifest && !is_dir)
+    throw IoError(path + ": the " + std::string(to_string(layout)) + " layout needs a folder");
+  std::vector<ExpressionSample> out;
+  switch (layout) {
+    case SetLayout::kJaffe:
+      out = read_jaffe(path);
+      break;
+    case SetLayout::kFolders:
+      out = read_folders(path);
+      break;
+    default:
+      out = read_manifest(path);
+      break;
+  }
+  if (out.empty()) throw InvalidArgument(path + ": the expression set holds no images");
+  return out;
+}
+
+}  // namespace mien::fap

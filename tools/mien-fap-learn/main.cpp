@@ -1,0 +1,165 @@
+// mien-fap-learn: learns FAP tables (eq 5-7) from a labelled expression set (docs/cli.md).
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../common/cli.hpp"
+#include "../common/expression_data.hpp"
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+#include "mien/fap/fap_table.hpp"
+
+namespace cli = mien::cli;
+namespace po = boost::program_options;
+using namespace mien::fap;
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(normalise_expression(item));
+  return out;
+}
+
+// Table 1 of the paper, from the scheme.
+void print_table1(const mien::shape::Scheme& scheme) {
+  std::cout << "Table 1 (scheme " << scheme.name << ", 0-based points)\n"
+            << "FAP  Control FDP                          FAPU     Orient\n";
+  for (const auto& g : scheme.fap_groups) {
+    std::cout << std::left << std::setw(5) << g.id << std::setw(37) << cli::format_points(g.points)
+              << std::setw(9) << g.fapu << (g.axis == "x" ? "X-axis" : "Y-axis") << "\n";
+  }
+}
+
+// The learned T of each group: mean |T| over its points along its axis (signs differ within a
+// group: the two mouth corners move apart), and the mean spread over subjects.
+void print_learned(const FapTable& t) {
+  std::cout << "Learned T (" << to_string(t.rule) << " rule, " << to_string(t.fapu_mode)
+            << " units): mean |T| over each group's points along its axis, +- mean spread over "
+               "subjects\n";
+  std::cout << std::left << std::setw(12) << "expression" << std::setw(9) << "subjects";
+  for (const auto& g : t.scheme.fap_groups)
+    std::cout << std::setw(18) << ("FAP" + std::to_string(g.id) + " " + g.name).substr(0, 17);
+  std::cout << "\n";
+  for (const auto& e : t.expressions) {
+    std::cout << std::left << std::setw(12) << e.name << std::setw(9) << e.n_subjects;
+    for (const auto& g : t.scheme.fap_groups) {
+      double m = 0, s = 0;
+      for (int p : g.points) {
+        m += std::abs(g.axis == "x" ? e.tx[p] : e.ty[p]);
+        s += g.axis == "x" ? e.spread_x[p] : e.spread_y[p];
+      }
+      std::ostringstream cell;
+      cell << std::fixed << std::setprecision(3) << m / g.points.size() << " +-"
+           << std::setprecision(2) << s / g.points.size();
+      std::cout << std::setw(18) << cell.str();
+    }
+    std::cout << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string tool = "mien-fap-learn";
+  const std::string usage =
+      tool +
+      " --set PATH [--set PATH ...] [--layout auto|jaffe|folders|manifest] [--model ASM.yml]"
+      " --out TABLE.yml [options]";
+  cli::CommonOptions common;
+  std::vector<std::string> sets;
+  std::string layout = "auto", model_path = cli::default_asm_model(), scheme_name = "ibug68", out,
+              rule = "mean-shape", fapu = "paper", expressions, report_path;
+  LearnOptions lo;
+  bool show_sources = false;
+  po::options_description desc("Options");
+  desc.add_options()("set", po::value(&sets)->composing(),
+                     "a labelled expression set: a folder (JAFFE names, or one folder per "
+                     "expression) or a CSV manifest (repeatable: the sets are pooled)")(
+      "layout", po::value(&layout)->default_value(layout), "auto, jaffe, folders or manifest")(
+      "model,m", po::value(&model_path)->default_value(model_path),
+      "ASM model for images without a .pts")(
+      "scheme", po::value(&scheme_name)->default_value(scheme_name),
+      "landmark scheme (FAPU and FAP groups): a shipped name or a .yml path")(
+      "out,o", po::value(&out), "the FAP table to write (.yml)")(
+      "rule", po::value(&rule)->default_value(rule),
+      "mean-shape (the paper's: mean expression shape vs mean neutral shape) or paired (each "
+      "subject's own displacement, averaged)")(
+      "fapu", po::value(&fapu)->default_value(fapu),
+      "units: paper (each group's FAPU, Table 1), inter-ocular (ESO for all), pixels (of the "
+      "normalised face, eye corners 100 px apart)")(
+      "expressions", po::value(&expressions),
+      "comma-separated expressions to learn (default: all but neutral)")(
+      "min-subjects", po::value(&lo.min_subjects)->default_value(lo.min_subjects),
+      "fewest subjects an expression needs")(
+      "sources", po::bool_switch(&show_sources),
+      "print where each image's landmarks came from (.pts or fitted)")(
+      "report", po::value(&report_path), "also write per-image sources and skips as JSON");
+  cli::add_common_options(desc, common);
+  return cli::run(
+      tool,
+      [&]() -> int {
+        po::variables_map vm;
+        if (!cli::parse(argc, argv, desc, nullptr, vm, usage, common)) return cli::kExitOk;
+        if (sets.empty()) throw cli::UsageError("--set is required");
+        if (out.empty()) throw cli::UsageError("--out is required");
+        lo.rule = learn_rule_from_string(rule);
+        lo.fapu = fapu_mode_from_string(fapu);
+        lo.expressions = split_list(expressions);
+        lo.validate();
+        const SetLayout set_layout = set_layout_from_string(layout);
+        const auto scheme = mien::shape::find_scheme(scheme_name);
+        std::vector<std::string> inputs = sets;
+        inputs.push_back(model_path);
+        cli::check_not_input(out, inputs);
+        cli::Progress progress(tool, common.quiet);
+        const auto samples = cli::load_expression_sets(sets, set_layout, scheme, model_path,
+                                                       common.threads, progress);
+        for (const auto& s : samples)
+          cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
+        int from_pts = 0, fitted = 0, skipped = 0;
+        for (const auto& s : samples) {
+          if (!s.skipped.empty()) {
+            ++skipped;
+            std::cerr << tool << ": skipped " << s.sample.image << ": " << s.skipped << "\n";
+          } else if (s.source == "fitted") {
+            ++fitted;
+          } else {
+            ++from_pts;
+          }
+          if (show_sources && s.skipped.empty())
+            std::cout << s.sample.image << "\t" << s.sample.subject << "\t" << s.sample.expression
+                      << "\t" << (s.source == "fitted" ? "fitted" : ".pts") << "\n";
+        }
+        std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
+                  << " fitted with " << model_path << ", " << skipped << " skipped)\n";
+        FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
+        table.producer = cli::version_string(tool);
+        table.created = cli::utc_timestamp();
+        table.set_digest = cli::samples_digest(samples);
+        save_fap_table(out, table);
+        std::cout << "neutral: " << table.n_neutral_images << " images of "
+                  << table.n_neutral_subjects << " subjects\n";
+        print_table1(scheme);
+        print_learned(table);
+        std::cout << "wrote " << out << "\n";
+        if (!report_path.empty()) {
+          nlohmann::json j = nlohmann::json::array();
+          for (const auto& s : samples) {
+            j.push_back({{"image", s.sample.image},
+                         {"subject", s.sample.subject},
+                         {"expression", s.sample.expression},
+                         {"source", s.source},
+                         {"skipped", s.skipped}});
+          }
+          mien::write_text_atomically(report_path, j.dump(2) + "\n");
+        }
+        return cli::kExitOk;
+      },
+      &desc, usage);
+}
