@@ -18,7 +18,7 @@ if(MIEN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect plot)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect plot photo)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)

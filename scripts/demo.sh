@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The main job on a fresh machine: installs what is missing, builds, and runs the toolkit on
-# data/samples/ with the shipped default models, into out/.
-# Until the portrait stage lands (issue 4) the main job is the landmark stage: mien-asm-fit finds
-# the 68 landmarks of every sample face and draws them.
+# The main job on a fresh machine: installs what is missing, builds, and makes expression
+# portraits of every photo in data/samples/ with the shipped default models (models/asm_helen68.yml,
+# models/fap_default.yml), into out/<stem>/: neutral and expression photos and landmarks, their
+# portraits, and sheet.png laid out as the paper's Figure 4.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -10,6 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MIEN_BUILD_DIR:-$root/build}
 out="$root/out"
 mkdir -p "$out"
-"$build/tools/mien-asm-fit" --model "$root/models/asm_helen68.yml" --out "$out/landmarks" --overlay \
-  --list "$root/data/samples"
-echo "demo: landmarks and overlays of data/samples/ are in $out/landmarks/" >&2
+shopt -s nullglob
+inputs=("$root"/data/samples/*.png "$root"/data/samples/*.jpg)
+"$build/tools/mien-portrait" --out "$out" --expressions happy,sad,surprised "${inputs[@]}"
+echo "demo: portraits are in $out/ (open $out/<name>/sheet.png; e.g. $out/astronaut/sheet.png)" >&2

@@ -13,9 +13,9 @@ namespace {
 
 // A triangle whose doubled area falls below this (px^2) counts as collapsed.
 constexpr double kMinArea2 = 1e-6;
-// A neutral triangle thinner than this (doubled area, px^2) holds no texture to mirror: the lips
-// of a closed mouth meet in such slivers, whose orientation is noise.
-constexpr double kSliverArea2 = 1.0;
+// A neutral triangle thinner than this (px, its smallest height) holds no texture to mirror: the
+// lips of a closed mouth meet in such slivers, and the order of their points is noise.
+constexpr double kSliverThickness = 0.5;
 
 }  // namespace
 
@@ -31,6 +31,15 @@ double signed_area2(const cv::Point2d& a, const cv::Point2d& b, const cv::Point2
   // cross product: negate so that it is positive.
   return -((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
 }
+
+namespace {
+
+double thickness(const cv::Point2d& a, const cv::Point2d& b, const cv::Point2d& c) {
+  const double longest = std::max({cv::norm(b - a), cv::norm(c - b), cv::norm(a - c)});
+  return longest > 0 ? std::abs(signed_area2(a, b, c)) / longest : 0.0;
+}
+
+}  // namespace
 
 Mesh build_mesh(const shape::Shape& neutral, cv::Size image, const MeshOptions& options,
                 const shape::Shape* topology) {
@@ -117,7 +126,8 @@ std::vector<int> folded_triangles(const Mesh& mesh, const std::vector<cv::Point2
     const auto& tri = mesh.triangles[t];
     const double a = signed_area2(from[tri[0]], from[tri[1]], from[tri[2]]);
     const double b = signed_area2(to[tri[0]], to[tri[1]], to[tri[2]]);
-    const bool flipped = a * b < 0 && std::abs(a) >= kSliverArea2;
+    const bool flipped =
+        a * b < 0 && thickness(from[tri[0]], from[tri[1]], from[tri[2]]) >= kSliverThickness;
     if (flipped || std::abs(b) < kMinArea2) out.push_back(int(t));
   }
   return out;

@@ -3,8 +3,13 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "mien/fap/warp.hpp"
+
 namespace mien::fap {
 namespace {
+
+// Interior colour of an open neutral mouth is used above this area (px^2).
+constexpr double kOpenNeutralArea = 30.0;
 
 const shape::Contour* contour_named(const shape::Scheme& s, const std::string& name) {
   for (const auto& c : s.contours)
@@ -18,75 +23,118 @@ std::vector<cv::Point2f> polygon(const shape::Shape& s, const shape::Contour& c)
   return p;
 }
 
-std::vector<cv::Point> fixed_point(const std::vector<cv::Point2f>& p, cv::Point2f offset) {
+// Polygon in 4-bit fixed point relative to `offset`, for fillPoly.
+std::vector<std::vector<cv::Point>> fixed(const std::vector<cv::Point2f>& p, cv::Point2f offset) {
   std::vector<cv::Point> out;
   for (const auto& q : p)
     out.emplace_back(int(std::lround((q.x - offset.x) * 16)),
                      int(std::lround((q.y - offset.y) * 16)));
-  return out;
+  return {out};
+}
+
+bool inside_triangle(const cv::Point2d& p, const cv::Point2d& a, const cv::Point2d& b,
+                     const cv::Point2d& c) {
+  const double d1 = signed_area2(p, a, b), d2 = signed_area2(p, b, c), d3 = signed_area2(p, c, a);
+  const bool neg = d1 < 0 || d2 < 0 || d3<0, pos = d1> 0 || d2 > 0 || d3 > 0;
+  return !(neg && pos);
 }
 
 }  // namespace
 
-MouthFill fill_open_mouth(cv::Mat& image, const shape::Scheme& scheme, const shape::Shape& neutral,
-                          const shape::Shape& expressed, double min_growth) {
+MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
+                          const shape::Scheme& scheme, const shape::Shape& neutral,
+                          const shape::Shape& expressed) {
   MouthFill r;
   const shape::Contour* inner = contour_named(scheme, "inner_lips");
   const shape::Contour* outer = contour_named(scheme, "outer_lips");
-  if (!inner || image.empty()) return r;
+  if (!inner || warped.empty()) return r;
   const auto open_poly = polygon(expressed, *inner);
-  r.neutral_area = std::abs(cv::contourArea(polygon(neutral, *inner)));
+  const auto neutral_poly = polygon(neutral, *inner);
+  r.neutral_area = std::abs(cv::contourArea(neutral_poly));
   r.expression_area = std::abs(cv::contourArea(open_poly));
-  if (r.expression_area < 4.0 || r.expression_area < r.neutral_area * (1.0 + min_growth)) return r;
-  r.strength = std::clamp(1.0 - r.neutral_area / r.expression_area, 0.0, 1.0);
+  if (r.expression_area < 4.0 || r.expression_area <= r.neutral_area) return r;
 
-  // Work in a padded box around the outer lips.
   const auto lips = outer ? polygon(expressed, *outer) : open_poly;
   cv::Rect box = cv::boundingRect(lips);
   const int pad = std::max(4, box.width / 8);
   box = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
-        cv::Rect(0, 0, image.cols, image.rows);
+        cv::Rect(0, 0, warped.cols, warped.rows);
   if (box.area() == 0) return r;
   const cv::Point2f offset(float(box.x), float(box.y));
-  cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
-  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{fixed_point(open_poly, offset)},
-               cv::Scalar(255), cv::LINE_AA, 4);
+  cv::Mat opening(box.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(opening, fixed(open_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
 
-  // The cavity tone: the mean lip colour darkened to a fifth.
-  cv::Scalar lip = cv::mean(image(box), mask);
-  if (outer) {
-    cv::Mat lip_mask(box.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(lip_mask, std::vector<std::vector<cv::Point>>{fixed_point(lips, offset)},
-                 cv::Scalar(255), cv::LINE_8, 4);
-    lip_mask.setTo(0, mask);
-    if (cv::countNonZero(lip_mask) > 0) lip = cv::mean(image(box), lip_mask);
+  // Which pixels of the opening took their texture from outside the neutral opening.
+  const auto to = moved_vertices(mesh, expressed);
+  const auto affines = triangle_affines(mesh, mesh.vertices, to);
+  std::vector<int> near;  // triangles overlapping the box
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    cv::Rect2d tb;
+    for (int j = 0; j < 3; ++j) {
+      const cv::Rect2d pt(to[mesh.triangles[t][j]], cv::Size2d(0, 0));
+      tb = j == 0 ? pt : (tb | pt);
+    }
+    if ((tb & cv::Rect2d(box)).area() > 0 || tb.contains(cv::Point2d(box.x, box.y)))
+      near.push_back(int(t));
   }
-  // Shading: darkest at the opening's centre line, lighter towards the lips (distance transform).
-  cv::Mat inside;
-  cv::threshold(mask, inside, 127, 255, cv::THRESH_BINARY);
+  cv::Mat stretched(box.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < box.height; ++y) {
+    const uchar* o = opening.ptr<uchar>(y);
+    uchar* s = stretched.ptr<uchar>(y);
+    for (int x = 0; x < box.width; ++x) {
+      if (!o[x]) continue;
+      const cv::Point2d p(x + box.x, y + box.y);
+      for (int t : near) {
+        const auto& tri = mesh.triangles[t];
+        if (!inside_triangle(p, to[tri[0]], to[tri[1]], to[tri[2]])) continue;
+        const cv::Matx23d& a = affines[t];
+        const cv::Point2f q(float(a(0, 0) * p.x + a(0, 1) * p.y + a(0, 2)),
+                            float(a(1, 0) * p.x + a(1, 1) * p.y + a(1, 2)));
+        if (r.neutral_area < 1.0 || cv::pointPolygonTest(neutral_poly, q, true) < 0.5) s[x] = 255;
+        break;
+      }
+    }
+  }
+  r.shaded_pixels = cv::countNonZero(stretched);
+  if (r.shaded_pixels == 0) return r;
+
+  // The fill tone: the neutral opening's own colour, or a dark tone of the lips.
+  r.cavity = r.neutral_area < kOpenNeutralArea;
+  cv::Scalar tone;
+  if (!r.cavity) {
+    cv::Mat m(box.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(m, fixed(neutral_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
+    tone = cv::mean(photo(box), m);
+  } else {
+    cv::Mat lip_mask(box.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(lip_mask, fixed(lips, offset), cv::Scalar(255), cv::LINE_8, 4);
+    lip_mask.setTo(0, opening);
+    tone = cv::countNonZero(lip_mask) > 0 ? cv::mean(warped(box), lip_mask)
+                                          : cv::mean(warped(box), opening);
+  }
+  // Depth inside the opening: 0 at the lips, 1 in the middle.
   cv::Mat dist;
-  cv::distanceTransform(inside, dist, cv::DIST_L2, 3);
+  cv::distanceTransform(opening, dist, cv::DIST_L2, 3);
   double max_dist = 0;
   cv::minMaxLoc(dist, nullptr, &max_dist);
   cv::Mat alpha;
-  mask.convertTo(alpha, CV_32F, 1.0 / 255);
-  const double sigma = std::max(0.8, 0.15 * max_dist);
-  cv::GaussianBlur(alpha, alpha, cv::Size(), sigma);
-  alpha = cv::min(alpha * 1.4, 1.0);  // the blur halves the edge; keep the inside opaque
-  alpha *= r.strength;
-  const int channels = image.channels();
+  stretched.convertTo(alpha, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(alpha, alpha, cv::Size(), std::max(0.7, 0.12 * max_dist));
+  alpha = cv::min(alpha * 1.5, 1.0);
+  const int channels = warped.channels();
   for (int y = 0; y < box.height; ++y) {
-    uchar* px = image.ptr<uchar>(y + box.y) + box.x * channels;
+    uchar* px = warped.ptr<uchar>(y + box.y) + box.x * channels;
     const float* a = alpha.ptr<float>(y);
     const float* d = dist.ptr<float>(y);
     for (int x = 0; x < box.width; ++x) {
       if (a[x] <= 0.f) continue;
       const double depth = max_dist > 0 ? std::min(1.0, d[x] / max_dist) : 1.0;
-      const double tone = 0.28 - 0.16 * depth;  // fraction of the lip colour
+      // A cavity darkens to a sixth of the lip tone in its middle; an open mouth's own colour is
+      // shaded gently towards the middle.
+      const double shade = r.cavity ? 0.30 - 0.14 * depth : 1.0 - 0.25 * depth;
       for (int c = 0; c < channels; ++c) {
-        const double cavity = lip[c] * tone;
-        px[x * channels + c] =
-            cv::saturate_cast<uchar>((1 - a[x]) * px[x * channels + c] + a[x] * cavity);
+        uchar& v = px[x * channels + c];
+        v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * tone[c] * shade);
       }
     }
   }

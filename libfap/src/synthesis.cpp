@@ -31,7 +31,7 @@ Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& schem
   WarpResult w = warp_piecewise_affine(photo, mesh, moved_vertices(mesh, s.shape));
   s.moved_triangles = w.moved_triangles;
   s.image = std::move(w.image);
-  if (options.fill_mouth) s.mouth = fill_open_mouth(s.image, scheme, neutral, s.shape);
+  if (options.fill_mouth) s.mouth = fill_open_mouth(s.image, photo, mesh, scheme, neutral, s.shape);
   return s;
 }
 

@@ -108,6 +108,7 @@ std::string models_dir() {
 }
 
 std::string default_asm_model() { return models_dir() + "/asm_helen68.yml"; }
+std::string default_fap_table() { return models_dir() + "/fap_default.yml"; }
 
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs) {
   for (const auto& in : inputs) {

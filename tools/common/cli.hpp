@@ -61,6 +61,7 @@ class Progress {
 // The shipped model folder ($MIEN_MODELS_DIR or the source tree's models/).
 std::string models_dir();
 std::string default_asm_model();
+std::string default_fap_table();
 
 // Throws UsageError if `output` is the same file as any of `inputs`.
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs);

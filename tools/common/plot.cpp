@@ -100,7 +100,9 @@ cv::Mat plot_curves(const std::vector<Curve>& curves, const PlotSpec& spec) {
 
 void write_png(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> buf;
-  if (!cv::imencode(".png", image, buf)) throw IoError(path + ": cannot encode PNG");
+  // zlib level 1: a third of the default's time for files about a tenth larger.
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  if (!cv::imencode(".png", image, buf, params)) throw IoError(path + ": cannot encode PNG");
   write_text_atomically(path, std::string(buf.begin(), buf.end()));
 }
 

@@ -1,11 +1,14 @@
-// The opened mouth. Warping a closed neutral mouth into an open one stretches the thin band of lip
-// between the inner lip contours over the whole opening; instead the opening is shaded as an oral
-// cavity: a dark tone taken from the lips, darkest in the middle, with feathered edges, blended in
-// by how much the opening grew (1 - neutral area / expression area).
+// The opened mouth. Warping a closed mouth open stretches the thin band of lip between the inner
+// lip contours over the whole opening. Every pixel of the expression's opening whose texture comes
+// from outside the neutral opening (from the lips) is therefore shaded instead: with the neutral
+// mouth's own interior colour when it was open (teeth, tongue), else as an oral cavity (a dark tone
+// of the lips, darkest in the middle), with feathered edges. Pixels whose texture already came
+// from the neutral opening keep it.
 #pragma once
 
 #include <opencv2/core.hpp>
 
+#include "mien/fap/mesh.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
@@ -14,13 +17,15 @@ namespace mien::fap {
 struct MouthFill {
   bool applied = false;
   double neutral_area = 0.0, expression_area = 0.0;  // inner-lip polygon areas, px^2
-  double strength = 0.0;                             // blend factor in [0, 1]
+  int shaded_pixels = 0;                             // pixels of the opening shaded
+  bool cavity = false;  // shaded as a dark cavity (the neutral mouth was closed)
 };
 
-// Shades the inner-mouth polygon of `expressed` in `image` (the warped photo, 8-bit BGR or grey)
-// when it opened by more than `min_growth` (relative area). Uses the scheme's contour named
-// "inner_lips" (and "outer_lips" for the lip colour); does nothing when the scheme has none.
-MouthFill fill_open_mouth(cv::Mat& image, const shape::Scheme& scheme, const shape::Shape& neutral,
-                          const shape::Shape& expressed, double min_growth = 0.15);
+// `warped` is `photo` warped by `mesh` to `expressed`. Uses the scheme's contours "inner_lips"
+// (and "outer_lips" for the lip colour); does nothing without them or when the opening did not
+// grow.
+MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
+                          const shape::Scheme& scheme, const shape::Shape& neutral,
+                          const shape::Shape& expressed);
 
 }  // namespace mien::fap

@@ -1,0 +1,93 @@
+// Speed of the portrait and warp stages: the eq 14 filter on a 1 MP colour image (DCT and PCG
+// solvers) beside OpenCV's own NPR filters, and the piecewise-affine warp per megapixel.
+// Run: taskset -c 0 build/bench/mien_bench_stylize
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
+#include "mien/fap/mesh.hpp"
+#include "mien/fap/warp.hpp"
+#include "mien/stylize/portrait_filter.hpp"
+
+namespace {
+
+const std::string kSource = MIEN_SOURCE_DIR;
+
+// The sample scaled to about 1 MP (1000 x 1000).
+const cv::Mat& megapixel() {
+  static const cv::Mat m = [] {
+    cv::Mat in = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_COLOR), out;
+    cv::resize(in, out, cv::Size(1000, 1000), 0, 0, cv::INTER_CUBIC);
+    return out;
+  }();
+  return m;
+}
+
+void BM_StylizeDct(benchmark::State& state) {
+  mien::stylize::PortraitOptions o;
+  o.solver.kind = mien::stylize::SolverKind::kDct;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
+  state.SetLabel("1 MP colour, luminance");
+}
+BENCHMARK(BM_StylizeDct)->Unit(benchmark::kMillisecond);
+
+void BM_StylizeDctPerChannel(benchmark::State& state) {
+  mien::stylize::PortraitOptions o;
+  o.solver.kind = mien::stylize::SolverKind::kDct;
+  o.colour = mien::stylize::ColourMode::kPerChannel;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
+  state.SetLabel("1 MP colour, per channel");
+}
+BENCHMARK(BM_StylizeDctPerChannel)->Unit(benchmark::kMillisecond);
+
+void BM_StylizePcg(benchmark::State& state) {
+  mien::stylize::PortraitOptions o;
+  o.solver.kind = mien::stylize::SolverKind::kPcg;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
+  state.SetLabel("1 MP colour, luminance");
+}
+BENCHMARK(BM_StylizePcg)->Unit(benchmark::kMillisecond);
+
+void BM_OpenCvStylization(benchmark::State& state) {
+  cv::Mat out;
+  for (auto _ : state) cv::stylization(megapixel(), out);
+  state.SetLabel("1 MP colour, cv::stylization defaults");
+}
+BENCHMARK(BM_OpenCvStylization)->Unit(benchmark::kMillisecond);
+
+void BM_OpenCvPencilSketch(benchmark::State& state) {
+  cv::Mat grey, colour;
+  for (auto _ : state) cv::pencilSketch(megapixel(), grey, colour);
+  state.SetLabel("1 MP colour, cv::pencilSketch defaults");
+}
+BENCHMARK(BM_OpenCvPencilSketch)->Unit(benchmark::kMillisecond);
+
+// Every triangle of a mesh of 68 jittered points over the whole image moves.
+void BM_WarpMegapixel(benchmark::State& state) {
+  const cv::Mat& img = megapixel();
+  cv::RNG rng(7);
+  mien::shape::Shape s(68);
+  for (int i = 0; i < 68; ++i) s.set(i, rng.uniform(50.0, 950.0), rng.uniform(50.0, 950.0));
+  const auto mesh = mien::fap::build_mesh(s, img.size());
+  auto to = mesh.vertices;
+  for (int i = 0; i < 68; ++i) to[i] += cv::Point2d(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+  for (auto _ : state) benchmark::DoNotOptimize(mien::fap::warp_piecewise_affine(img, mesh, to));
+  state.SetLabel("1 MP colour, all triangles moved");
+}
+BENCHMARK(BM_WarpMegapixel)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+// The tools keep freed memory in the process (tools/common/cli.cpp); measure under the same policy.
+int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}

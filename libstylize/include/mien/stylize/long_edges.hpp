@@ -1,0 +1,27 @@
+// The long-edge detector the portrait filter needs (after GradientShop's long edges): the edge
+// orientation e^o, and a length-aware edge strength e' that grows with the length of the
+// connected edge through a pixel, so that short texture edges fade and long contours stay.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace mien::stylize {
+
+struct LongEdgeOptions {
+  double blur_sigma = 1.0;    // pre-smoothing of the luminance, px
+  double tensor_sigma = 1.5;  // smoothing of the structure tensor (orientation), px
+  int length_passes = 3;      // the tangent integration reaches about 2^passes px each way
+  void validate() const;
+};
+
+struct LongEdges {
+  cv::Mat orientation;  // e^o: direction of the gradient across the edge, radians (CV_32F)
+  cv::Mat magnitude;    // |grad u| per pixel, in the luminance's units per px (CV_32F)
+  // e': sqrt(magnitude * the mean magnitude along the edge's tangent through the pixel), CV_32F.
+  cv::Mat strength;
+};
+
+// `luminance`: CV_32F, one channel (values in [0, 1] for the filter's default sigma).
+LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& options = {});
+
+}  // namespace mien::stylize

@@ -1,0 +1,254 @@
+#include "mien/stylize/gradient_domain.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/error.hpp"
+
+namespace mien::stylize {
+namespace {
+
+bool is_constant(const cv::Mat& m) {
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(m, &lo, &hi);
+  return hi - lo <= 1e-12 * std::max(1.0, std::abs(hi));
+}
+
+double value_of(const cv::Mat& m) { return double(m.at<float>(0, 0)); }
+
+// Right-hand side b = w^d d + D_x^T (w^x g^x) + D_y^T (w^y g^y), the normal equations' A f = b.
+cv::Mat right_hand_side(const Constraints& c) {
+  const int h = c.d.rows, w = c.d.cols;
+  cv::Mat b = c.wd.mul(c.d);
+  for (int y = 0; y < h; ++y) {
+    float* br = b.ptr<float>(y);
+    const float* gx = c.gx.ptr<float>(y);
+    const float* wx = c.wx.ptr<float>(y);
+    for (int x = 0; x + 1 < w; ++x) {
+      const float v = wx[x] * gx[x];
+      br[x] -= v;
+      br[x + 1] += v;
+    }
+    if (y + 1 < h) {
+      float* bn = b.ptr<float>(y + 1);
+      const float* gy = c.gy.ptr<float>(y);
+      const float* wy = c.wy.ptr<float>(y);
+      for (int x = 0; x < w; ++x) {
+        const float v = wy[x] * gy[x];
+        br[x] -= v;
+        bn[x] += v;
+      }
+    }
+  }
+  return b;
+}
+
+// A f for the current weights (double precision accumulators).
+void apply_operator(const Constraints& c, const cv::Mat& f, cv::Mat& out) {
+  const int h = f.rows, w = f.cols;
+  out.create(f.size(), CV_64F);
+  for (int y = 0; y < h; ++y) {
+    const double* fr = f.ptr<double>(y);
+    const double* fu = y > 0 ? f.ptr<double>(y - 1) : nullptr;
+    const double* fd = y + 1 < h ? f.ptr<double>(y + 1) : nullptr;
+    const float* wd = c.wd.ptr<float>(y);
+    const float* wx = c.wx.ptr<float>(y);
+    const float* wy = c.wy.ptr<float>(y);
+    const float* wyu = y > 0 ? c.wy.ptr<float>(y - 1) : nullptr;
+    double* o = out.ptr<double>(y);
+    for (int x = 0; x < w; ++x) {
+      double v = wd[x] * fr[x];
+      if (x + 1 < w) v += wx[x] * (fr[x] - fr[x + 1]);
+      if (x > 0) v += wx[x - 1] * (fr[x] - fr[x - 1]);
+      if (fd) v += wy[x] * (fr[x] - fd[x]);
+      if (fu) v += wyu[x] * (fr[x] - fu[x]);
+      o[x] = v;
+    }
+  }
+}
+
+cv::Mat diagonal(const Constraints& c) {
+  const int h = c.d.rows, w = c.d.cols;
+  cv::Mat diag(c.d.size(), CV_64F);
+  for (int y = 0; y < h; ++y) {
+    double* o = diag.ptr<double>(y);
+    for (int x = 0; x < w; ++x) {
+      double v = c.wd.at<float>(y, x);
+      if (x + 1 < w) v += c.wx.at<float>(y, x);
+      if (x > 0) v += c.wx.at<float>(y, x - 1);
+      if (y + 1 < h) v += c.wy.at<float>(y, x);
+      if (y > 0) v += c.wy.at<float>(y - 1, x);
+      o[x] = v > 0 ? v : 1.0;
+    }
+  }
+  return diag;
+}
+
+// Screened Poisson in the DCT-II basis (Neumann boundary). cv::dct needs even sizes: an odd side
+// is solved on its mirror-extended image, whose symmetric solution restricted to the original
+// half is exactly the original problem's solution.
+cv::Mat solve_dct(const Constraints& c) {
+  const double wd = value_of(c.wd), wx = value_of(c.wx), wy = value_of(c.wy);
+  cv::Mat b = right_hand_side(c);
+  const int h0 = b.rows, w0 = b.cols;
+  if (w0 % 2 == 1 && w0 > 1) {
+    cv::Mat flipped;
+    cv::flip(b, flipped, 1);
+    cv::hconcat(b, flipped, b);
+  }
+  if (h0 % 2 == 1 && h0 > 1) {
+    cv::Mat flipped;
+    cv::flip(b, flipped, 0);
+    cv::vconcat(b, flipped, b);
+  }
+  // Single precision: the transform's relative error (~1e-6) is far below 8-bit output steps.
+  cv::Mat spectrum = b;
+  if (b.rows > 1 && b.cols > 1) cv::dct(spectrum, spectrum);
+  const int h = b.rows, w = b.cols;
+  std::vector<double> lx(w), ly(h);
+  for (int k = 0; k < w; ++k) lx[k] = wx * (2.0 - 2.0 * std::cos(CV_PI * k / w));
+  for (int k = 0; k < h; ++k) ly[k] = wy * (2.0 - 2.0 * std::cos(CV_PI * k / h));
+  double mean_d = 0;
+  if (wd <= 0) mean_d = cv::mean(c.d)[0];
+  for (int y = 0; y < h; ++y) {
+    float* s = spectrum.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const double eig = wd + lx[x] + ly[y];
+      // With w^d = 0 the constant is free: keep the mean of d (orthonormal DC = mean * sqrt(N)).
+      s[x] = float(eig > 1e-15 ? s[x] / eig : mean_d * std::sqrt(double(w) * h));
+    }
+  }
+  if (b.rows > 1 && b.cols > 1) cv::idct(spectrum, spectrum);
+  return spectrum(cv::Rect(0, 0, w0, h0)).clone();
+}
+
+double dot(const cv::Mat& a, const cv::Mat& b) { return a.dot(b); }
+
+cv::Mat solve_pcg(const Constraints& c, const SolverOptions& o, SolveReport& rep,
+                  const cv::Mat& initial) {
+  cv::Mat b;
+  right_hand_side(c).convertTo(b, CV_64F);
+  cv::Mat f;
+  (initial.empty() ? c.d : initial).convertTo(f, CV_64F);
+  const cv::Mat inv_diag = 1.0 / diagonal(c);
+  cv::Mat af, r, z, p, ap;
+  apply_operator(c, f, af);
+  r = b - af;
+  z = r.mul(inv_diag);
+  p = z.clone();
+  double rz = dot(r, z);
+  const double b_norm = std::max(1e-30, std::sqrt(dot(b, b)));
+  auto record = [&] {
+    if (o.record_energy) {
+      cv::Mat ff;
+      f.convertTo(ff, CV_32F);
+      rep.energy.push_back(energy(c, ff));
+    }
+  };
+  record();
+  rep.relative_residual = std::sqrt(dot(r, r)) / b_norm;
+  rep.converged = rep.relative_residual <= o.tolerance;
+  while (!rep.converged && rep.iterations < o.max_iterations) {
+    apply_operator(c, p, ap);
+    const double pap = dot(p, ap);
+    if (!(pap > 0)) break;  // A is singular along p (no data weight): nothing more to gain
+    const double alpha = rz / pap;
+    f += alpha * p;
+    r -= alpha * ap;
+    ++rep.iterations;
+    record();
+    rep.relative_residual = std::sqrt(dot(r, r)) / b_norm;
+    if (rep.relative_residual <= o.tolerance) {
+      rep.converged = true;
+      break;
+    }
+    z = r.mul(inv_diag);
+    const double rz_next = dot(r, z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  cv::Mat out;
+  f.convertTo(out, CV_32F);
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(SolverKind k) {
+  switch (k) {
+    case SolverKind::kAuto:
+      return "auto";
+    case SolverKind::kDct:
+      return "dct";
+    case SolverKind::kPcg:
+      return "pcg";
+  }
+  return "?";
+}
+
+SolverKind solver_kind_from_string(const std::string& s) {
+  for (SolverKind k : {SolverKind::kAuto, SolverKind::kDct, SolverKind::kPcg})
+    if (s == to_string(k)) return k;
+  throw InvalidArgument("solver '" + s + "': expected auto, dct or pcg");
+}
+
+void SolverOptions::validate() const {
+  if (!(tolerance > 0)) throw InvalidArgument("SolverOptions: tolerance must be > 0");
+  if (max_iterations < 1) throw InvalidArgument("SolverOptions: max_iterations must be >= 1");
+}
+
+void Constraints::validate() const {
+  if (d.empty() || d.type() != CV_32F) throw InvalidArgument("Constraints: d must be CV_32F");
+  for (const cv::Mat* m : {&gx, &gy, &wd, &wx, &wy}) {
+    if (m->size() != d.size() || m->type() != CV_32F)
+      throw InvalidArgument("Constraints: every image must be CV_32F and of d's size");
+  }
+  for (const cv::Mat* m : {&wd, &wx, &wy}) {
+    double lo = 0;
+    cv::minMaxLoc(*m, &lo, nullptr);
+    if (lo < 0) throw InvalidArgument("Constraints: weights must be >= 0");
+  }
+}
+
+bool Constraints::constant_weights() const {
+  return is_constant(wd) && is_constant(wx) && is_constant(wy);
+}
+
+void forward_differences(const cv::Mat& f, cv::Mat& fx, cv::Mat& fy) {
+  fx = cv::Mat::zeros(f.size(), CV_32F);
+  fy = cv::Mat::zeros(f.size(), CV_32F);
+  if (f.cols > 1) {
+    cv::subtract(f.colRange(1, f.cols), f.colRange(0, f.cols - 1), fx.colRange(0, f.cols - 1));
+  }
+  if (f.rows > 1) {
+    cv::subtract(f.rowRange(1, f.rows), f.rowRange(0, f.rows - 1), fy.rowRange(0, f.rows - 1));
+  }
+}
+
+double energy(const Constraints& c, const cv::Mat& f) {
+  cv::Mat fx, fy;
+  forward_differences(f, fx, fy);
+  cv::Mat ed = f - c.d, ex = fx - c.gx, ey = fy - c.gy;
+  // The differences leaving the image do not exist.
+  if (f.cols > 0) ex.col(f.cols - 1).setTo(0);
+  if (f.rows > 0) ey.row(f.rows - 1).setTo(0);
+  return c.wd.dot(ed.mul(ed)) + c.wx.dot(ex.mul(ex)) + c.wy.dot(ey.mul(ey));
+}
+
+cv::Mat solve(const Constraints& c, const SolverOptions& options, SolveReport* report,
+              const cv::Mat& initial) {
+  c.validate();
+  options.validate();
+  SolveReport local;
+  SolveReport& rep = report ? *report : local;
+  rep = SolveReport{};
+  SolverKind kind = options.kind;
+  if (kind == SolverKind::kAuto) kind = c.constant_weights() ? SolverKind::kDct : SolverKind::kPcg;
+  if (kind == SolverKind::kDct && !c.constant_weights())
+    throw InvalidArgument("solve: the DCT solver needs constant weights; use pcg");
+  rep.used = kind;
+  if (kind == SolverKind::kDct) return solve_dct(c);
+  return solve_pcg(c, options, rep, initial);
+}
+
+}  // namespace mien::stylize
