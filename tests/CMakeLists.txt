@@ -2,7 +2,7 @@ include(GoogleTest)
 
 add_library(mien_test_support STATIC support/synthetic.cpp)
 target_include_directories(mien_test_support PUBLIC support)
-target_link_libraries(mien_test_support PUBLIC mien::asm GTest::gtest opencv_imgcodecs)
+target_link_libraries(mien_test_support PUBLIC mien::asm mien::fap GTest::gtest opencv_imgcodecs)
 
 add_executable(mien_unit_tests
   unit/test_similarity_procrustes.cpp
@@ -11,8 +11,14 @@ add_executable(mien_unit_tests
   unit/test_landmark_io.cpp
   unit/test_scheme.cpp
   unit/test_metrics.cpp
-  unit/test_asm_synthetic.cpp)
-target_link_libraries(mien_unit_tests PRIVATE mien_test_support GTest::gtest_main)
+  unit/test_asm_synthetic.cpp
+  unit/test_fap.cpp
+  unit/test_mesh_warp.cpp
+  unit/test_expression_set.cpp
+  unit/test_gradient_domain.cpp
+  unit/test_portrait_filter.cpp)
+target_link_libraries(mien_unit_tests PRIVATE mien_test_support mien::fap mien::stylize
+  GTest::gtest_main)
 gtest_discover_tests(mien_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp)

@@ -1,5 +1,6 @@
 #include "mien/fap/mouth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -30,6 +31,37 @@ std::vector<std::vector<cv::Point>> fixed(const std::vector<cv::Point2f>& p, cv:
     out.emplace_back(int(std::lround((q.x - offset.x) * 16)),
                      int(std::lround((q.y - offset.y) * 16)));
   return {out};
+}
+
+// Per-channel median of the masked pixels.
+cv::Scalar median_colour(const cv::Mat& image, const cv::Mat& mask) {
+  std::vector<std::vector<uchar>> values(image.channels());
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      if (!mask.at<uchar>(y, x)) continue;
+      const uchar* px = image.ptr<uchar>(y) + x * image.channels();
+      for (int c = 0; c < image.channels(); ++c) values[c].push_back(px[c]);
+    }
+  cv::Scalar m;
+  for (int c = 0; c < image.channels() && !values[c].empty(); ++c) {
+    auto mid = values[c].begin() + values[c].size() / 2;
+    std::nth_element(values[c].begin(), mid, values[c].end());
+    m[c] = *mid;
+  }
+  return m;
+}
+
+// Within kLipColourDistance (Euclidean, 8-bit units) of the lip tone at `q`.
+constexpr double kLipColourDistance = 45.0;
+// The opening is shaded when at least this fraction of its stretched texture is lip-coloured.
+constexpr double kLipFraction = 0.5;
+bool looks_like(const cv::Mat& image, cv::Point2f q, const cv::Scalar& tone) {
+  const int x = std::clamp(int(std::lround(q.x)), 0, image.cols - 1);
+  const int y = std::clamp(int(std::lround(q.y)), 0, image.rows - 1);
+  const uchar* px = image.ptr<uchar>(y) + x * image.channels();
+  double d2 = 0;
+  for (int c = 0; c < image.channels(); ++c) d2 += (px[c] - tone[c]) * (px[c] - tone[c]);
+  return d2 <= kLipColourDistance * kLipColourDistance;
 }
 
 bool inside_triangle(const cv::Point2d& p, const cv::Point2d& a, const cv::Point2d& b,
@@ -69,15 +101,26 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   const auto affines = triangle_affines(mesh, mesh.vertices, to);
   std::vector<int> near;  // triangles overlapping the box
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    cv::Rect2d tb;
-    for (int j = 0; j < 3; ++j) {
-      const cv::Rect2d pt(to[mesh.triangles[t][j]], cv::Size2d(0, 0));
-      tb = j == 0 ? pt : (tb | pt);
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (int v : mesh.triangles[t]) {
+      x0 = std::min(x0, to[v].x), x1 = std::max(x1, to[v].x);
+      y0 = std::min(y0, to[v].y), y1 = std::max(y1, to[v].y);
     }
-    if ((tb & cv::Rect2d(box)).area() > 0 || tb.contains(cv::Point2d(box.x, box.y)))
+    if (x1 >= box.x && x0 <= box.x + box.width && y1 >= box.y && y0 <= box.y + box.height)
       near.push_back(int(t));
   }
+  // The lip tone: the median colour of the neutral lip band (between the contours), robust to
+  // teeth that an imprecise inner-lip fit leaves inside the band.
+  cv::Scalar lip_tone;
+  if (outer) {
+    cv::Mat band(box.size(), CV_8U, cv::Scalar(0)), inside(box.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(band, fixed(polygon(neutral, *outer), offset), cv::Scalar(255), cv::LINE_8, 4);
+    cv::fillPoly(inside, fixed(neutral_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
+    band.setTo(0, inside);
+    lip_tone = median_colour(photo(box), band);
+  }
   cv::Mat stretched(box.size(), CV_8U, cv::Scalar(0));
+  int candidates = 0, lip_like = 0;
   for (int y = 0; y < box.height; ++y) {
     const uchar* o = opening.ptr<uchar>(y);
     uchar* s = stretched.ptr<uchar>(y);
@@ -90,11 +133,21 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
         const cv::Matx23d& a = affines[t];
         const cv::Point2f q(float(a(0, 0) * p.x + a(0, 1) * p.y + a(0, 2)),
                             float(a(1, 0) * p.x + a(1, 1) * p.y + a(1, 2)));
-        if (r.neutral_area < 1.0 || cv::pointPolygonTest(neutral_poly, q, true) < 0.5) s[x] = 255;
+        const bool from_opening =
+            r.neutral_area >= 1.0 && cv::pointPolygonTest(neutral_poly, q, true) >= 0.5;
+        if (!from_opening) {
+          s[x] = 255;
+          ++candidates;
+          if (!outer || looks_like(photo, q, lip_tone)) ++lip_like;
+        }
         break;
       }
     }
   }
+  // Texture from outside the neutral opening is shaded when it is mostly lip. When it is mostly
+  // teeth or a dark mouth that the inner-lip landmarks missed, the warp's texture is the better
+  // picture and stays. The decision is for the whole opening: per pixel it leaves holes.
+  if (candidates == 0 || lip_like < kLipFraction * candidates) return r;
   r.shaded_pixels = cv::countNonZero(stretched);
   if (r.shaded_pixels == 0) return r;
 

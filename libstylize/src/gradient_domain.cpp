@@ -139,11 +139,7 @@ cv::Mat solve_pcg(const Constraints& c, const SolverOptions& o, SolveReport& rep
   double rz = dot(r, z);
   const double b_norm = std::max(1e-30, std::sqrt(dot(b, b)));
   auto record = [&] {
-    if (o.record_energy) {
-      cv::Mat ff;
-      f.convertTo(ff, CV_32F);
-      rep.energy.push_back(energy(c, ff));
-    }
+    if (o.record_energy) rep.energy.push_back(energy(c, f));
   };
   record();
   rep.relative_residual = std::sqrt(dot(r, r)) / b_norm;
@@ -226,13 +222,27 @@ void forward_differences(const cv::Mat& f, cv::Mat& fx, cv::Mat& fy) {
 }
 
 double energy(const Constraints& c, const cv::Mat& f) {
-  cv::Mat fx, fy;
-  forward_differences(f, fx, fy);
-  cv::Mat ed = f - c.d, ex = fx - c.gx, ey = fy - c.gy;
-  // The differences leaving the image do not exist.
-  if (f.cols > 0) ex.col(f.cols - 1).setTo(0);
-  if (f.rows > 0) ey.row(f.rows - 1).setTo(0);
-  return c.wd.dot(ed.mul(ed)) + c.wx.dot(ex.mul(ex)) + c.wy.dot(ey.mul(ey));
+  // In double precision, so that the monotone decrease of PCG can be seen step by step.
+  auto as_double = [](const cv::Mat& m) {
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    return d;
+  };
+  const cv::Mat f64 = as_double(f);
+  const int h = f.rows, w = f.cols;
+  cv::Mat ed = f64 - as_double(c.d);
+  cv::Mat ex = cv::Mat::zeros(f.size(), CV_64F), ey = cv::Mat::zeros(f.size(), CV_64F);
+  // The differences leaving the image do not exist: they stay 0.
+  if (w > 1) {
+    cv::subtract(f64.colRange(1, w), f64.colRange(0, w - 1), ex.colRange(0, w - 1));
+    ex.colRange(0, w - 1) -= as_double(c.gx).colRange(0, w - 1);
+  }
+  if (h > 1) {
+    cv::subtract(f64.rowRange(1, h), f64.rowRange(0, h - 1), ey.rowRange(0, h - 1));
+    ey.rowRange(0, h - 1) -= as_double(c.gy).rowRange(0, h - 1);
+  }
+  return as_double(c.wd).dot(ed.mul(ed)) + as_double(c.wx).dot(ex.mul(ex)) +
+         as_double(c.wy).dot(ey.mul(ey));
 }
 
 cv::Mat solve(const Constraints& c, const SolverOptions& options, SolveReport* report,

@@ -18,8 +18,13 @@ LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& o) 
   o.validate();
   if (luminance.empty() || luminance.type() != CV_32F)
     throw InvalidArgument("detect_long_edges: the luminance must be CV_32F, one channel");
-  cv::Mat u = luminance;
-  if (o.blur_sigma > 0) cv::GaussianBlur(luminance, u, cv::Size(), o.blur_sigma);
+  // A fresh buffer: blurring into a header of the input would smooth the caller's image too.
+  cv::Mat u;
+  if (o.blur_sigma > 0) {
+    cv::GaussianBlur(luminance, u, cv::Size(), o.blur_sigma);
+  } else {
+    u = luminance;
+  }
   cv::Mat gx, gy;
   // Sobel / 8: the derivative per pixel.
   cv::Sobel(u, gx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);

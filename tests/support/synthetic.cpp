@@ -53,4 +53,28 @@ std::string data_root() {
   return d ? d : "";
 }
 
+shape::Shape face68(double cx, double cy) {
+  std::vector<std::pair<double, double>> p;
+  for (int i = 0; i <= 16; ++i) {  // jaw: the lower half of an ellipse
+    const double t = M_PI - M_PI * i / 16;
+    p.push_back({70 * std::cos(t), 80 * std::sin(t)});
+  }
+  for (int i = 0; i < 5; ++i) p.push_back({-55 + 10 * i, -40 - 4 * std::sin(M_PI * i / 4)});
+  for (int i = 0; i < 5; ++i) p.push_back({15 + 10 * i, -40 - 4 * std::sin(M_PI * i / 4)});
+  for (int i = 0; i < 4; ++i) p.push_back({0, -30 + 10 * i});
+  for (int i = 0; i < 5; ++i) p.push_back({-12 + 6 * i, 10 + (i == 2 ? 2 : 0)});
+  const double eye[6][2] = {{-12, 0}, {-4, -5}, {4, -5}, {12, 0}, {4, 5}, {-4, 5}};
+  for (const auto& e : eye) p.push_back({-32 + e[0], -25 + e[1]});
+  for (const auto& e : eye) p.push_back({32 + e[0], -25 + e[1]});
+  const double outer[12][2] = {{-25, 40}, {-16, 34}, {-7, 32}, {0, 33}, {7, 32},  {16, 34},
+                               {25, 40},  {16, 47},  {7, 50},  {0, 50}, {-7, 50}, {-16, 47}};
+  for (const auto& o : outer) p.push_back({o[0], o[1]});
+  const double inner[8][2] = {{-20, 40}, {-8, 38}, {0, 38}, {8, 38},
+                              {20, 40},  {8, 42},  {0, 42}, {-8, 42}};
+  for (const auto& o : inner) p.push_back({o[0], o[1]});
+  shape::Shape s(int(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) s.set(int(i), cx + p[i].first, cy + p[i].second);
+  return s;
+}
+
 }  // namespace mien::test

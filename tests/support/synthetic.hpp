@@ -19,6 +19,9 @@ shape::Shape ellipse(int n, double cx, double cy, double rx, double ry);
 shape::Similarity random_similarity(std::mt19937& rng);
 // A fresh empty folder under the system temp dir.
 std::string temp_dir(const std::string& name);
+// A frontal 68-point face in the ibug68 order, drawn from simple curves: eye corners 88 px apart,
+// mouth 50 px wide, centred at (cx, cy), y down.
+shape::Shape face68(double cx = 200, double cy = 200);
 // $MIEN_DATA, or "" when the data tests must skip.
 std::string data_root();
 

@@ -1,9 +1,10 @@
 // The opened mouth. Warping a closed mouth open stretches the thin band of lip between the inner
-// lip contours over the whole opening. Every pixel of the expression's opening whose texture comes
-// from outside the neutral opening (from the lips) is therefore shaded instead: with the neutral
-// mouth's own interior colour when it was open (teeth, tongue), else as an oral cavity (a dark tone
-// of the lips, darkest in the middle), with feathered edges. Pixels whose texture already came
-// from the neutral opening keep it.
+// lip contours over the whole opening. The pixels of the expression's opening whose texture comes
+// from outside the neutral opening are therefore shaded instead, when that texture is mostly lip
+// (within a colour distance of the lips' median tone): with the neutral mouth's own interior
+// colour when it was open, else as an oral cavity (a dark tone of the lips, darkest in the
+// middle), with feathered edges. Pixels whose texture came from the neutral opening keep it, and so
+// does an opening whose texture is mostly teeth that the inner-lip landmarks missed.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -49,7 +49,7 @@ struct SolveReport {
 cv::Mat solve(const Constraints& c, const SolverOptions& options, SolveReport* report = nullptr,
               const cv::Mat& initial = cv::Mat());
 
-// E(f) of eq 13.
+// E(f) of eq 13, in double precision; f is CV_32F or CV_64F.
 double energy(const Constraints& c, const cv::Mat& f);
 
 // Forward differences of `f` (CV_32F), zero in the last column / row.

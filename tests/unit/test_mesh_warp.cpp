@@ -1,0 +1,197 @@
+// The mesh and the piecewise-affine warp (eq 9-11), fold-overs, the opened mouth, image metrics.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "mien/fap/image_similarity.hpp"
+#include "mien/fap/mesh.hpp"
+#include "mien/fap/mouth.hpp"
+#include "mien/fap/synthesis.hpp"
+#include "mien/fap/warp.hpp"
+#include "synthetic.hpp"
+
+using namespace mien;
+using namespace mien::fap;
+
+namespace {
+
+// A textured test image: smooth colour ramps plus a checkerboard, so that any misplaced pixel
+// shows.
+cv::Mat test_image(cv::Size size) {
+  cv::Mat m(size, CV_8UC3);
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) {
+      const int check = ((x / 7 + y / 7) % 2) * 60;
+      m.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(x % 256), uchar((y * 2) % 256), uchar(check + 100));
+    }
+  return m;
+}
+
+const shape::Scheme& ibug68() {
+  static const shape::Scheme s = shape::find_scheme("ibug68");
+  return s;
+}
+
+}  // namespace
+
+TEST(Mesh, CoversTheImageWithPositiveTriangles) {
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, {400, 400});
+  EXPECT_EQ(mesh.n_landmarks, 68);
+  EXPECT_EQ(mesh.vertices.size(), 68u + 16u);
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const double a = signed_area2(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    EXPECT_GT(a, 0);
+    area += a / 2;
+  }
+  // The triangles tile the image rectangle exactly (0..399 on both axes).
+  EXPECT_NEAR(area, 399.0 * 399.0, 1e-6);
+  // Every landmark is a vertex of some triangle.
+  std::vector<int> used(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) used[v] = 1;
+  for (int i = 0; i < 68; ++i) EXPECT_TRUE(used[i]) << i;
+}
+
+TEST(Warp, AffinesMapEveryTriangleVertexExactly) {
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, {400, 400});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  shape::Shape moved = face;
+  for (int i = 0; i < 68; ++i) moved.set(i, face.x(i) + d(rng), face.y(i) + d(rng));
+  const auto to = moved_vertices(mesh, moved);
+  const auto a = triangle_affines(mesh, mesh.vertices, to);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (int v : mesh.triangles[t]) {
+      const cv::Vec3d p(to[v].x, to[v].y, 1.0);
+      const cv::Vec2d q = a[t] * p;
+      EXPECT_NEAR(q[0], mesh.vertices[v].x, 1e-9);
+      EXPECT_NEAR(q[1], mesh.vertices[v].y, 1e-9);
+    }
+  }
+}
+
+TEST(Warp, UnmovedTrianglesAreTheIdentity) {
+  const cv::Mat img = test_image({400, 400});
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, img.size());
+  // Nothing moves: the output is the input, bit for bit.
+  const WarpResult same = warp_piecewise_affine(img, mesh, mesh.vertices);
+  EXPECT_EQ(same.moved_triangles, 0);
+  EXPECT_EQ(cv::norm(same.image, img, cv::NORM_INF), 0.0);
+  // One mouth corner moves: pixels outside the triangles around it stay bit for bit.
+  shape::Shape moved = face;
+  moved.set(48, face.x(48) - 3, face.y(48) - 2);
+  const auto to = moved_vertices(mesh, moved);
+  const WarpResult r = warp_piecewise_affine(img, mesh, to);
+  EXPECT_GT(r.moved_triangles, 0);
+  cv::Mat touched(img.size(), CV_8U, cv::Scalar(0));
+  for (const auto& t : mesh.triangles) {
+    if (t[0] != 48 && t[1] != 48 && t[2] != 48) continue;
+    std::vector<cv::Point> poly;
+    for (int v : t) poly.emplace_back(int(std::lround(to[v].x)), int(std::lround(to[v].y)));
+    for (int v : t)
+      poly.emplace_back(int(std::lround(mesh.vertices[v].x)), int(std::lround(mesh.vertices[v].y)));
+    std::vector<cv::Point> hull;
+    cv::convexHull(poly, hull);
+    cv::fillConvexPoly(touched, hull, cv::Scalar(255));
+  }
+  cv::dilate(touched, touched, cv::Mat(), {-1, -1}, 2);
+  cv::Mat diff;
+  cv::absdiff(r.image, img, diff);
+  diff.setTo(cv::Scalar::all(0), touched);
+  EXPECT_EQ(cv::norm(diff, cv::NORM_INF), 0.0);
+}
+
+TEST(Warp, MovedTriangleCarriesItsTexture) {
+  // A pure translation of every landmark by (3, 2): inside the face, where every triangle moves
+  // rigidly, output(p) = input(p - (3, 2)) up to bilinear rounding.
+  const cv::Mat img = test_image({400, 400});
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, img.size());
+  shape::Shape moved = face;
+  for (int i = 0; i < 68; ++i) moved.set(i, face.x(i) + 3, face.y(i) + 2);
+  const WarpResult r = warp_piecewise_affine(img, mesh, moved_vertices(mesh, moved));
+  for (const cv::Point p : {cv::Point(200, 180), cv::Point(170, 230), cv::Point(230, 200)}) {
+    const cv::Vec3b got = r.image.at<cv::Vec3b>(p);
+    const cv::Vec3b want = img.at<cv::Vec3b>(p - cv::Point(3, 2));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1) << p;
+  }
+}
+
+TEST(Mesh, FoldOverIsCaughtAndLimited) {
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, {400, 400});
+  // Drag the nose tip far below the chin: triangles turn over.
+  shape::Shape folded = face;
+  folded.set(30, face.x(30), face.y(30) + 120);
+  const auto to = moved_vertices(mesh, folded);
+  EXPECT_FALSE(folded_triangles(mesh, to).empty());
+  const double t = largest_unfolded_step(mesh, to);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 1.0);
+  std::vector<cv::Point2d> partial(to.size());
+  for (size_t i = 0; i < to.size(); ++i)
+    partial[i] = mesh.vertices[i] + t * (to[i] - mesh.vertices[i]);
+  EXPECT_TRUE(folded_triangles(mesh, partial).empty());
+  const WarpResult w =
+      warp_piecewise_affine(cv::Mat(400, 400, CV_8UC3, cv::Scalar::all(9)), mesh, to);
+  EXPECT_FALSE(w.folded.empty());
+  // The synthesis shortens the move until nothing folds.
+  const Synthesis s = synthesise_expression(test_image({400, 400}), ibug68(), face, folded);
+  EXPECT_GT(s.folded, 0);
+  EXPECT_LT(s.step, 1.0);
+  EXPECT_TRUE(folded_triangles(s.mesh, moved_vertices(s.mesh, s.shape)).empty());
+}
+
+TEST(Mouth, OpenedMouthIsShadedNotStretched) {
+  // Pale skin with red lips, the mouth closed: the inner lips meet on y = 240.
+  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
+  shape::Shape face = test::face68();
+  for (int i : {61, 62, 63, 65, 66, 67}) face.set(i, face.x(i), 240);
+  std::vector<cv::Point> lips;
+  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  shape::Shape open = face;
+  for (int i : {61, 62, 63}) open.set(i, face.x(i), face.y(i) - 4);   // upper inner lip up
+  for (int i : {65, 66, 67}) open.set(i, face.x(i), face.y(i) + 10);  // lower inner lip down
+  for (int i : {55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 10);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const Synthesis stretched = synthesise_expression(img, ibug68(), face, open, plain);
+  const Synthesis shaded = synthesise_expression(img, ibug68(), face, open);
+  EXPECT_TRUE(shaded.mouth.applied);
+  EXPECT_TRUE(shaded.mouth.cavity);
+  EXPECT_GT(shaded.mouth.shaded_pixels, 100);
+  const cv::Point centre(200, 244);  // inside the opened mouth
+  const cv::Vec3b lip = stretched.image.at<cv::Vec3b>(centre);
+  const cv::Vec3b cavity = shaded.image.at<cv::Vec3b>(centre);
+  EXPECT_GT(lip[2], 150);    // without shading: the stretched red lip
+  EXPECT_LT(cavity[2], 70);  // with it: a dark cavity
+  // Outside the mouth the two agree.
+  EXPECT_EQ(cv::norm(stretched.image(cv::Rect(0, 0, 400, 150)),
+                     shaded.image(cv::Rect(0, 0, 400, 150)), cv::NORM_INF),
+            0.0);
+}
+
+TEST(ImageSimilarity, IdenticalNoisyAndMasked) {
+  const cv::Mat a = test_image({120, 100});
+  cv::Mat mask(a.size(), CV_8U, cv::Scalar(0));
+  cv::rectangle(mask, cv::Rect(20, 20, 60, 50), cv::Scalar(255), cv::FILLED);
+  EXPECT_NEAR(masked_ssim(a, a, mask), 1.0, 1e-6);  // single-precision filtering
+  EXPECT_TRUE(std::isinf(masked_psnr(a, a, mask)));
+  cv::Mat noisy, noise(a.size(), CV_32FC3), b;
+  a.convertTo(noisy, CV_32FC3);
+  cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(20));
+  noisy += noise;
+  noisy.convertTo(b, CV_8UC3);
+  EXPECT_LT(masked_ssim(a, b, mask), 0.99);
+  EXPECT_LT(masked_psnr(a, b, mask), 40.0);
+  // Damage outside the mask does not count.
+  cv::Mat c = a.clone();
+  c(cv::Rect(0, 0, 10, 10)).setTo(cv::Scalar::all(0));
+  EXPECT_TRUE(std::isinf(masked_psnr(a, c, mask)));
+}

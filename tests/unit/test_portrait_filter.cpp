@@ -1,0 +1,94 @@
+// The portrait filter (eq 14) and the long-edge detector on images with known answers.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "mien/error.hpp"
+#include "mien/stylize/long_edges.hpp"
+#include "mien/stylize/portrait_filter.hpp"
+
+using namespace mien::stylize;
+
+TEST(PortraitFilter, ConstantImageStaysConstant) {
+  for (int channels : {1, 3}) {
+    const cv::Mat img(60, 80, CV_8UC(channels), cv::Scalar(40, 120, 200));
+    for (SolverKind k : {SolverKind::kDct, SolverKind::kPcg}) {
+      PortraitOptions o;
+      o.solver.kind = k;
+      const PortraitResult r = stylize(img, o);
+      EXPECT_EQ(r.image.type(), img.type());
+      EXPECT_LE(cv::norm(r.image, img, cv::NORM_INF), 1.0) << channels << " " << to_string(k);
+    }
+  }
+}
+
+TEST(PortraitFilter, WithC2OneAndNOneItReturnsTheInput) {
+  // An image varying along x only: e^o = 0, so cos^2 = 1 and the targets are u_x itself; a tiny
+  // sigma makes n = c2 = 1 wherever there is an edge. Then f = u minimises eq 13 exactly.
+  cv::Mat img(48, 64, CV_8UC1);
+  for (int x = 0; x < img.cols; ++x) img.col(x).setTo(cv::Scalar(x < 30 ? 40 + 2 * x : 200 - x));
+  for (ColourMode mode : {ColourMode::kLuminance, ColourMode::kPerChannel}) {
+    PortraitOptions o;
+    o.c1 = 0.05;
+    o.c2 = 1.0;
+    o.sigma = 1e-6;
+    o.colour = mode;
+    cv::Mat colour;
+    cv::cvtColor(img, colour, cv::COLOR_GRAY2BGR);
+    EXPECT_LE(cv::norm(stylize(img, o).image, img, cv::NORM_INF), 1.0);
+    EXPECT_LE(cv::norm(stylize(colour, o).image, colour, cv::NORM_INF), 1.0) << to_string(mode);
+  }
+}
+
+TEST(PortraitFilter, FlattensShortTextureAndKeepsLongEdges) {
+  // Left half dark, right half light (one long edge), with fine noise texture on top.
+  cv::Mat img(120, 160, CV_8UC1);
+  img.colRange(0, 80).setTo(70);
+  img.colRange(80, 160).setTo(180);
+  cv::Mat noise(img.size(), CV_8UC1);
+  cv::randu(noise, 0, 24);
+  img += noise;
+  const PortraitResult r = stylize(img, {});
+  auto stddev_of = [](const cv::Mat& m) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(m, mean, sd);
+    return sd[0];
+  };
+  const cv::Rect flat(10, 10, 50, 100);
+  EXPECT_LT(stddev_of(r.image(flat)), 0.5 * stddev_of(img(flat)));  // texture flattened
+  // The edge keeps (exaggerates, c2 = 2) its contrast.
+  const double left = cv::mean(r.image(cv::Rect(70, 20, 6, 80)))[0];
+  const double right = cv::mean(r.image(cv::Rect(84, 20, 6, 80)))[0];
+  EXPECT_GT(right - left, 0.9 * (180 - 70));
+}
+
+TEST(LongEdges, StrengthGrowsWithEdgeLength) {
+  // Two vertical edges of equal contrast: a long one and a short one.
+  cv::Mat u(100, 100, CV_32F, cv::Scalar(0));
+  u(cv::Rect(20, 5, 20, 90)).setTo(1.0);  // long edge at x = 20 (90 px)
+  u(cv::Rect(70, 45, 20, 5)).setTo(1.0);  // short edge at x = 70 (5 px)
+  const LongEdges e = detect_long_edges(u);
+  // Across each edge at its middle row.
+  double long_max = 0, short_max = 0;
+  cv::minMaxLoc(e.strength(cv::Rect(15, 50, 10, 1)), nullptr, &long_max);
+  cv::minMaxLoc(e.strength(cv::Rect(65, 47, 10, 1)), nullptr, &short_max);
+  EXPECT_GT(long_max, 1.5 * short_max);
+  // The orientation across the long edge is horizontal (gradient along x).
+  const float th = e.orientation.at<float>(50, 20);
+  EXPECT_LT(std::abs(std::cos(th)), 1.01f);
+  EXPECT_GT(std::abs(std::cos(th)), 0.99f);
+}
+
+TEST(PortraitFilter, OptionsAreChecked) {
+  const cv::Mat img(10, 10, CV_8UC1, cv::Scalar(3));
+  PortraitOptions o;
+  o.c2 = 0.5;
+  EXPECT_THROW(stylize(img, o), mien::InvalidArgument);
+  o = {};
+  o.c1 = -1;
+  EXPECT_THROW(stylize(img, o), mien::InvalidArgument);
+  o = {};
+  o.sigma = 0;
+  EXPECT_THROW(stylize(img, o), mien::InvalidArgument);
+  EXPECT_THROW(stylize(cv::Mat(10, 10, CV_16UC1), {}), mien::InvalidArgument);
+}
