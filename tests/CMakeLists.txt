@@ -21,10 +21,15 @@ target_link_libraries(mien_unit_tests PRIVATE mien_test_support mien::fap mien::
   GTest::gtest_main)
 gtest_discover_tests(mien_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp)
-target_link_libraries(mien_data_tests PRIVATE mien_test_support GTest::gtest_main)
+add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
+  data/test_fap_data.cpp)
+target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap GTest::gtest_main)
 gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.asm_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_asm_tools.sh
   $<TARGET_FILE_DIR:mien-asm-fit> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.asm_tools PROPERTIES LABELS cli TIMEOUT 300)
+
+add_test(NAME cli.fap_portrait_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_fap_portrait_tools.sh
+  $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.fap_portrait_tools PROPERTIES LABELS cli TIMEOUT 300)

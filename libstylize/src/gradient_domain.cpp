@@ -91,19 +91,19 @@ cv::Mat solve_dct(const Constraints& c) {
   const double wd = value_of(c.wd), wx = value_of(c.wx), wy = value_of(c.wy);
   cv::Mat b = right_hand_side(c);
   const int h0 = b.rows, w0 = b.cols;
-  if (w0 % 2 == 1 && w0 > 1) {
+  if (w0 % 2 == 1) {
     cv::Mat flipped;
     cv::flip(b, flipped, 1);
     cv::hconcat(b, flipped, b);
   }
-  if (h0 % 2 == 1 && h0 > 1) {
+  if (h0 % 2 == 1) {
     cv::Mat flipped;
     cv::flip(b, flipped, 0);
     cv::vconcat(b, flipped, b);
   }
   // Single precision: the transform's relative error (~1e-6) is far below 8-bit output steps.
   cv::Mat spectrum = b;
-  if (b.rows > 1 && b.cols > 1) cv::dct(spectrum, spectrum);
+  cv::dct(spectrum, spectrum);  // 2D, or 1D for a single row
   const int h = b.rows, w = b.cols;
   std::vector<double> lx(w), ly(h);
   for (int k = 0; k < w; ++k) lx[k] = wx * (2.0 - 2.0 * std::cos(CV_PI * k / w));
@@ -118,7 +118,7 @@ cv::Mat solve_dct(const Constraints& c) {
       s[x] = float(eig > 1e-15 ? s[x] / eig : mean_d * std::sqrt(double(w) * h));
     }
   }
-  if (b.rows > 1 && b.cols > 1) cv::idct(spectrum, spectrum);
+  cv::idct(spectrum, spectrum);
   return spectrum(cv::Rect(0, 0, w0, h0)).clone();
 }
 

@@ -45,6 +45,8 @@ std::vector<LoadedSample> load_expression_sets(const std::vector<std::string>& s
       if (auto shape = shape::load_landmarks(e, scheme.n_points)) {
         l.shape = shape;
         l.source = "pts";
+        if (l.sample.landmarks.empty())  // found beside the image: name it (overwrite checks)
+          l.sample.landmarks = fs::path(l.sample.image).replace_extension(".pts").string();
         continue;
       }
     } catch (const std::exception& ex) {

@@ -114,10 +114,6 @@ Outcome process(const std::string& input, const std::string& pts, const std::str
     photos.push_back(s.image);
     shapes.push_back(s.shape);
   }
-  for (size_t i = 0; i < names.size(); ++i) {
-    for (const char* suffix : {".png", ".pts", "_portrait.png"})
-      cli::check_not_input(dir + "/" + names[i] + suffix, {input, pts});
-  }
   out.expressions_ms = ms_since(stage_start);
   stage_start = std::chrono::steady_clock::now();
   std::vector<cv::Mat> portraits(names.size());
@@ -257,6 +253,20 @@ int main(int argc, char** argv) {
           job.model = &model;
         }
         job.threads = mien::resolve_threads(common.threads);
+        // No output may land on any input: checked for the whole batch before any work.
+        std::vector<std::string> all_inputs = inputs;
+        all_inputs.insert(all_inputs.end(), pts.begin(), pts.end());
+        all_inputs.push_back(fap_path);
+        all_inputs.push_back(model_path);
+        std::vector<std::string> names = {"neutral"};
+        names.insert(names.end(), job.expressions.begin(), job.expressions.end());
+        for (const auto& input : inputs) {
+          const std::string dir = out + "/" + mien::shape::file_stem(input);
+          cli::check_not_input(dir + "/sheet.png", all_inputs);
+          for (const auto& n : names)
+            for (const char* suffix : {".png", ".pts", "_portrait.png"})
+              cli::check_not_input(dir + "/" + n + suffix, all_inputs);
+        }
         cli::ensure_output_dir(out);
         int failed = 0;
         for (size_t i = 0; i < inputs.size(); ++i) {

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# End-to-end checks of mien-fap-learn, mien-eval warp, mien-stylize and mien-portrait on good and
+# bad input: exit codes, one-line messages naming the file or stage, every output present with the
+# right size, nothing written when a run fails, inputs untouched.
+# usage: test_fap_portrait_tools.sh TOOLS_DIR SOURCE_DIR
+set -u
+tools=$1
+src=$2
+sample="$src/data/samples/astronaut.png"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+check() {  # check NAME EXPECTED_CODE NEEDLE -- command...
+  local name=$1 want=$2 needle=$3
+  shift 4
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local got=$?
+  if [ "$got" != "$want" ]; then
+    echo "FAIL $name: exit $got, expected $want"; cat "$work/err.txt"; failures=$((failures + 1)); return
+  fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$work/out.txt" "$work/err.txt"; then
+    echo "FAIL $name: output lacks '$needle'"; cat "$work/out.txt" "$work/err.txt"; failures=$((failures + 1)); return
+  fi
+  passes=$((passes + 1))
+}
+ok() { passes=$((passes + 1)); }
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+png_size() {  # prints WIDTHxHEIGHT of a PNG from its IHDR chunk
+  od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+}
+expect_png() {  # expect_png FILE SIZE
+  if [ -s "$1" ] && [ "$(png_size "$1")" = "$2" ]; then ok; else fail "$1: expected a ${2} PNG, got '$( [ -s "$1" ] && png_size "$1")'"; fi
+}
+
+for t in mien-fap-learn mien-stylize mien-portrait; do
+  check "$t --help" 0 "usage" -- "$tools/$t" --help
+done
+check "eval warp --help" 0 "usage" -- "$tools/mien-eval" warp --help
+
+# A small expression set in the one-folder-per-expression layout: the sample's fitted landmarks,
+# three "subjects" (slightly shifted copies), smiling = mouth corners out and up by a few pixels.
+"$tools/mien-asm-fit" --out "$work/fit" "$sample" -q >/dev/null 2>&1
+base="$work/fit/astronaut.pts"
+[ -s "$base" ] && ok || fail "mien-asm-fit gave no landmarks for the sample"
+make_pts() {  # make_pts OUT DX SMILE
+  awk -v dx="$2" -v smile="$3" 'NR<=3 || $1=="}" { print; next }
+    { i = NR - 4; x = $1 + dx; y = $2;
+      if (i == 48) { x -= smile; y -= smile } if (i == 54) { x += smile; y -= smile }
+      printf "%.3f %.3f\n", x, y }' "$base" >"$1"
+}
+for s in a b c; do
+  dx=$([ $s = a ] && echo 0 || ([ $s = b ] && echo 1 || echo -1))
+  mkdir -p "$work/set/neutral" "$work/set/smiling"
+  cp "$sample" "$work/set/neutral/$s.png"
+  cp "$sample" "$work/set/smiling/$s.png"
+  make_pts "$work/set/neutral/$s.pts" "$dx" 0
+  make_pts "$work/set/smiling/$s.pts" "$dx" 4
+done
+
+check "learn without --set" 2 "--set is required" -- "$tools/mien-fap-learn" --out "$work/t.yml"
+check "learn bad rule" 2 "learning rule 'median'" -- "$tools/mien-fap-learn" --set "$work/set" --rule median --out "$work/t.yml"
+check "learn the small set" 0 "Table 1" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/t.yml" --sources
+grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 subjects"
+grep -qF "smiling/a.png" "$work/out.txt" && ok || fail "learn --sources lists the images"
+[ -s "$work/t.yml" ] && ok || fail "learn wrote no table"
+
+mkdir -p "$work/noneutral/smiling" && cp "$work/set/smiling/"* "$work/noneutral/smiling/"
+check "set without neutral" 2 "no neutral faces" -- "$tools/mien-fap-learn" --set "$work/noneutral" --out "$work/t2.yml"
+[ ! -e "$work/t2.yml" ] && ok || fail "a failed learn left $work/t2.yml"
+mkdir -p "$work/one/neutral" "$work/one/smiling"
+cp "$work/set/neutral/a."* "$work/one/neutral/" && cp "$work/set/smiling/a."* "$work/one/smiling/"
+check "expression with one subject" 2 "'happy' has 1 usable subject" -- "$tools/mien-fap-learn" --set "$work/one" --out "$work/t3.yml"
+[ ! -e "$work/t3.yml" ] && ok || fail "a failed learn left $work/t3.yml"
+cp -r "$work/set" "$work/broken" && printf 'not an image' >"$work/broken/neutral/d.png"
+check "unreadable image is skipped" 0 "skipped $work/broken/neutral/d.png: $work/broken/neutral/d.png: not a readable image" -- \
+  "$tools/mien-fap-learn" --set "$work/broken" --out "$work/t4.yml"
+check "learn refuses to overwrite an input" 2 "refusing to overwrite" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/set/neutral/a.pts"
+check "missing set" 1 "$work/nothing: cannot open expression set" -- "$tools/mien-fap-learn" --set "$work/nothing" --out "$work/t5.yml"
+
+check "eval warp needs --fap or --learn" 2 "exactly one of --fap and --learn" -- "$tools/mien-eval" warp --set "$work/set" --out "$work/ew"
+check "eval warp --learn" 0 "happy" -- "$tools/mien-eval" warp --set "$work/set" --learn --mu 1,2 --out "$work/ew" -q
+for f in report.json cases.csv summary.csv sheet.png; do [ -s "$work/ew/$f" ] && ok || fail "eval warp: no $f"; done
+[ "$(grep -c '^happy,' "$work/ew/summary.csv")" = 2 ] && ok || fail "eval warp: summary should have a row per mu"
+check "eval warp bad mu" 2 "'x' is not a number" -- "$tools/mien-eval" warp --set "$work/set" --learn --mu 1,x --out "$work/ew2"
+
+# mien-stylize
+check "stylize the sample" 0 "dct solver" -- "$tools/mien-stylize" "$sample" "$work/s.png"
+expect_png "$work/s.png" 512x512
+check "stylize with pcg" 0 "pcg solver" -- "$tools/mien-stylize" "$sample" "$work/s2.png" --solver pcg --colour per-channel
+check "stylize bad c2" 2 "c2 0.5" -- "$tools/mien-stylize" "$sample" "$work/s3.png" --c2 0.5
+check "stylize missing input" 1 "$work/missing.png" -- "$tools/mien-stylize" "$work/missing.png" "$work/s4.png"
+[ ! -e "$work/s4.png" ] && ok || fail "stylize wrote an output for a missing input"
+cp "$sample" "$work/in.png"
+check "stylize refuses to overwrite its input" 2 "refusing to overwrite" -- "$tools/mien-stylize" "$work/in.png" "$work/in.png"
+cmp -s "$sample" "$work/in.png" && ok || fail "stylize changed its input"
+
+# mien-portrait: the main job on the sample.
+check "portrait of the sample" 0 "3 expressions and portraits" -- "$tools/mien-portrait" --out "$work/p" "$sample"
+for e in neutral happy sad surprised; do
+  expect_png "$work/p/astronaut/$e.png" 512x512
+  expect_png "$work/p/astronaut/${e}_portrait.png" 512x512
+  [ "$(grep -c '^[0-9]' "$work/p/astronaut/$e.pts")" = 68 ] && ok || fail "$e.pts should hold 68 points"
+done
+[ -s "$work/p/astronaut/sheet.png" ] && ok || fail "no sheet.png"
+sheet=$(png_size "$work/p/astronaut/sheet.png")
+[ "${sheet#*x}" = 694 ] && ok || fail "sheet.png should be two rows of 320 px tiles (694 high), is $sheet"
+check "portrait --no-stylize" 0 "" -- "$tools/mien-portrait" --out "$work/p2" --no-stylize --expressions happy "$sample"
+[ -s "$work/p2/astronaut/happy.png" ] && [ ! -e "$work/p2/astronaut/happy_portrait.png" ] && ok || fail "--no-stylize outputs"
+check "portrait with given landmarks" 0 "landmarks from" -- "$tools/mien-portrait" --out "$work/p3" --pts "$base" --expressions sad "$sample"
+check "portrait unknown expression" 2 "expression 'angry' is not in the FAP table" -- "$tools/mien-portrait" --out "$work/p4" --expressions happy,angry "$sample"
+[ ! -e "$work/p4/astronaut" ] && ok || fail "an unknown expression still wrote outputs"
+check "portrait contradictory mu" 2 "--mu or --mu-x/--mu-y" -- "$tools/mien-portrait" --out "$work/p4" --mu 2 --mu-x 1 --mu-y 1 "$sample"
+check "portrait mu-x alone" 2 "go together" -- "$tools/mien-portrait" --out "$work/p4" --mu-x 1.5 "$sample"
+check "portrait mu out of range" 2 "out of range" -- "$tools/mien-portrait" --out "$work/p4" --mu 9 "$sample"
+check "portrait --no-stylize with filter options" 2 "contradicts" -- "$tools/mien-portrait" --out "$work/p4" --no-stylize --c2 3 "$sample"
+check "portrait --pts count" 2 "one per input" -- "$tools/mien-portrait" --out "$work/p4" --pts "$base" "$sample" "$sample"
+python3 - "$work/blank.png" <<'PY' 2>/dev/null || cp "$sample" "$work/blank.png"
+import sys, zlib, struct
+w = h = 64
+raw = b''.join(b'\x00' + b'\x80' * w for _ in range(h))
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+PY
+printf 'not an image' >"$work/text.png"
+check "portrait batch with bad inputs" 3 "$work/blank.png: landmarks: no face found" -- \
+  "$tools/mien-portrait" --out "$work/p5" --expressions happy "$work/blank.png" "$work/text.png" "$sample"
+grep -qF "$work/text.png: read: $work/text.png: not a readable image" "$work/err.txt" && ok || fail "unreadable input not reported by stage"
+[ -s "$work/p5/astronaut/happy_portrait.png" ] && ok || fail "the batch did not go on after bad inputs"
+sed -e 's/^scheme: ibug68/scheme: other68/' -e 's/^   name: ibug68/   name: other68/' "$src/models/fap_default.yml" >"$work/other.yml"
+check "table of another scheme" 2 "the table's scheme is other68" -- "$tools/mien-portrait" --out "$work/p6" --fap "$work/other.yml" "$sample"
+head -c 3000 "$src/models/fap_default.yml" >"$work/cut.yml"
+check "truncated table" 1 "$work/cut.yml" -- "$tools/mien-portrait" --out "$work/p6" --fap "$work/cut.yml" "$sample"
+mkdir -p "$work/q/neutral" && cp "$sample" "$work/q/neutral/neutral.png"
+check "portrait refuses to overwrite its input" 2 "refusing to overwrite" -- \
+  "$tools/mien-portrait" --out "$work/q" --expressions happy "$work/q/neutral/neutral.png"
+cmp -s "$sample" "$work/q/neutral/neutral.png" && ok || fail "portrait overwrote its input"
+
+echo "$passes passed, $failures failed"
+[ "$failures" = 0 ]
