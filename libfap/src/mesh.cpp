@@ -15,7 +15,7 @@ namespace {
 constexpr double kMinArea2 = 1e-6;
 // A neutral triangle thinner than this (px, its smallest height) holds no texture to mirror: the
 // lips of a closed mouth meet in such slivers, and the order of their points is noise.
-constexpr double kSliverThickness = 0.5;
+constexpr double kSliverThickness = 1.0;
 
 }  // namespace
 

@@ -51,17 +51,23 @@ cv::Scalar median_colour(const cv::Mat& image, const cv::Mat& mask) {
   return m;
 }
 
-// Within kLipColourDistance (Euclidean, 8-bit units) of the lip tone at `q`.
-constexpr double kLipColourDistance = 45.0;
-// The opening is shaded when at least this fraction of its stretched texture is lip-coloured.
-constexpr double kLipFraction = 0.5;
-bool looks_like(const cv::Mat& image, cv::Point2f q, const cv::Scalar& tone) {
+// Teeth are brighter than the lips: by more than this in luma (8-bit units).
+constexpr double kTeethLumaMargin = 35.0;
+// A neutral mouth with at least this fraction of teeth inside its outer lip contour is open.
+constexpr double kTeethFraction = 0.12;
+
+double luma(const cv::Scalar& c, int channels) {
+  return channels == 3 ? 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] : c[0];
+}
+
+// Brighter than the lip tone by kTeethLumaMargin at `q`.
+bool looks_like_teeth(const cv::Mat& image, cv::Point2f q, const cv::Scalar& lip_tone) {
   const int x = std::clamp(int(std::lround(q.x)), 0, image.cols - 1);
   const int y = std::clamp(int(std::lround(q.y)), 0, image.rows - 1);
   const uchar* px = image.ptr<uchar>(y) + x * image.channels();
-  double d2 = 0;
-  for (int c = 0; c < image.channels(); ++c) d2 += (px[c] - tone[c]) * (px[c] - tone[c]);
-  return d2 <= kLipColourDistance * kLipColourDistance;
+  cv::Scalar c;
+  for (int k = 0; k < image.channels(); ++k) c[k] = px[k];
+  return luma(c, image.channels()) > luma(lip_tone, image.channels()) + kTeethLumaMargin;
 }
 
 bool inside_triangle(const cv::Point2d& p, const cv::Point2d& a, const cv::Point2d& b,
@@ -109,18 +115,25 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
     if (x1 >= box.x && x0 <= box.x + box.width && y1 >= box.y && y0 <= box.y + box.height)
       near.push_back(int(t));
   }
-  // The lip tone: the median colour of the neutral lip band (between the contours), robust to
-  // teeth that an imprecise inner-lip fit leaves inside the band.
+  // The lip tone: the median colour just inside the neutral outer lip contour (15% of the way to
+  // the mouth's centre, 3x3 px each), which is lip even when teeth show and the inner-lip points
+  // were placed together over them.
   cv::Scalar lip_tone;
   if (outer) {
-    cv::Mat band(box.size(), CV_8U, cv::Scalar(0)), inside(box.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(band, fixed(polygon(neutral, *outer), offset), cv::Scalar(255), cv::LINE_8, 4);
-    cv::fillPoly(inside, fixed(neutral_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
-    band.setTo(0, inside);
-    lip_tone = median_colour(photo(box), band);
+    Eigen::RowVector2d centre(0, 0);
+    for (int k : outer->points) centre += neutral.points().row(k);
+    centre /= double(outer->points.size());
+    cv::Mat spots(photo.size(), CV_8U, cv::Scalar(0));
+    for (int k : outer->points) {
+      const Eigen::RowVector2d q =
+          neutral.points().row(k) + 0.15 * (centre - neutral.points().row(k));
+      cv::rectangle(spots, cv::Rect(int(std::lround(q.x())) - 1, int(std::lround(q.y())) - 1, 3, 3),
+                    cv::Scalar(255), cv::FILLED);
+    }
+    lip_tone = median_colour(photo, spots);
   }
   cv::Mat stretched(box.size(), CV_8U, cv::Scalar(0));
-  int candidates = 0, lip_like = 0;
+  int candidates = 0;
   for (int y = 0; y < box.height; ++y) {
     const uchar* o = opening.ptr<uchar>(y);
     uchar* s = stretched.ptr<uchar>(y);
@@ -138,16 +151,31 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
         if (!from_opening) {
           s[x] = 255;
           ++candidates;
-          if (!outer || looks_like(photo, q, lip_tone)) ++lip_like;
         }
         break;
       }
     }
   }
-  // Texture from outside the neutral opening is shaded when it is mostly lip. When it is mostly
-  // teeth or a dark mouth that the inner-lip landmarks missed, the warp's texture is the better
-  // picture and stays. The decision is for the whole opening: per pixel it leaves holes.
-  if (candidates == 0 || lip_like < kLipFraction * candidates) return r;
+  if (candidates == 0) return r;
+  // A neutral mouth that shows teeth although its inner-lip points were placed together (the
+  // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture and
+  // stays. The decision is for the whole mouth: made per pixel it leaves holes.
+  if (outer) {
+    cv::Mat lips_area(photo.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(lips_area, fixed(polygon(neutral, *outer), cv::Point2f(0, 0)), cv::Scalar(255),
+                 cv::LINE_8, 4);
+    int area = 0, teeth = 0;
+    const cv::Rect ob =
+        cv::boundingRect(polygon(neutral, *outer)) & cv::Rect(0, 0, photo.cols, photo.rows);
+    for (int y = ob.y; y < ob.y + ob.height; ++y)
+      for (int x = ob.x; x < ob.x + ob.width; ++x) {
+        if (!lips_area.at<uchar>(y, x)) continue;
+        ++area;
+        if (looks_like_teeth(photo, cv::Point2f(float(x), float(y)), lip_tone)) ++teeth;
+      }
+    r.teeth_fraction = area > 0 ? double(teeth) / area : 0.0;
+    if (r.teeth_fraction >= kTeethFraction) return r;
+  }
   r.shaded_pixels = cv::countNonZero(stretched);
   if (r.shaded_pixels == 0) return r;
 
@@ -193,6 +221,97 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   }
   r.applied = true;
   return r;
+}
+
+shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape& s) {
+  const shape::Contour* inner = contour_named(scheme, "inner_lips");
+  if (!inner || inner->points.size() < 4) return s;
+  const auto& idx = inner->points;
+  const int n = int(idx.size());
+  // The mouth frame: u along the corners (the contour's extreme points along the mouth), v across.
+  int a = 0, b = 0;
+  double best = -1;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double d = (s.points().row(idx[i]) - s.points().row(idx[j])).squaredNorm();
+      if (d > best) best = d, a = i, b = j;
+    }
+  const Eigen::RowVector2d o = s.points().row(idx[a]);
+  const Eigen::RowVector2d u = (s.points().row(idx[b]) - o).normalized();
+  const Eigen::RowVector2d v(-u.y(), u.x());
+  auto uv = [&](int k) {
+    const Eigen::RowVector2d d = s.points().row(idx[k]) - o;
+    return Eigen::Vector2d(d.dot(u), d.dot(v));
+  };
+  // The two chains between the corners, each as (u, v) points sorted by u.
+  std::vector<int> chain1, chain2;
+  for (int k = (a + 1) % n; k != b; k = (k + 1) % n) chain1.push_back(k);
+  for (int k = (b + 1) % n; k != a; k = (k + 1) % n) chain2.push_back(k);
+  if (chain1.empty() || chain2.empty()) return s;
+  auto mean_v = [&](const std::vector<int>& c) {
+    double m = 0;
+    for (int k : c) m += uv(k).y();
+    return m / c.size();
+  };
+  // v at `at` along a chain, the corners closing it at v = 0.
+  auto v_of = [&](const std::vector<int>& c, double at) {
+    std::vector<Eigen::Vector2d> p = {{0.0, 0.0}, uv(b)};
+    p[1].y() = 0.0;
+    for (int k : c) p.push_back(uv(k));
+    std::sort(p.begin(), p.end(), [](const auto& l, const auto& r) { return l.x() < r.x(); });
+    for (size_t i = 1; i < p.size(); ++i) {
+      if (at <= p[i].x()) {
+        const double span = p[i].x() - p[i - 1].x();
+        const double t = span > 1e-12 ? (at - p[i - 1].x()) / span : 0.0;
+        return p[i - 1].y() + t * (p[i].y() - p[i - 1].y());
+      }
+    }
+    return p.back().y();
+  };
+  // Which chain is the upper lip cannot be read from the inner points themselves (crossed, they
+  // may lie the wrong way round). The outer lips, whose halves are well apart, tell which way
+  // round the contours run: the scheme lists both in the same rotational direction. Without them,
+  // the chain on the negative-v side (v points down the face for a level mouth).
+  bool first_is_upper = mean_v(chain1) < mean_v(chain2);
+  if (const shape::Contour* outer = contour_named(scheme, "outer_lips")) {
+    const auto& op = outer->points;
+    const int m = int(op.size());
+    int left = 0, right = 0;
+    for (int k = 0; k < m; ++k) {
+      const double pu = (s.points().row(op[k]) - o).dot(u);
+      if (pu < (s.points().row(op[left]) - o).dot(u)) left = k;
+      if (pu > (s.points().row(op[right]) - o).dot(u)) right = k;
+    }
+    double forward_v = 0;  // mean v of the outer chain from its left corner onwards
+    int count = 0;
+    for (int k = (left + 1) % m; k != right; k = (k + 1) % m)
+      forward_v += (s.points().row(op[k]) - o).dot(v), ++count;
+    if (count > 0 && left != right) {
+      const bool forward_is_upper = forward_v / count < 0;
+      // chain1 runs forward from corner a; it starts at the left corner when a's u is smaller.
+      const bool a_is_left = uv(a).x() < uv(b).x();
+      first_is_upper = (a_is_left == forward_is_upper);
+    }
+  }
+  const std::vector<int>& upper = first_is_upper ? chain1 : chain2;
+  const std::vector<int>& lower = first_is_upper ? chain2 : chain1;
+  shape::Shape out = s;
+  auto move = [&](int k, double new_v) {
+    const Eigen::Vector2d p = uv(k);
+    const Eigen::RowVector2d q = o + p.x() * u + new_v * v;
+    out.set(idx[k], q.x(), q.y());
+  };
+  for (int k : upper) {
+    const Eigen::Vector2d p = uv(k);
+    const double other = v_of(lower, p.x());
+    if (p.y() > other) move(k, 0.5 * (p.y() + other));
+  }
+  for (int k : lower) {
+    const Eigen::Vector2d p = uv(k);
+    const double other = v_of(upper, p.x());
+    if (p.y() < other) move(k, 0.5 * (p.y() + other));
+  }
+  return out;
 }
 
 }  // namespace mien::fap

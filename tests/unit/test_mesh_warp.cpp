@@ -195,3 +195,39 @@ TEST(ImageSimilarity, IdenticalNoisyAndMasked) {
   c(cv::Rect(0, 0, 10, 10)).setTo(cv::Scalar::all(0));
   EXPECT_TRUE(std::isinf(masked_psnr(a, c, mask)));
 }
+
+TEST(Mouth, CrossedInnerLipsAreMadeToMeet) {
+  const shape::Shape face = test::face68();
+  // Unchanged when the lips do not cross.
+  EXPECT_EQ((uncross_inner_lips(ibug68(), face).points() - face.points()).cwiseAbs().maxCoeff(),
+            0.0);
+  // The upper inner lip 3 px below the lower one (as fitted closed mouths often are).
+  shape::Shape crossed = face;
+  for (int i : {61, 62, 63}) crossed.set(i, face.x(i), 243);
+  for (int i : {65, 66, 67}) crossed.set(i, face.x(i), 240);
+  const shape::Shape fixed = uncross_inner_lips(ibug68(), crossed);
+  for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) {
+    EXPECT_LE(fixed.y(up), fixed.y(low) + 1e-9) << up;
+    EXPECT_NEAR(fixed.y(up), 241.5, 0.6) << up;  // they meet in the middle
+    EXPECT_NEAR(fixed.x(up), face.x(up), 1e-9);
+  }
+  for (int i = 0; i < 60; ++i) EXPECT_EQ(fixed.point(i), crossed.point(i));
+}
+
+TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
+  // Red lips around white teeth, but the inner-lip points placed together (as the ASM does on
+  // smiling photos): the mouth is open already, its warped teeth stay unshaded.
+  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
+  shape::Shape face = test::face68();
+  std::vector<cv::Point> lips;
+  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  cv::rectangle(img, cv::Rect(182, 236, 36, 9), cv::Scalar(235, 240, 240), cv::FILLED);
+  for (int i : {61, 62, 63, 65, 66, 67}) face.set(i, face.x(i), 240);
+  shape::Shape open = face;
+  for (int i : {61, 62, 63}) open.set(i, face.x(i), face.y(i) - 4);
+  for (int i : {65, 66, 67}) open.set(i, face.x(i), face.y(i) + 10);
+  const Synthesis s = synthesise_expression(img, ibug68(), face, open);
+  EXPECT_FALSE(s.mouth.applied);
+  EXPECT_GE(s.mouth.teeth_fraction, 0.12);
+}

@@ -1,10 +1,10 @@
 // The opened mouth. Warping a closed mouth open stretches the thin band of lip between the inner
 // lip contours over the whole opening. The pixels of the expression's opening whose texture comes
-// from outside the neutral opening are therefore shaded instead, when that texture is mostly lip
-// (within a colour distance of the lips' median tone): with the neutral mouth's own interior
-// colour when it was open, else as an oral cavity (a dark tone of the lips, darkest in the
-// middle), with feathered edges. Pixels whose texture came from the neutral opening keep it, and so
-// does an opening whose texture is mostly teeth that the inner-lip landmarks missed.
+// from outside the neutral opening are therefore shaded instead: with the neutral mouth's own
+// interior colour when it was open, else as an oral cavity (a dark tone of the lips, darkest in
+// the middle), with feathered edges. Pixels whose texture came from the neutral opening keep it,
+// and so does a neutral mouth that shows teeth (12% or more of its outer-lip area brighter than the
+// lips' tone) although its inner-lip points were placed together.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -19,7 +19,8 @@ struct MouthFill {
   bool applied = false;
   double neutral_area = 0.0, expression_area = 0.0;  // inner-lip polygon areas, px^2
   int shaded_pixels = 0;                             // pixels of the opening shaded
-  bool cavity = false;  // shaded as a dark cavity (the neutral mouth was closed)
+  double teeth_fraction = 0.0;  // of the neutral outer-lip area: >= 0.12 means an open mouth
+  bool cavity = false;          // shaded as a dark cavity (the neutral mouth was closed)
 };
 
 // `warped` is `photo` warped by `mesh` to `expressed`. Uses the scheme's contours "inner_lips"
@@ -28,5 +29,13 @@ struct MouthFill {
 MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
                           const shape::Scheme& scheme, const shape::Shape& neutral,
                           const shape::Shape& expressed);
+
+// A closed mouth's inner lip contours meet, and a fitted or annotated shape often has them cross
+// by a pixel or two (the upper inner lip below the lower one). Such crossings fold the lip
+// triangles of any move that opens the mouth. This moves each crossing point of the "inner_lips"
+// contour to the middle between itself and the other lip (measured across the line between the
+// contour's two ends along the mouth, the corners), so that the lips meet instead of crossing.
+// Shapes without crossings, or schemes without the contour, come back unchanged.
+shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape& s);
 
 }  // namespace mien::fap
