@@ -58,8 +58,8 @@ void save_model(const std::string& path, const AsmModel& model) {
     fs << "profiles"
        << "{"
        << "kind" << to_string(po.kind) << "levels" << po.levels << "half_length" << po.half_length
-       << "search_half_length" << po.search_half_length << "face_rms_px" << po.face_rms_px
-       << "regularisation" << po.regularisation << "data"
+       << "search_half_length" << po.search_half_length << "upright" << int(po.upright)
+       << "face_rms_px" << po.face_rms_px << "regularisation" << po.regularisation << "data"
        << "[";
     for (const auto& level : model.profiles.models) {
       const int len = po.descriptor_length();
@@ -121,6 +121,8 @@ AsmModel load_model(const std::string& path) {
   po.half_length = r.integer("profiles.half_length");
   po.search_half_length = r.integer("profiles.search_half_length");
   po.face_rms_px = r.real("profiles.face_rms_px");
+  // Added without a version change: files written before it searched unrotated.
+  po.upright = !in.root()["profiles"]["upright"].empty() && r.integer("profiles.upright") != 0;
   po.regularisation = r.real("profiles.regularisation");
   try {
     po.validate();
@@ -133,8 +135,8 @@ AsmModel load_model(const std::string& path) {
                       " levels");
   }
   const int len = po.descriptor_length();
-  const bool diagonal = po.kind == ProfileKind::kPatch;
-  // kPatch stores inverse variances (one column), kNormal the full inverse covariance.
+  const bool diagonal = po.kind != ProfileKind::kNormal;
+  // kPatch and kHog store inverse variances (one column), kNormal the full inverse covariance.
   const int cov_rows = len, cov_cols = diagonal ? 1 : len;
   for (int l = 0; l < po.levels; ++l) {
     const Reader lr(data[l], path);

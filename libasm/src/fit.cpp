@@ -30,6 +30,7 @@ void FitOptions::validate() const {
   if (!(tolerance_px > 0.0)) bad("tolerance_px (> 0)", tolerance_px);
   if (!(k_sigma > 0.0)) bad("k_sigma (> 0)", k_sigma);
   if (!(huber_px > 0.0)) bad("huber_px (> 0)", huber_px);
+  if (!(prior_px >= 0.0)) bad("prior_px (>= 0)", prior_px);
   if (search_half_length < 0 || search_half_length > 30)
     bad("search_half_length (0..30)", search_half_length);
   if (levels < 0 || levels > 6) bad("levels (0..6)", levels);
@@ -48,22 +49,30 @@ Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource sour
 namespace {
 
 // Best offset for every point: the paper's fitting step 2 (along the normal for kNormal
-// profiles, over a square of offsets for kPatch descriptors).
+// profiles, over a square of offsets for the 2D descriptors).
 Shape suggest_points(const ProfileModel& pm, int level, const cv::Mat& image,
-                     const GradientImage* gradients, const Shape& x, const Scheme& scheme, int m) {
+                     const FeatureImage* features, const Shape& x, const Scheme& scheme, int m) {
   const int k = pm.options.half_length;
   Shape y(x.size());
-  if (pm.options.kind == ProfileKind::kPatch) {
-    Eigen::VectorXd g(pm.options.descriptor_length());
+  if (pm.options.kind != ProfileKind::kNormal) {
+    // Single precision and a fused diagonal Mahalanobis distance: the search's inner loop.
+    const int len = pm.options.descriptor_length();
+    std::vector<float> g(len), mean(len), icov(len);
     for (int i = 0; i < x.size(); ++i) {
       const PointProfileModel& model = pm.models[level][i];
+      for (int j = 0; j < len; ++j)
+        mean[j] = float(model.mean[j]), icov[j] = float(model.inverse_cov(j, 0));
       const int cx = int(std::lround(x.x(i))), cy = int(std::lround(x.y(i)));
-      double best = std::numeric_limits<double>::infinity();
+      float best = std::numeric_limits<float>::infinity();
       int bx = 0, by = 0;
       for (int dy = -m; dy <= m; ++dy) {
         for (int dx = -m; dx <= m; ++dx) {
-          patch_descriptor(*gradients, cx + dx, cy + dy, k, g.data());
-          const double d = model.mahalanobis(g);
+          describe(*features, cx + dx, cy + dy, k, g.data());
+          float d = 0.f;
+          for (int j = 0; j < len; ++j) {
+            const float e = g[j] - mean[j];
+            d += e * e * icov[j];
+          }
           if (d < best) best = d, bx = dx, by = dy;
         }
       }
@@ -95,8 +104,6 @@ Shape suggest_points(const ProfileModel& pm, int level, const cv::Mat& image,
 // Each search iteration moves the points a little: a few warm-started Gauss-Newton steps suffice.
 constexpr int kRobustIterations = 5;
 
-Similarity scaled(const Similarity& s, double f) { return {s.a * f, s.b * f, s.tx * f, s.ty * f}; }
-
 }  // namespace
 
 FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
@@ -109,41 +116,51 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
   if (!start.all_finite()) throw InvalidArgument("fit: start shape has non-finite points");
   const ProfileModel& pm = model.profiles;
   const ShapeModel& sm = model.shape_model;
-  const WorkingFrame frame = make_working_frame(gray, start, pm.options.face_rms_px);
   const int levels = options.levels > 0 ? std::min(options.levels, pm.n_levels()) : pm.n_levels();
-  const std::vector<cv::Mat> pyr = build_pyramid(frame.image, levels);
   const int m =
       options.search_half_length > 0 ? options.search_half_length : pm.options.search_half_length;
   const Eigen::VectorXd limits = sm.bounds(options.bound, options.k_sigma);
-
   const int top = levels - 1;
-  const Shape start_top(Points(frame.to_working(start).points() / double(1 << top)));
-  ClassicFit init = fit_shape_classic(sm, start_top, limits);
-  Similarity pose = init.pose;
-  Eigen::VectorXd b = init.b;
-  Shape x = pose.apply(sm.reconstruct(b));
 
+  // Each level searches in a frame made from the current estimate: scaled to the model's face
+  // size and, for upright models, turned so that the estimated eye line is level.
+  Shape estimate = start;  // image coordinates
+  WorkingFrame frame;
+  Similarity pose;
+  Eigen::VectorXd b;
+  Shape x;
   FitResult r;
   double move = 0.0;
   bool converged = false;
   for (int level = top; level >= 0; --level) {
-    if (level != top) {
-      pose = scaled(pose, 2.0);
-      x = pose.apply(sm.reconstruct(b));
+    const double roll = pm.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
+    frame = make_working_frame(gray, estimate, pm.options.face_rms_px, roll);
+    const std::vector<cv::Mat> pyr = build_pyramid(frame.image, level + 1);
+    const Shape at_level(Points(frame.to_working(estimate).points() / double(1 << level)));
+    if (level == top) {
+      const ClassicFit init = fit_shape_classic(sm, at_level, limits);
+      pose = init.pose;
+      b = init.b;
+    } else {
+      // Keep b; the pose is the estimate's in the new frame.
+      pose = align_similarity(sm.reconstruct(b), at_level);
     }
-    GradientImage gradients;
-    if (pm.options.kind == ProfileKind::kPatch) gradients = gradient_image(pyr[level]);
+    x = pose.apply(sm.reconstruct(b));
+    FeatureImage features;
+    if (pm.options.kind != ProfileKind::kNormal)
+      features = feature_image(pm.options.kind, pyr[level], pm.options.half_length);
     int it = 0;
     converged = false;
     while (it < options.max_iterations) {
       ++it;
-      const Shape y = suggest_points(pm, level, pyr[level], &gradients, x, model.scheme, m);
+      const Shape y = suggest_points(pm, level, pyr[level], &features, x, model.scheme, m);
       if (options.method == ShapeFitMethod::kClassic) {
         const ClassicFit c = fit_shape_classic(sm, y, limits);
         pose = c.pose;
         b = c.b;
       } else {
-        fit_shape_robust(sm, y, limits, options.huber_px, pose, b, kRobustIterations);
+        fit_shape_robust(sm, y, limits, options.huber_px, pose, b, kRobustIterations,
+                         options.prior_px);
       }
       const Shape next = pose.apply(sm.reconstruct(b));
       move = mean_point_distance(next, x) * (1 << level);
@@ -153,10 +170,11 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
         break;
       }
     }
+    estimate = frame.to_image(Shape(Points(x.points() * double(1 << level))));
     r.level_iterations.push_back(it);
     r.iterations += it;
   }
-  r.shape = frame.to_image(x);
+  r.shape = estimate;
   r.b = b;
   r.mean_move_px = move / frame.scale;
   r.status = converged ? FitStatus::kConverged : FitStatus::kMaxIterations;

@@ -1,6 +1,7 @@
 #include "mien/shape/profile.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -9,17 +10,36 @@
 
 namespace mien::shape {
 
-const char* to_string(ProfileKind k) { return k == ProfileKind::kNormal ? "normal" : "patch"; }
+const char* to_string(ProfileKind k) {
+  switch (k) {
+    case ProfileKind::kNormal:
+      return "normal";
+    case ProfileKind::kPatch:
+      return "patch";
+    case ProfileKind::kHog:
+      return "hog";
+  }
+  return "?";
+}
 
 ProfileKind profile_kind_from_string(const std::string& s) {
   if (s == "normal") return ProfileKind::kNormal;
   if (s == "patch") return ProfileKind::kPatch;
-  throw InvalidArgument("profile kind: unknown value '" + s + "' (normal, patch)");
+  if (s == "hog") return ProfileKind::kHog;
+  throw InvalidArgument("profile kind: unknown value '" + s + "' (normal, patch, hog)");
 }
 
 int ProfileOptions::descriptor_length() const {
   const int side = 2 * half_length + 1;
-  return kind == ProfileKind::kNormal ? side : 2 * side * side;
+  switch (kind) {
+    case ProfileKind::kNormal:
+      return side;
+    case ProfileKind::kPatch:
+      return 2 * side * side;
+    case ProfileKind::kHog:
+      return kHogCells * kHogCells * kHogBins;
+  }
+  return 0;
 }
 
 void ProfileOptions::validate() const {
@@ -138,14 +158,47 @@ double PointProfileModel::mahalanobis(const Eigen::VectorXd& g) const {
   return d.dot(inverse_cov * d);
 }
 
-GradientImage gradient_image(const cv::Mat& level_image) {
-  GradientImage g;
-  cv::Sobel(level_image, g.gx, CV_32F, 1, 0, 3, 0.125);
-  cv::Sobel(level_image, g.gy, CV_32F, 0, 1, 3, 0.125);
-  return g;
+FeatureImage feature_image(ProfileKind kind, const cv::Mat& level_image, int k) {
+  if (kind == ProfileKind::kNormal)
+    throw InvalidArgument("feature_image: 1D profiles read the image itself");
+  FeatureImage f;
+  f.kind = kind;
+  cv::Sobel(level_image, f.gx, CV_32F, 1, 0, 3, 0.125);
+  cv::Sobel(level_image, f.gy, CV_32F, 0, 1, 3, 0.125);
+  if (kind == ProfileKind::kPatch) return f;
+  // Magnitude split linearly between the two nearest of kHogBins signed orientations, written
+  // straight into an interleaved kHogBins-channel image (every bin of every pixel is set).
+  const int h = level_image.rows, w = level_image.cols;
+  cv::Mat mag, angle;
+  cv::cartToPolar(f.gx, f.gy, mag, angle);  // angle in [0, 2 pi), vectorised
+  cv::Mat binned(h, w * kHogBins, CV_32F);
+  const float per_bin = float(kHogBins / (2 * CV_PI));
+  for (int y = 0; y < h; ++y) {
+    const float* m = mag.ptr<float>(y);
+    const float* a = angle.ptr<float>(y);
+    float* out = binned.ptr<float>(y);
+    for (int x = 0; x < w; ++x, out += kHogBins) {
+      for (int b = 0; b < kHogBins; ++b) out[b] = 0.f;
+      const float pos = a[x] * per_bin;
+      const int b0 = int(pos);
+      const float t = pos - float(b0);
+      out[b0 % kHogBins] += m[x] * (1.f - t);
+      out[(b0 + 1) % kHogBins] += m[x] * t;
+    }
+  }
+  // Sum every cell-sized square (anchor at its top-left; outside the image counts as empty).
+  f.cell = hog_cell_size(k);
+  cv::Mat cells;
+  cv::boxFilter(binned.reshape(kHogBins), cells, -1, cv::Size(f.cell, f.cell), cv::Point(0, 0),
+                false, cv::BORDER_CONSTANT);
+  f.cells = cells.reshape(1);
+  return f;
 }
 
-void patch_descriptor(const GradientImage& g, int cx, int cy, int k, double* out) {
+namespace {
+
+template <typename T>
+void patch_descriptor(const FeatureImage& g, int cx, int cy, int k, T* out) {
   const int w = g.gx.cols, h = g.gx.rows;
   double sq = 0.0;
   int o = 0;
@@ -165,11 +218,68 @@ void patch_descriptor(const GradientImage& g, int cx, int cy, int k, double* out
   for (int i = 0; i < o; ++i) out[i] *= inv;
 }
 
+// Single precision throughout: the search calls this for every candidate of every point.
+void hog_descriptor(const FeatureImage& f, int cx, int cy, float* out) {
+  const int cell = f.cell;
+  const int w = f.gx.cols, h = f.gx.rows;
+  const int x0 = cx - 2 * cell, y0 = cy - 2 * cell;
+  float* o = out;
+  float sq = 0.f;
+  for (int cyi = 0; cyi < kHogCells; ++cyi) {
+    const int ya = y0 + cyi * cell;
+    const bool row_in = ya >= 0 && ya < h;
+    const float* row = row_in ? f.cells.ptr<float>(ya) : nullptr;
+    for (int cxi = 0; cxi < kHogCells; ++cxi, o += kHogBins) {
+      const int xa = x0 + cxi * cell;
+      if (!row_in || xa < 0 || xa >= w) {
+        for (int b = 0; b < kHogBins; ++b) o[b] = 0.f;
+        continue;
+      }
+      const float* v = row + xa * kHogBins;
+      for (int b = 0; b < kHogBins; ++b) {
+        o[b] = v[b];
+        sq += v[b] * v[b];
+      }
+    }
+  }
+  // SIFT's normalisation: unit length, clip at 0.2, unit length again.
+  constexpr int n = kHogCells * kHogCells * kHogBins;
+  const float inv = 1.f / std::sqrt(sq + 1e-12f);
+  float sq2 = 0.f;
+  for (int i = 0; i < n; ++i) {
+    const float v = std::min(out[i] * inv, 0.2f);
+    out[i] = v;
+    sq2 += v * v;
+  }
+  const float inv2 = 1.f / std::sqrt(sq2 + 1e-12f);
+  for (int i = 0; i < n; ++i) out[i] *= inv2;
+}
+
+}  // namespace
+
+void describe(const FeatureImage& f, int cx, int cy, int k, double* out) {
+  if (f.kind == ProfileKind::kHog) {
+    float v[kHogCells * kHogCells * kHogBins];
+    hog_descriptor(f, cx, cy, v);
+    for (int i = 0; i < kHogCells * kHogCells * kHogBins; ++i) out[i] = v[i];
+  } else {
+    patch_descriptor(f, cx, cy, k, out);
+  }
+}
+
+void describe(const FeatureImage& f, int cx, int cy, int k, float* out) {
+  if (f.kind == ProfileKind::kHog) {
+    hog_descriptor(f, cx, cy, out);
+  } else {
+    patch_descriptor(f, cx, cy, k, out);
+  }
+}
+
 ProfileModel build_profile_model(const std::vector<std::vector<Eigen::MatrixXd>>& samples,
                                  const ProfileOptions& options) {
   options.validate();
   const int len = options.descriptor_length();
-  const bool diagonal = options.kind == ProfileKind::kPatch;
+  const bool diagonal = options.kind != ProfileKind::kNormal;
   ProfileModel pm;
   pm.options = options;
   for (const auto& level : samples) {

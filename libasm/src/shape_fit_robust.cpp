@@ -1,5 +1,6 @@
 // eq (4) with the parameter bounds of the paper's fitting step 3, solved as a bounded robust least
-// squares problem: min over pose, b of sum_i huber(|T(mean_i + P_i b) - y_i|^2), |b_j| <= limit_j.
+// squares problem: min over pose, b of sum_i huber(|T(mean_i + P_i b) - y_i|^2), |b_j| <= limit_j,
+// optionally with the Gaussian prior sum_j (sigma b_j)^2 / lambda_j of a MAP fit.
 #include <ceres/ceres.h>
 
 #include "mien/error.hpp"
@@ -48,11 +49,37 @@ class PointResidual : public ceres::CostFunction {
   double target_x_, target_y_;
 };
 
+// The Gaussian shape prior of a MAP fit: r_j = sigma * b_j / sqrt(lambda_j). With point residuals
+// in pixels, sigma is the point noise (px) at which the prior weighs as much as the image evidence.
+class PriorResidual : public ceres::CostFunction {
+ public:
+  PriorResidual(const ShapeModel& model, double sigma) : model_(model), sigma_(sigma) {
+    set_num_residuals(model.n_modes());
+    mutable_parameter_block_sizes()->push_back(model.n_modes());
+  }
+
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    const int t = model_.n_modes();
+    for (int j = 0; j < t; ++j) {
+      const double w = sigma_ / std::sqrt(std::max(model_.eigenvalues(j), 1e-300));
+      residuals[j] = w * params[0][j];
+      if (jacobians && jacobians[0]) {
+        for (int k = 0; k < t; ++k) jacobians[0][j * t + k] = j == k ? w : 0.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const ShapeModel& model_;
+  double sigma_;
+};
+
 }  // namespace
 
 void fit_shape_robust(const ShapeModel& model, const Shape& target, const Eigen::VectorXd& limits,
-                      double huber_scale, Similarity& pose, Eigen::VectorXd& b,
-                      int max_iterations) {
+                      double huber_scale, Similarity& pose, Eigen::VectorXd& b, int max_iterations,
+                      double prior_px) {
   if (target.size() != model.n_points()) {
     throw InvalidArgument("fit_shape_robust: target has " + std::to_string(target.size()) +
                           " points, the model " + std::to_string(model.n_points()));
@@ -69,6 +96,8 @@ void fit_shape_robust(const ShapeModel& model, const Shape& target, const Eigen:
     problem.AddResidualBlock(new PointResidual(model, i, target.x(i), target.y(i)),
                              new ceres::HuberLoss(huber_scale), p, b.data());
   }
+  if (prior_px > 0.0)
+    problem.AddResidualBlock(new PriorResidual(model, prior_px), nullptr, b.data());
   for (int j = 0; j < t; ++j) {
     if (std::isfinite(limits(j))) {
       b(j) = std::clamp(b(j), -limits(j), limits(j));

@@ -40,7 +40,8 @@ std::string utc_now() {
 std::vector<Eigen::MatrixXd> sample_training_profiles(const cv::Mat& gray, const Shape& shape,
                                                       const Scheme& scheme,
                                                       const ProfileOptions& po) {
-  const WorkingFrame frame = make_working_frame(gray, shape, po.face_rms_px);
+  const WorkingFrame frame =
+      make_working_frame(gray, shape, po.face_rms_px, po.upright ? eye_roll(shape, scheme) : 0.0);
   const std::vector<cv::Mat> pyr = build_pyramid(frame.image, po.levels);
   const Shape working = frame.to_working(shape);
   const int len = po.descriptor_length();
@@ -50,11 +51,11 @@ std::vector<Eigen::MatrixXd> sample_training_profiles(const cv::Mat& gray, const
   for (int l = 0; l < po.levels; ++l) {
     const Shape at_level(Points(working.points() / double(1 << l)));
     Eigen::MatrixXd rows(shape.size(), len);
-    if (po.kind == ProfileKind::kPatch) {
-      const GradientImage g = gradient_image(pyr[l]);
+    if (po.kind != ProfileKind::kNormal) {
+      const FeatureImage f = feature_image(po.kind, pyr[l], po.half_length);
       for (int p = 0; p < shape.size(); ++p) {
-        patch_descriptor(g, int(std::lround(at_level.x(p))), int(std::lround(at_level.y(p))),
-                         po.half_length, patch.data());
+        describe(f, int(std::lround(at_level.x(p))), int(std::lround(at_level.y(p))),
+                 po.half_length, patch.data());
         rows.row(p) = patch.transpose();
       }
     } else {
@@ -97,7 +98,7 @@ std::string TrainOptions::describe() const {
     << " levels=" << profile.levels << " half_length=" << profile.half_length
     << " search_half_length=" << profile.search_half_length
     << " face_rms_px=" << profile.face_rms_px << " regularisation=" << profile.regularisation
-    << " mirror=" << mirror << " cascade=" << detector.cascade;
+    << " upright=" << profile.upright << " mirror=" << mirror << " cascade=" << detector.cascade;
   return o.str();
 }
 

@@ -1,53 +1,68 @@
 #include "mien/shape/working_frame.hpp"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "mien/error.hpp"
 
 namespace mien::shape {
 
-// cv::resize maps pixel centres as x_dst = scale (x_src + 0.5) - 0.5.
-Shape WorkingFrame::to_working(const Shape& s) const {
-  Points p = s.points();
-  p.col(0).array() = scale * (p.col(0).array() - origin.x + 0.5) - 0.5;
-  p.col(1).array() = scale * (p.col(1).array() - origin.y + 0.5) - 0.5;
-  return Shape(std::move(p));
-}
-
-Shape WorkingFrame::to_image(const Shape& s) const {
-  Points p = s.points();
-  p.col(0).array() = (p.col(0).array() + 0.5) / scale - 0.5 + origin.x;
-  p.col(1).array() = (p.col(1).array() + 0.5) / scale - 0.5 + origin.y;
-  return Shape(std::move(p));
+double eye_roll(const Shape& s, const Scheme& scheme) {
+  if (scheme.outer_eye_corners.size() != 2) return 0.0;
+  const int a = scheme.outer_eye_corners[0], b = scheme.outer_eye_corners[1];
+  if (a >= s.size() || b >= s.size()) return 0.0;
+  return std::atan2(s.y(b) - s.y(a), s.x(b) - s.x(a));
 }
 
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
-                                double margin) {
+                                double roll, double margin) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("make_working_frame: needs a non-empty 8-bit grey image");
   }
   const double rms = estimate.rms_radius();
-  if (!(rms > 1e-3) || !estimate.all_finite()) {
+  if (!(rms > 1e-3) || !estimate.all_finite() || !std::isfinite(roll)) {
     throw InvalidArgument("make_working_frame: degenerate estimate (RMS radius " +
                           std::to_string(rms) + ")");
   }
   const cv::Rect2d box = estimate.bounding_box();
-  const double grow = margin * std::max(box.width, box.height);
-  cv::Rect crop(cv::Point(int(std::floor(box.x - grow)), int(std::floor(box.y - grow))),
-                cv::Point(int(std::ceil(box.x + box.width + grow)) + 1,
-                          int(std::ceil(box.y + box.height + grow)) + 1));
-  crop &= cv::Rect(0, 0, gray.cols, gray.rows);
-  if (crop.width < 2 || crop.height < 2) {
+  if (box.x + box.width < 0 || box.y + box.height < 0 || box.x > gray.cols || box.y > gray.rows) {
     throw InvalidArgument("make_working_frame: the estimate lies outside the image");
   }
   WorkingFrame f;
   f.scale = face_rms_px / rms;
-  f.origin = {double(crop.x), double(crop.y)};
-  // With an empty dsize cv::resize keeps fx, fy as the exact coordinate scale.
-  cv::Mat resized;
-  cv::resize(gray(crop), resized, cv::Size(), f.scale, f.scale,
-             f.scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  resized.convertTo(f.image, CV_32F);
+  // Rotate and scale about the origin, then shift the grown box of the estimate to (0, 0).
+  f.to_frame = Similarity::from_scale_rotation(f.scale, -roll, 0.0, 0.0);
+  const cv::Rect2d turned = f.to_frame.apply(estimate).bounding_box();
+  const double grow = margin * std::max(turned.width, turned.height);
+  f.to_frame.tx = -(turned.x - grow);
+  f.to_frame.ty = -(turned.y - grow);
+  const cv::Size size(int(std::ceil(turned.width + 2 * grow)) + 1,
+                      int(std::ceil(turned.height + 2 * grow)) + 1);
+  // Downscaling: smooth first so that the resampling does not alias (sigma of half a working
+  // pixel in image pixels), on the image region the frame reads.
+  const Similarity back = f.to_frame.inverse();
+  cv::Rect2d src_box;
+  for (const cv::Point2d corner :
+       {cv::Point2d(0, 0), cv::Point2d(size.width, 0), cv::Point2d(0, size.height),
+        cv::Point2d(size.width, size.height)}) {
+    const Eigen::RowVector2d p = back.apply(Eigen::RowVector2d(corner.x, corner.y));
+    const cv::Rect2d pt(p.x(), p.y(), 1, 1);
+    src_box = src_box.area() == 0 ? pt : (src_box | pt);
+  }
+  cv::Rect src = cv::Rect(cv::Point(int(std::floor(src_box.x)) - 2, int(std::floor(src_box.y)) - 2),
+                          cv::Point(int(std::ceil(src_box.x + src_box.width)) + 2,
+                                    int(std::ceil(src_box.y + src_box.height)) + 2)) &
+                 cv::Rect(0, 0, gray.cols, gray.rows);
+  cv::Mat region;
+  gray(src).convertTo(region, CV_32F);
+  if (f.scale < 1.0) cv::GaussianBlur(region, region, cv::Size(), 0.5 / f.scale);
+  // The affine from region pixels to working pixels.
+  Similarity region_to_frame = f.to_frame;
+  region_to_frame.tx += f.to_frame.a * src.x - f.to_frame.b * src.y;
+  region_to_frame.ty += f.to_frame.b * src.x + f.to_frame.a * src.y;
+  const cv::Matx23d m(region_to_frame.a, -region_to_frame.b, region_to_frame.tx, region_to_frame.b,
+                      region_to_frame.a, region_to_frame.ty);
+  cv::warpAffine(region, f.image, m, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return f;
 }
 

@@ -39,7 +39,7 @@ TEST(HelenAsm, HeldOutErrorFromTheTrueBox) {
   const ErrorSummary s0 = summarise_errors(start_errors), s1 = summarise_errors(fit_errors);
   std::cout << "HELEN held-out (250 train, 40 test, true box): start NME " << s0.mean
             << ", fitted NME " << s1.mean << " (median " << s1.median << ")\n";
-  // Measured 0.09-0.10 with this configuration; the search must clearly improve on its start.
-  EXPECT_LT(s1.mean, 0.12);
+  // The search must clearly improve on its start.
+  EXPECT_LT(s1.mean, 0.07);  // the target; measured 0.053 (2026-12-14)
   EXPECT_LT(s1.mean, 0.75 * s0.mean);
 }

@@ -71,7 +71,8 @@ TrainOptions star_options(ProfileKind kind) {
   o.profile.kind = kind;
   o.profile.face_rms_px = 30;
   o.profile.levels = 2;
-  o.profile.search_half_length = kind == ProfileKind::kPatch ? 3 : 5;
+  o.profile.search_half_length = kind == ProfileKind::kNormal ? 5 : 3;
+  o.profile.half_length = kind == ProfileKind::kHog ? 8 : 4;  // hog: 4x4 cells of 4 px
   o.shape.variance_kept = 0.99;
   o.threads = 2;
   return o;
@@ -117,7 +118,8 @@ TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars,
-                         ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch),
+                         ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch,
+                                           ProfileKind::kHog),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(AsmModelFile, RoundTripGivesTheSameFit) {

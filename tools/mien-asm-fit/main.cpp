@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
                            "convergence: mean move in level pixels")(
       "huber", po::value(&fo.huber_px)->default_value(fo.huber_px),
       "Huber scale of the robust fit (level pixels)")(
+      "prior", po::value(&fo.prior_px)->default_value(fo.prior_px),
+      "robust fit: Gaussian shape prior, as the point noise in level pixels at which it weighs as "
+      "much as the image (0: bounds only, the paper's)")(
       "search-half-length", po::value(&fo.search_half_length)->default_value(0),
       "search offsets -m..m (0: the model's)")("report", po::value(&report_path),
                                                "write per-image status and timings as JSON here");

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   cli::CommonOptions common;
   TrainOptions opt;
   std::vector<std::string> data;
-  std::string out, scheme_name = "ibug68", report_path, profile_kind = "patch";
+  bool no_upright = false;
+  std::string out, scheme_name = "ibug68", report_path, profile_kind = "hog";
   po::options_description desc("Options");
   desc.add_options()("data", po::value(&data)->composing(),
                      "training images: a folder of images with same-stem .pts, a list file, or an "
@@ -30,9 +31,10 @@ int main(int argc, char** argv) {
       "max-modes", po::value(&opt.shape.max_modes)->default_value(opt.shape.max_modes),
       "cap on shape modes (0: none)")(
       "profile", po::value(&profile_kind)->default_value(profile_kind),
-      "what the search matches: patch (2D gradient patches) or normal (the paper's 1D normal "
-      "profiles)")("levels", po::value(&opt.profile.levels)->default_value(opt.profile.levels),
-                   "image pyramid levels")(
+      "what the search matches: hog (orientation histograms), patch (2D gradient patches) or "
+      "normal (the paper's 1D normal profiles)")(
+      "levels", po::value(&opt.profile.levels)->default_value(opt.profile.levels),
+      "image pyramid levels")(
       "profile-half-length",
       po::value(&opt.profile.half_length)->default_value(opt.profile.half_length),
       "k: profiles have 2k+1 samples")(
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
       po::value(&opt.profile.regularisation)->default_value(opt.profile.regularisation),
       "profile covariance ridge, times the mean variance")(
       "mirror", po::bool_switch(&opt.mirror), "also train on every image flipped left-right")(
+      "no-upright", po::bool_switch(&no_upright),
+      "sample the descriptors unrotated (default: in a frame where the eye line is level)")(
       "cascade", po::value(&opt.detector.cascade)->default_value(opt.detector.cascade),
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
       "report", po::value(&report_path), "also write the training report as JSON here");
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
         if (out.empty()) throw cli::UsageError("--out is required");
         opt.threads = common.threads;
         opt.profile.kind = profile_kind_from_string(profile_kind);
+        opt.profile.upright = !no_upright;
         opt.producer = cli::version_string(tool);
         opt.validate();
         const Scheme scheme = find_scheme(scheme_name);

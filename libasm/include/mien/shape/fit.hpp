@@ -25,7 +25,10 @@ struct FitOptions {
   BoundRule bound = BoundRule::kThreeSigma;
   double k_sigma = 3.0;  // for kThreeSigma
   ShapeFitMethod method = ShapeFitMethod::kRobust;
-  double huber_px = 2.0;       // Huber scale of the robust fit, in level pixels
+  double huber_px = 2.0;  // Huber scale of the robust fit, in level pixels
+  // Robust fit: weight of the Gaussian shape prior, as the point noise (level px) at which it
+  // weighs as much as the image; 0: bounds only (the paper's constraint; docs/design-notes.md).
+  double prior_px = 5.0;
   int search_half_length = 0;  // 0: the model's
   int levels = 0;              // 0: all of the model's levels
   void validate() const;
@@ -49,8 +52,9 @@ Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource sour
 
 // The constrained fit alone (exposed for tests): pose and b with pose(mean + P b) ~ target, b
 // bounded by `limits`, starting from (pose, b).
+// prior_px > 0 adds the Gaussian shape prior sum_j (prior_px b_j)^2 / lambda_j (a MAP fit).
 void fit_shape_robust(const ShapeModel& model, const Shape& target, const Eigen::VectorXd& limits,
                       double huber_scale, Similarity& pose, Eigen::VectorXd& b,
-                      int max_iterations = 20);
+                      int max_iterations = 20, double prior_px = 0.0);
 
 }  // namespace mien::shape

@@ -1,25 +1,33 @@
 // The search and the training both run on a crop of the image rescaled so that the face has a
-// fixed size (ProfileOptions::face_rms_px): profile models are then independent of photo size.
+// fixed size (ProfileOptions::face_rms_px) and, optionally, rotated so that the face is upright
+// (its outer eye corners level): profile models are then independent of photo size and head roll.
 #pragma once
 
 #include <opencv2/core/mat.hpp>
 
+#include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
+#include "mien/shape/similarity.hpp"
 
 namespace mien::shape {
 
 struct WorkingFrame {
-  double scale = 1.0;  // working pixels per image pixel
-  cv::Point2d origin;  // image coordinates of the crop's top-left pixel
-  cv::Mat image;       // CV_32F grey crop at the working resolution
+  Similarity to_frame;  // image coordinates -> working coordinates
+  double scale = 1.0;   // working pixels per image pixel
+  cv::Mat image;        // CV_32F grey crop at the working resolution
 
-  Shape to_working(const Shape& s) const;
-  Shape to_image(const Shape& s) const;
+  Shape to_working(const Shape& s) const { return to_frame.apply(s); }
+  Shape to_image(const Shape& s) const { return to_frame.inverse().apply(s); }
 };
 
 // A crop around `estimate` (its box grown by `margin` times its larger side on every side),
-// rescaled so that the estimate's RMS radius becomes face_rms_px. `gray` is 8-bit.
+// rescaled so that the estimate's RMS radius becomes face_rms_px and rotated by -roll (radians).
+// `gray` is 8-bit.
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
-                                double margin = 0.35);
+                                double roll = 0.0, double margin = 0.35);
+
+// The head roll of a shape: the angle of the line through its outer eye corners (0 when the scheme
+// names none).
+double eye_roll(const Shape& s, const Scheme& scheme);
 
 }  // namespace mien::shape
