@@ -347,12 +347,41 @@ int eval_warp(int argc, char** argv) {
         mien::write_text_atomically(out + "/cases.csv", cases_csv.str());
         mien::write_text_atomically(out + "/summary.csv", summary_csv.str());
         mien::write_text_atomically(out + "/report.json", j.dump(2) + "\n");
+        // With several mu: the error against the real expression (all points, over the no-change
+        // error) as a function of mu, one curve per expression.
+        if (mus.size() > 1) {
+          std::map<std::string, cli::Curve> curves;
+          double y_max = 1.0, x_min = 1e9, x_max = -1e9;
+          for (const auto& [key, m] : sums) {
+            const auto& [expr, mx, my] = key;
+            const double x = mx;  // mu_x (mu_y differs only with --mu-x/--mu-y pairs)
+            const double ratio = m.e.at("all") / std::max(1e-12, m.b.at("all"));
+            cli::Curve& c = curves[expr];
+            c.label = expr;
+            c.x.push_back(x);
+            c.y.push_back(ratio);
+            y_max = std::max(y_max, ratio);
+            x_min = std::min(x_min, x), x_max = std::max(x_max, x);
+          }
+          std::vector<cli::Curve> list;
+          for (auto& [_, c] : curves) list.push_back(c);
+          cli::PlotSpec spec;
+          spec.title = "synthesised vs real expression, leave one subject out";
+          spec.x_label = "exaggeration mu (mu_x)";
+          spec.y_label = "landmark error / no-change error (all points)";
+          spec.x_min = x_min;
+          spec.x_max = x_max > x_min ? x_max : x_min + 1;
+          spec.y_min = 0.0;
+          spec.y_max = std::ceil(y_max * 5) / 5;
+          cli::write_png(out + "/mu.png", cli::plot_curves(list, spec));
+        }
         std::vector<const Scored*> rows;
         for (const auto& s : scored)
           if (s.error.empty() && int(rows.size()) < sheet_rows) rows.push_back(&s);
         if (!rows.empty()) cli::write_png(out + "/sheet.png", contact_sheet(rows));
         std::cout << "wrote " << out << "/{report.json,cases.csv,summary.csv"
-                  << (rows.empty() ? "" : ",sheet.png") << "}\n";
+                  << (rows.empty() ? "" : ",sheet.png") << (mus.size() > 1 ? ",mu.png" : "")
+                  << "}\n";
         for (const auto& s : scored)
           if (!s.error.empty())
             std::cerr << "mien-eval: " << s.c.subject << " " << s.c.expression << ": " << s.error

@@ -63,6 +63,40 @@ void print_learned(const FapTable& t) {
   }
 }
 
+// Table 1 as CSV: fap, name, control points (0-based, the paper's ranges), fapu, axis.
+std::string table1_csv(const mien::shape::Scheme& scheme) {
+  std::ostringstream out;
+  out << "fap,name,control_points,fapu,axis\n";
+  for (const auto& g : scheme.fap_groups) {
+    out << g.id << "," << g.name << ",\"" << cli::format_points(g.points) << "\"," << g.fapu << ","
+        << (g.axis == "x" ? "X" : "Y") << "\n";
+  }
+  return out.str();
+}
+
+// The learned T per expression and group: mean |T| over the group's points along its axis, the
+// mean spread over subjects, and the mean signed T.
+std::string groups_csv(const FapTable& t) {
+  std::ostringstream out;
+  out << "expression,subjects,fap,group,axis,unit,mean_abs_t,mean_t,mean_spread\n";
+  for (const auto& e : t.expressions) {
+    for (const auto& g : t.scheme.fap_groups) {
+      double m = 0, a = 0, sp = 0;
+      for (int p : g.points) {
+        const double v = g.axis == "x" ? e.tx[p] : e.ty[p];
+        m += v, a += std::abs(v);
+        sp += g.axis == "x" ? e.spread_x[p] : e.spread_y[p];
+      }
+      const double n = double(g.points.size());
+      const std::string unit =
+          g.axis == "x" ? t.units.x[g.points.front()] : t.units.y[g.points.front()];
+      out << e.name << "," << e.n_subjects << "," << g.id << "," << g.name << "," << g.axis << ","
+          << unit << "," << a / n << "," << m / n << "," << sp / n << "\n";
+    }
+  }
+  return out.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,7 +108,8 @@ int main(int argc, char** argv) {
   cli::CommonOptions common;
   std::vector<std::string> sets;
   std::string layout = "auto", model_path = cli::default_asm_model(), scheme_name = "ibug68", out,
-              rule = "mean-shape", fapu = "paper", expressions, report_path;
+              rule = "mean-shape", fapu = "paper", expressions, report_path, table1_path,
+              groups_path;
   LearnOptions lo;
   bool show_sources = false;
   po::options_description desc("Options");
@@ -99,13 +134,23 @@ int main(int argc, char** argv) {
       "fewest subjects an expression needs")(
       "sources", po::bool_switch(&show_sources),
       "print where each image's landmarks came from (.pts or fitted)")(
-      "report", po::value(&report_path), "also write per-image sources and skips as JSON");
+      "report", po::value(&report_path), "also write per-image sources and skips as JSON")(
+      "table1", po::value(&table1_path),
+      "write the scheme's Table 1 as CSV (alone, without --set, it only does that)")(
+      "groups", po::value(&groups_path), "write the learned T per expression and group as CSV");
   cli::add_common_options(desc, common);
   return cli::run(
       tool,
       [&]() -> int {
         po::variables_map vm;
         if (!cli::parse(argc, argv, desc, nullptr, vm, usage, common)) return cli::kExitOk;
+        if (sets.empty() && !table1_path.empty() && out.empty()) {
+          const auto scheme = mien::shape::find_scheme(scheme_name);
+          mien::write_text_atomically(table1_path, table1_csv(scheme));
+          print_table1(scheme);
+          std::cout << "wrote " << table1_path << "\n";
+          return cli::kExitOk;
+        }
         if (sets.empty()) throw cli::UsageError("--set is required");
         if (out.empty()) throw cli::UsageError("--out is required");
         lo.rule = learn_rule_from_string(rule);
@@ -147,6 +192,8 @@ int main(int argc, char** argv) {
                   << table.n_neutral_subjects << " subjects\n";
         print_table1(scheme);
         print_learned(table);
+        if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
+        if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
         std::cout << "wrote " << out << "\n";
         if (!report_path.empty()) {
           nlohmann::json j = nlohmann::json::array();
