@@ -51,6 +51,8 @@ cv::Scalar median_colour(const cv::Mat& image, const cv::Mat& mask) {
   return m;
 }
 
+// An open neutral mouth's inside differs from the lip tone by more than this (BGR distance).
+constexpr double kLipColourDistance = 40.0;
 // Teeth are brighter than the lips: by more than this in luma (8-bit units).
 constexpr double kTeethLumaMargin = 35.0;
 // A neutral mouth with at least this fraction of teeth inside its outer lip contour is open.
@@ -132,6 +134,18 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
     }
     lip_tone = median_colour(photo, spots);
   }
+  // Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a
+  // closed mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
+  bool neutral_open = r.neutral_area >= kOpenNeutralArea;
+  if (neutral_open && outer) {
+    cv::Mat inside(photo.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(inside, fixed(neutral_poly, cv::Point2f(0, 0)), cv::Scalar(255), cv::LINE_8, 4);
+    const cv::Scalar interior = cv::mean(photo, inside);
+    double d2 = 0;
+    for (int c = 0; c < photo.channels(); ++c) d2 += std::pow(interior[c] - lip_tone[c], 2);
+    neutral_open = d2 > kLipColourDistance * kLipColourDistance;
+  }
+  r.cavity = !neutral_open;
   cv::Mat stretched(box.size(), CV_8U, cv::Scalar(0));
   int candidates = 0;
   for (int y = 0; y < box.height; ++y) {
@@ -147,7 +161,7 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
         const cv::Point2f q(float(a(0, 0) * p.x + a(0, 1) * p.y + a(0, 2)),
                             float(a(1, 0) * p.x + a(1, 1) * p.y + a(1, 2)));
         const bool from_opening =
-            r.neutral_area >= 1.0 && cv::pointPolygonTest(neutral_poly, q, true) >= 0.5;
+            neutral_open && cv::pointPolygonTest(neutral_poly, q, true) >= 0.5;
         if (!from_opening) {
           s[x] = 255;
           ++candidates;
@@ -180,7 +194,6 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (r.shaded_pixels == 0) return r;
 
   // The fill tone: the neutral opening's own colour, or a dark tone of the lips.
-  r.cavity = r.neutral_area < kOpenNeutralArea;
   cv::Scalar tone;
   if (!r.cavity) {
     cv::Mat m(box.size(), CV_8U, cv::Scalar(0));

@@ -68,7 +68,10 @@ std::string table1_csv(const mien::shape::Scheme& scheme) {
   std::ostringstream out;
   out << "fap,name,control_points,fapu,axis\n";
   for (const auto& g : scheme.fap_groups) {
-    out << g.id << "," << g.name << ",\"" << cli::format_points(g.points) << "\"," << g.fapu << ","
+    std::string points = cli::format_points(g.points);  // "48, 54" -> "48; 54": no quoting
+    for (auto& c : points)
+      if (c == ',') c = ';';
+    out << g.id << "," << g.name << "," << points << "," << g.fapu << ","
         << (g.axis == "x" ? "X" : "Y") << "\n";
   }
   return out.str();

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Table 1 of the paper regenerated from the scheme files for both landmark orders, and the
+# learned T per expression and FAP group, with its spread over subjects.
+# usage: run.sh DATA OUT
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+data=$1 out=$2
+mkdir -p "$out" && : >"$out/commands.txt"
+source "$root/experiments/lib.sh"
+cfg="$root/experiments/table1/config.cfg"
+for scheme in xm2vts68 ibug68 ibug68-extended; do
+  run "$tools/mien-fap-learn" --scheme "$scheme" --table1 "$out/table1_$scheme.csv" -q >/dev/null
+done
+run "$root/scripts/yale_manifest.sh" "$data/yale" "$out/yale.csv" >/dev/null
+run "$tools/mien-fap-learn" --config "$cfg" --set "$data/london" --set "$out/yale.csv" \
+  --out "$out/table.yml" --groups "$out/learned_t.csv" -q >/dev/null
+{
+  echo "<h2>Table 1: FAP, FAPU and their control points</h2>"
+  echo "<p>From the scheme files (0-based points). The paper's XM2VTS order (xm2vts68) reproduces"
+  echo "its printed Table 1; ibug68 is the same table on the iBUG/300-W order of the data;"
+  echo "ibug68-extended adds three groups (mouth x, jaw y, brows x).</p>"
+  for scheme in xm2vts68 ibug68 ibug68-extended; do
+    echo "<h3>$scheme</h3>"
+    csv_table "$out/table1_$scheme.csv"
+  done
+  echo "<h3>Learned T per expression and group (London + Yale, the paper's rule, Table 1 on ibug68)</h3>"
+  echo "<p>mean_abs_t: mean |T| over the group's points along its axis, in its FAPU;"
+  echo "mean_spread: the mean standard deviation of T over subjects (<a href=\"table1/learned_t.csv\">CSV</a>).</p>"
+  csv_table "$out/learned_t.csv"
+  commands_html
+} >"$out/section.html"
