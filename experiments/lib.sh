@@ -5,7 +5,7 @@ reduced=${MIEN_REDUCED:-0}  # 1: a small configuration for the data test
 
 # Runs a command and records it (relative to the output folder) in commands.txt.
 run() {
-  echo "$*" | sed -e "s|$root/||g" >>"$out/commands.txt"
+  echo "$*" | sed -e "s|$root/||g" -e "s|\.partial/|/|g" >>"$out/commands.txt"
   "$@"
 }
 

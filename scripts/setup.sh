@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages mien needs, only those that are missing.
+# usage: setup.sh [--with-browser]   (also chromium, which renders the experiments' report in a test)
 set -euo pipefail
 packages=(build-essential cmake libopencv-dev libopencv-contrib-dev opencv-data libeigen3-dev
   libceres-dev libboost-program-options-dev libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libtinyxml2-dev)
+[ "${1:-}" = "--with-browser" ] && packages+=(chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

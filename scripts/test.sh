@@ -3,7 +3,8 @@
 # Set MIEN_DATA to ../shared/data (or another copy) to run the real-data tests too.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/setup.sh"
+# The browser only matters to the data tests (it renders the experiments' report).
+if [ -n "${MIEN_DATA:-}" ]; then "$root/scripts/setup.sh" --with-browser; else "$root/scripts/setup.sh"; fi
 "$root/scripts/build.sh"
 build=${MIEN_BUILD_DIR:-$root/build}
 if [ -n "${MIEN_DATA:-}" ]; then

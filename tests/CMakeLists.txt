@@ -33,3 +33,7 @@ set_tests_properties(cli.asm_tools PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.fap_portrait_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_fap_portrait_tools.sh
   $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.fap_portrait_tools PROPERTIES LABELS cli TIMEOUT 300)
+
+add_test(NAME data.experiments COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/test_experiments.sh
+  $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
+set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600)

@@ -1,6 +1,7 @@
 #include "mien/shape/train.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <iomanip>
 #include <opencv2/core.hpp>
@@ -28,8 +29,10 @@ struct SampleData {
   std::vector<Shape> shapes_for_model;  // the original and, if mirrored, the flipped shape
 };
 
+// Now, or SOURCE_DATE_EPOCH (reproducible-builds.org) when set: reruns give byte-identical models.
 std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = std::time_t(std::atoll(epoch));
   std::tm tm{};
   gmtime_r(&t, &tm);
   std::ostringstream out;

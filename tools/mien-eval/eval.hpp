@@ -2,3 +2,4 @@
 
 int eval_landmarks(int argc, char** argv);
 int eval_warp(int argc, char** argv);
+int eval_ced(int argc, char** argv);

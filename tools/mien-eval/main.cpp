@@ -1,4 +1,4 @@
-// mien-eval: measures the toolkit's stages. Subcommands: landmarks, warp.
+// mien-eval: measures the toolkit's stages. Subcommands: landmarks, warp, ced.
 #include <cstring>
 #include <iostream>
 
@@ -11,13 +11,15 @@ int main(int argc, char** argv) {
       "  landmarks   NME, CED, AUC and failure rate of predicted landmarks (mien-eval landmarks "
       "--help)\n"
       "  warp        synthesised expressions against real ones: landmark error, SSIM, PSNR,\n"
-      "              fold-overs (mien-eval warp --help)\n";
+      "              fold-overs (mien-eval warp --help)\n"
+      "  ced         several CED curves on one plot (mien-eval ced --help)\n";
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::cout << usage;
     return argc < 2 ? mien::cli::kExitUsage : mien::cli::kExitOk;
   }
   if (std::strcmp(argv[1], "landmarks") == 0) return eval_landmarks(argc - 1, argv + 1);
   if (std::strcmp(argv[1], "warp") == 0) return eval_warp(argc - 1, argv + 1);
+  if (std::strcmp(argv[1], "ced") == 0) return eval_ced(argc - 1, argv + 1);
   std::cerr << "mien-eval: unknown command '" << argv[1] << "'\n" << usage;
   return mien::cli::kExitUsage;
 }

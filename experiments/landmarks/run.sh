@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# The ASM trained on part of helen68/trainset and evaluated on the rest: NME table and CED
+# curves from the detector's box and from the true box, with 90/95/98/99% of the shape variance,
+# the classic and the robust (Ceres) shape fit, the 3-sigma and the paper's printed bound, and
+# the robust fit's shape prior on and off (off: the paper's constraint alone).
+# usage: run.sh DATA OUT
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+data=$1 out=$2
+mkdir -p "$out" && : >"$out/commands.txt"
+source "$root/experiments/lib.sh"
+cfg="$root/experiments/landmarks/config.cfg"
+run "$root/scripts/split_helen.sh" "$data" "$out/split" >/dev/null
+train_list="$out/split/helen_train.txt" test_list="$out/split/helen_test.txt"
+variances=(0.98 0.90 0.95 0.99)
+if [ "$reduced" = 1 ]; then
+  head -n 120 "$train_list" >"$out/split/train_small.txt" && train_list="$out/split/train_small.txt"
+  head -n 20 "$test_list" >"$out/split/test_small.txt" && test_list="$out/split/test_small.txt"
+  variances=(0.98 0.90)
+fi
+for v in "${variances[@]}"; do
+  run "$tools/mien-asm-train" --config "$cfg" --data "$train_list" --variance "$v" \
+    --out "$out/model_$v.yml" -q >"$out/train_$v.txt"
+done
+echo "config,start,faces_fitted,mean_nme,median_nme,failure_0.08,failure_0.10,auc_0.08" >"$out/nme.csv"
+evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
+  local name=$1 model=$2 start=$3
+  shift 3
+  local box=(--match-truth)
+  [ "$start" = true ] && box=(--box-from-pts)
+  run "$tools/mien-asm-fit" --model "$model" --out "$out/pred/$name" --list "$test_list" "${box[@]}" -q "$@" \
+    >"$out/fit_$name.txt" 2>/dev/null || true
+  run "$tools/mien-eval" landmarks --truth "$test_list" --pred "$out/pred/$name" --out "$out/eval/$name" \
+    >"$out/eval_$name.txt"
+  local fitted mean median fr8 fr10 auc
+  fitted=$(awk '/^fitted/ { print $2 }' "$out/fit_$name.txt")
+  mean=$(awk '/^NME/ { gsub(",", "", $4); print $4 }' "$out/eval_$name.txt")
+  median=$(awk '/^NME/ { print $6 }' "$out/eval_$name.txt")
+  fr8=$(awk '/^failure rate/ { print $3 }' "$out/eval_$name.txt")
+  fr10=$(awk '/^failure rate/ { print $6 }' "$out/eval_$name.txt")
+  auc=$(awk '/^AUC/ { print $2 }' "$out/eval_$name.txt")
+  echo "$name,$start,$fitted,$mean,$median,$fr8,$fr10,$auc" >>"$out/nme.csv"
+}
+m98="$out/model_0.98.yml"
+evaluate "98%_robust_detector" "$m98" detector
+evaluate "98%_robust_truebox" "$m98" true
+evaluate "98%_classic_detector" "$m98" detector --method classic
+evaluate "98%_classic_truebox" "$m98" true --method classic
+evaluate "98%_robust_paperbound_detector" "$m98" detector --bound paper
+evaluate "98%_robust_noprior_detector" "$m98" detector --prior 0
+for v in "${variances[@]:1}"; do
+  evaluate "${v#0.}%_robust_detector" "$out/model_$v.yml" detector
+done
+curves=()
+for name in 98%_robust_detector 98%_robust_truebox 98%_classic_detector 98%_robust_noprior_detector; do
+  curves+=(--curve "$name=$out/eval/$name/ced.csv")
+done
+run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: CED" --out "$out/ced.png" -q
+curves=()
+for v in "${variances[@]}"; do
+  name="${v#0.}%_robust_detector"
+  curves+=(--curve "variance $v=$out/eval/$name/ced.csv")
+done
+run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: shape variance kept" \
+  --out "$out/ced_variance.png" -q
+{
+  echo "<h2>Landmarks: the ASM on held-out HELEN faces</h2>"
+  echo "<p>Trained on $(wc -l <"$train_list") images of helen68/trainset (scripts/split_helen.sh),"
+  echo "tested on $(wc -l <"$test_list"). NME over the outer-eye-corner distance; faces the"
+  echo "detector misses count as failures (failure rates), the means are over fitted faces.</p>"
+  csv_table "$out/nme.csv"
+  echo "<p><img src=\"landmarks/ced.png\" width=\"700\" alt=\"CED\">"
+  echo "<img src=\"landmarks/ced_variance.png\" width=\"700\" alt=\"CED by variance\"></p>"
+  commands_html
+} >"$out/section.html"
