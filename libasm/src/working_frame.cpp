@@ -53,13 +53,25 @@ WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, doub
                           cv::Point(int(std::ceil(src_box.x + src_box.width)) + 2,
                                     int(std::ceil(src_box.y + src_box.height)) + 2)) &
                  cv::Rect(0, 0, gray.cols, gray.rows);
+  // A large reduction is done mostly by area averaging (cheap and alias-free), down to twice the
+  // working resolution; the rest by blur and warp.
   cv::Mat region;
-  gray(src).convertTo(region, CV_32F);
-  if (f.scale < 1.0) cv::GaussianBlur(region, region, cv::Size(), 0.5 / f.scale);
-  // The affine from region pixels to working pixels.
-  Similarity region_to_frame = f.to_frame;
-  region_to_frame.tx += f.to_frame.a * src.x - f.to_frame.b * src.y;
-  region_to_frame.ty += f.to_frame.b * src.x + f.to_frame.a * src.y;
+  double pre = 1.0;  // region pixels per image pixel
+  if (f.scale < 0.5) {
+    pre = 2.0 * f.scale;
+    cv::Mat small;
+    cv::resize(gray(src), small, cv::Size(), pre, pre, cv::INTER_AREA);
+    small.convertTo(region, CV_32F);
+  } else {
+    gray(src).convertTo(region, CV_32F);
+  }
+  const double rest = f.scale / pre;  // working pixels per region pixel
+  if (rest < 1.0) cv::GaussianBlur(region, region, cv::Size(), 0.5 / rest);
+  // The affine from region pixels to working pixels: image p = src.tl + (q + 0.5) / pre - 0.5
+  // (cv::resize's pixel-centre convention), then to_frame.
+  const double o = 0.5 / pre - 0.5;
+  Similarity region_to_image{1.0 / pre, 0.0, src.x + o, src.y + o};
+  const Similarity region_to_frame = f.to_frame * region_to_image;
   const cv::Matx23d m(region_to_frame.a, -region_to_frame.b, region_to_frame.tx, region_to_frame.b,
                       region_to_frame.a, region_to_frame.ty);
   cv::warpAffine(region, f.image, m, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
