@@ -1,12 +1,12 @@
 // Speed of the landmark stage: detection alone, the search alone (per face, one core) and training
 // per 100 HELEN images (needs MIEN_DATA). Run: build/bench/mien_bench_asm
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mien/memory_policy.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
 
@@ -73,12 +73,9 @@ BENCHMARK(BM_Train100)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
-// The tools keep freed memory in the process (tools/common/cli.cpp); measure under the same policy.
+// Measured under the tools' memory policy (mien/memory_policy.hpp).
 int main(int argc, char** argv) {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
+  mien::keep_freed_memory();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

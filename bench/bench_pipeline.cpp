@@ -2,13 +2,13 @@
 // warp, mouth shading) and four portraits (eq 14), without file writing; on one core and on all.
 // Run: build/bench/mien_bench_pipeline
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/synthesis.hpp"
+#include "mien/memory_policy.hpp"
 #include "mien/parallel.hpp"
 #include "mien/shape/landmarker.hpp"
 #include "mien/stylize/portrait_filter.hpp"
@@ -72,10 +72,7 @@ BENCHMARK(BM_PipelineAllThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 
 int main(int argc, char** argv) {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
+  mien::keep_freed_memory();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

@@ -2,7 +2,6 @@
 // solvers) beside OpenCV's own NPR filters, and the piecewise-affine warp per megapixel.
 // Run: taskset -c 0 build/bench/mien_bench_stylize
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -10,6 +9,7 @@
 
 #include "mien/fap/mesh.hpp"
 #include "mien/fap/warp.hpp"
+#include "mien/memory_policy.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 
 namespace {
@@ -81,12 +81,9 @@ BENCHMARK(BM_WarpMegapixel)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-// The tools keep freed memory in the process (tools/common/cli.cpp); measure under the same policy.
+// Measured under the tools' memory policy (mien/memory_policy.hpp).
 int main(int argc, char** argv) {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
+  mien::keep_freed_memory();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

@@ -7,27 +7,7 @@ tools=$1
 src=$2
 model="$src/models/asm_helen68.yml"
 sample="$src/data/samples/astronaut.png"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-check() {  # check NAME EXPECTED_CODE NEEDLE -- command...
-  local name=$1 want=$2 needle=$3
-  shift 4
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local got=$?
-  if [ "$got" != "$want" ]; then
-    echo "FAIL $name: exit $got, expected $want"; cat "$work/err.txt"; failures=$((failures + 1)); return
-  fi
-  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$work/out.txt" "$work/err.txt"; then
-    echo "FAIL $name: output lacks '$needle'"; cat "$work/err.txt"; failures=$((failures + 1)); return
-  fi
-  passes=$((passes + 1))
-}
-expect_file() {
-  if [ -s "$1" ]; then passes=$((passes + 1)); else echo "FAIL missing output $1"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/lib.sh"
 
 for t in mien-asm-train mien-asm-fit mien-eval; do
   check "$t --help" 0 "usage" -- "$tools/$t" --help
@@ -101,5 +81,4 @@ check "train small" 0 "skipped: $work/train/c.png" -- "$tools/mien-asm-train" --
 expect_file "$work/small.yml"
 check "train refuses to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-train" --data "$work/train" --out "$work/train/a.pts" --quiet
 
-echo "$passes passed, $failures failed"
-[ "$failures" = 0 ]
+finish

@@ -7,26 +7,7 @@ set -u
 tools=$1
 src=$2
 sample="$src/data/samples/astronaut.png"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-check() {  # check NAME EXPECTED_CODE NEEDLE -- command...
-  local name=$1 want=$2 needle=$3
-  shift 4
-  "$@" >"$work/out.txt" 2>"$work/err.txt"
-  local got=$?
-  if [ "$got" != "$want" ]; then
-    echo "FAIL $name: exit $got, expected $want"; cat "$work/err.txt"; failures=$((failures + 1)); return
-  fi
-  if [ -n "$needle" ] && ! grep -qF -- "$needle" "$work/out.txt" "$work/err.txt"; then
-    echo "FAIL $name: output lacks '$needle'"; cat "$work/out.txt" "$work/err.txt"; failures=$((failures + 1)); return
-  fi
-  passes=$((passes + 1))
-}
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib.sh"
 png_size() {  # prints WIDTHxHEIGHT of a PNG from its IHDR chunk
   od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
 }
@@ -137,5 +118,4 @@ check "portrait refuses to overwrite its input" 2 "refusing to overwrite" -- \
   "$tools/mien-portrait" --out "$work/q" --expressions happy "$work/q/neutral/neutral.png"
 cmp -s "$sample" "$work/q/neutral/neutral.png" && ok || fail "portrait overwrote its input"
 
-echo "$passes passed, $failures failed"
-[ "$failures" = 0 ]
+finish

@@ -1,6 +1,5 @@
 #include "cli.hpp"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,6 +11,7 @@
 
 #include "mien/atomic_file.hpp"
 #include "mien/error.hpp"
+#include "mien/memory_policy.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,13 +53,7 @@ bool parse(int argc, char** argv, const po::options_description& desc,
 
 int run(const std::string& tool, const std::function<int()>& body,
         const po::options_description* desc, const std::string& usage_line) {
-#ifdef __GLIBC__
-  // Image buffers are large and short-lived: keep freed memory in the process instead of
-  // returning it to the kernel, whose page faults cost more than the work on this class of VM
-  // (measured: mien-eval warp on London, one thread, went from 24 s to 2.5 s).
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
+  keep_freed_memory();  // mien/memory_policy.hpp: 24 s -> 2.5 s for mien-eval warp on London
   try {
     return body();
   } catch (const UsageError& e) {

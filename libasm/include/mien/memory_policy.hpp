@@ -1,0 +1,19 @@
+// The memory policy of the tools and benchmarks: keep freed memory in the process instead of
+// returning it to the kernel. Image buffers are large and short-lived, and on this class of VM a
+// page fault costs more than the image work (docs/design-notes.md, "Memory policy of the tools").
+#pragma once
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+namespace mien {
+
+inline void keep_freed_memory() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
+}
+
+}  // namespace mien
