@@ -28,13 +28,10 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
+// The folder's images sorted by name (landmark_io's scan, without the .pts pairing).
 std::vector<std::string> sorted_images(const fs::path& dir) {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && shape::is_image_path(e.path().string()))
-      out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
+  for (const auto& e : shape::scan_image_dir(dir.string())) out.push_back(e.image);
   return out;
 }
 

@@ -120,27 +120,37 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   // The lip tone: the median colour just inside the neutral outer lip contour (15% of the way to
   // the mouth's centre, 3x3 px each), which is lip even when teeth show and the inner-lip points
   // were placed together over them.
+  // The neutral mouth's masks live in the box of its lips (not in photo-sized images).
+  const auto neutral_lips = outer ? polygon(neutral, *outer) : neutral_poly;
+  const cv::Rect nb = cv::boundingRect(neutral_lips);
+  const cv::Rect nbox = cv::Rect(nb.x - 2, nb.y - 2, nb.width + 4, nb.height + 4) &
+                        cv::Rect(0, 0, photo.cols, photo.rows);
+  if (nbox.area() == 0) return r;
+  const cv::Point2f noff(float(nbox.x), float(nbox.y));
+  const cv::Mat neutral_mouth = photo(nbox);
   cv::Scalar lip_tone;
   if (outer) {
     Eigen::RowVector2d centre(0, 0);
     for (int k : outer->points) centre += neutral.points().row(k);
     centre /= double(outer->points.size());
-    cv::Mat spots(photo.size(), CV_8U, cv::Scalar(0));
+    cv::Mat spots(nbox.size(), CV_8U, cv::Scalar(0));
     for (int k : outer->points) {
       const Eigen::RowVector2d q =
           neutral.points().row(k) + 0.15 * (centre - neutral.points().row(k));
-      cv::rectangle(spots, cv::Rect(int(std::lround(q.x())) - 1, int(std::lround(q.y())) - 1, 3, 3),
+      cv::rectangle(spots,
+                    cv::Rect(int(std::lround(q.x())) - 1 - nbox.x,
+                             int(std::lround(q.y())) - 1 - nbox.y, 3, 3),
                     cv::Scalar(255), cv::FILLED);
     }
-    lip_tone = median_colour(photo, spots);
+    lip_tone = median_colour(neutral_mouth, spots);
   }
   // Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a
   // closed mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
   bool neutral_open = r.neutral_area >= kOpenNeutralArea;
   if (neutral_open && outer) {
-    cv::Mat inside(photo.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(inside, fixed(neutral_poly, cv::Point2f(0, 0)), cv::Scalar(255), cv::LINE_8, 4);
-    const cv::Scalar interior = cv::mean(photo, inside);
+    cv::Mat inside(nbox.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(inside, fixed(neutral_poly, noff), cv::Scalar(255), cv::LINE_8, 4);
+    const cv::Scalar interior = cv::mean(neutral_mouth, inside);
     double d2 = 0;
     for (int c = 0; c < photo.channels(); ++c) d2 += std::pow(interior[c] - lip_tone[c], 2);
     neutral_open = d2 > kLipColourDistance * kLipColourDistance;
@@ -175,17 +185,14 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture and
   // stays. The decision is for the whole mouth: made per pixel it leaves holes.
   if (outer) {
-    cv::Mat lips_area(photo.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(lips_area, fixed(polygon(neutral, *outer), cv::Point2f(0, 0)), cv::Scalar(255),
-                 cv::LINE_8, 4);
+    cv::Mat lips_area(nbox.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(lips_area, fixed(neutral_lips, noff), cv::Scalar(255), cv::LINE_8, 4);
     int area = 0, teeth = 0;
-    const cv::Rect ob =
-        cv::boundingRect(polygon(neutral, *outer)) & cv::Rect(0, 0, photo.cols, photo.rows);
-    for (int y = ob.y; y < ob.y + ob.height; ++y)
-      for (int x = ob.x; x < ob.x + ob.width; ++x) {
+    for (int y = 0; y < nbox.height; ++y)
+      for (int x = 0; x < nbox.width; ++x) {
         if (!lips_area.at<uchar>(y, x)) continue;
         ++area;
-        if (looks_like_teeth(photo, cv::Point2f(float(x), float(y)), lip_tone)) ++teeth;
+        if (looks_like_teeth(neutral_mouth, cv::Point2f(float(x), float(y)), lip_tone)) ++teeth;
       }
     r.teeth_fraction = area > 0 ? double(teeth) / area : 0.0;
     if (r.teeth_fraction >= kTeethFraction) return r;
