@@ -30,6 +30,7 @@ find_package(nlohmann_json 3 REQUIRED)
 set(MIEN_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(MIEN_CASCADE_DIR "/usr/share/opencv4/haarcascades" CACHE PATH "OpenCV Haar cascade folder")
 
+add_subdirectory(libcore)
 add_subdirectory(libasm)
 add_subdirectory(libfap)
 add_subdirectory(libstylize)

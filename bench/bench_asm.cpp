@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/memory_policy.hpp"
+#include "mien/core/memory_policy.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
 

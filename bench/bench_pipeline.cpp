@@ -8,8 +8,8 @@
 
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/synthesis.hpp"
-#include "mien/memory_policy.hpp"
-#include "mien/parallel.hpp"
+#include "mien/core/memory_policy.hpp"
+#include "mien/core/parallel.hpp"
 #include "mien/shape/landmarker.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 

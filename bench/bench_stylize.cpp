@@ -9,7 +9,7 @@
 
 #include "mien/fap/mesh.hpp"
 #include "mien/fap/warp.hpp"
-#include "mien/memory_policy.hpp"
+#include "mien/core/memory_policy.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 
 namespace {

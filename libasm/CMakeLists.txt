@@ -1,27 +1,26 @@
 add_library(mien_asm
   src/asm_model_io.cpp
-  src/atomic_file.cpp
   src/detector.cpp
   src/fit.cpp
-  src/image_io.cpp
-  src/landmark_io.cpp
+  src/imglab_io.cpp
+  src/list_io.cpp
   src/landmarker.cpp
   src/metrics.cpp
-  src/parallel.cpp
   src/procrustes.cpp
   src/profile.cpp
+  src/pts_io.cpp
   src/scheme.cpp
   src/shape.cpp
   src/shape_fit_robust.cpp
   src/shape_model.cpp
   src/similarity.cpp
   src/train.cpp
-  src/working_frame.cpp
-  src/yaml_file.cpp)
+  src/working_frame.cpp)
+
 add_library(mien::asm ALIAS mien_asm)
 target_include_directories(mien_asm PUBLIC include)
 target_link_libraries(mien_asm
-  PUBLIC opencv_core opencv_imgproc opencv_objdetect Eigen3::Eigen
-  PRIVATE opencv_imgcodecs Ceres::ceres tinyxml2::tinyxml2 Threads::Threads)
+  PUBLIC mien::core opencv_core opencv_imgproc opencv_objdetect Eigen3::Eigen
+  PRIVATE opencv_imgcodecs Ceres::ceres tinyxml2::tinyxml2)
 target_compile_definitions(mien_asm PRIVATE
   MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}" MIEN_CASCADE_DIR="${MIEN_CASCADE_DIR}")

@@ -12,4 +12,4 @@ add_library(mien_fap
   src/warp.cpp)
 add_library(mien::fap ALIAS mien_fap)
 target_include_directories(mien_fap PUBLIC include)
-target_link_libraries(mien_fap PUBLIC mien::asm opencv_core opencv_imgproc Eigen3::Eigen)
+target_link_libraries(mien_fap PUBLIC mien::asm mien::core opencv_core opencv_imgproc Eigen3::Eigen)

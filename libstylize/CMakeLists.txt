@@ -4,6 +4,5 @@ add_library(mien_stylize
   src/portrait_filter.cpp)
 add_library(mien::stylize ALIAS mien_stylize)
 target_include_directories(mien_stylize PUBLIC include)
-# Only the error types are shared with libasm (header-only); libstylize knows nothing of faces.
-target_include_directories(mien_stylize PRIVATE ${CMAKE_SOURCE_DIR}/libasm/include)
-target_link_libraries(mien_stylize PUBLIC opencv_core opencv_imgproc)
+# The filter knows nothing of faces: it links the core and OpenCV only.
+target_link_libraries(mien_stylize PUBLIC mien::core opencv_core opencv_imgproc)

@@ -3,10 +3,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/yaml_file.hpp"
 #include "mien/shape/asm_model.hpp"
-#include "mien/yaml_file.hpp"
 
 namespace mien::shape {
 namespace {
@@ -37,10 +37,10 @@ void save_model(const std::string& path, const AsmModel& model) {
     fs << "format" << kFormat << "format_version" << kAsmModelFormatVersion;
     fs << "scheme" << model.scheme.name;
     const TrainingInfo& i = model.info;
-    fs << "producer" << i.producer << "created" << i.created;
+    fs << "producer" << i.provenance.producer << "created" << i.provenance.created;
     fs << "training"
        << "{"
-       << "list_digest" << i.list_digest << "options" << i.options << "n_images" << i.n_images
+       << "list_digest" << i.provenance.digest << "options" << i.options << "n_images" << i.n_images
        << "n_used" << i.n_used << "mirrored" << int(i.mirrored) << "}";
     fs << "scheme_definition"
        << "{";
@@ -96,9 +96,7 @@ AsmModel load_model(const std::string& path) {
   if (r.str("scheme") != m.scheme.name)
     throw FormatError(path + ": key 'scheme' disagrees with its definition");
   const int n = m.scheme.n_points;
-  m.info.producer = r.str("producer");
-  m.info.created = r.str("created");
-  m.info.list_digest = r.str("training.list_digest");
+  m.info.provenance = {r.str("producer"), r.str("created"), r.str("training.list_digest")};
   m.info.options = r.str("training.options");
   m.info.n_images = r.integer("training.n_images");
   m.info.n_used = r.integer("training.n_used");

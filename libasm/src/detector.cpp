@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace fs = std::filesystem;
 

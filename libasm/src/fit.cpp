@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {

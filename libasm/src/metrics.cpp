@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::shape {
 

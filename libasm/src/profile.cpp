@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::shape {
 

@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <set>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace fs = std::filesystem;
 

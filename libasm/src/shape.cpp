@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::shape {
 

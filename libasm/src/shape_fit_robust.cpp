@@ -3,7 +3,7 @@
 // optionally with the Gaussian prior sum_j (sigma b_j)^2 / lambda_j of a MAP fit.
 #include <ceres/ceres.h>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/fit.hpp"
 
 namespace mien::shape {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::shape {
 

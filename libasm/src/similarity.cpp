@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::shape {
 

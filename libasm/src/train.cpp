@@ -9,8 +9,9 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "mien/error.hpp"
-#include "mien/image_io.hpp"
+#include "mien/core/digest.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/image_io.hpp"
 #include "mien/shape/procrustes.hpp"
 #include "mien/shape/working_frame.hpp"
 
@@ -28,17 +29,6 @@ struct SampleData {
   std::vector<std::vector<Eigen::MatrixXd>> profiles;
   std::vector<Shape> shapes_for_model;  // the original and, if mirrored, the flipped shape
 };
-
-// Now, or SOURCE_DATE_EPOCH (reproducible-builds.org) when set: reruns give byte-identical models.
-std::string utc_now() {
-  std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = std::time_t(std::atoll(epoch));
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  std::ostringstream out;
-  out << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
-  return out.str();
-}
 
 std::vector<Eigen::MatrixXd> sample_training_profiles(const cv::Mat& gray, const Shape& shape,
                                                       const Scheme& scheme,
@@ -102,17 +92,6 @@ std::string TrainOptions::describe() const {
     << " search_half_length=" << profile.search_half_length
     << " face_rms_px=" << profile.face_rms_px << " regularisation=" << profile.regularisation
     << " upright=" << profile.upright << " mirror=" << mirror << " cascade=" << detector.cascade;
-  return o.str();
-}
-
-std::string fnv1a_hex(const std::string& data) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : data) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  std::ostringstream o;
-  o << std::hex << std::setw(16) << std::setfill('0') << h;
   return o.str();
 }
 
@@ -250,9 +229,7 @@ TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
   if (!model.detector_box.valid()) {
     model.detector_box.mean_in_box = Shape(scheme.n_points);
   }
-  model.info.producer = options.producer;
-  model.info.created = utc_now();
-  model.info.list_digest = fnv1a_hex(digest.str());
+  model.info.provenance = provenance_now(options.producer, fnv1a_hex(digest.str()));
   model.info.options = options.describe();
   model.info.n_images = n;
   model.info.n_used = rep.n_used;

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
 
 namespace mien::fap {

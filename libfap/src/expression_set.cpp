@@ -8,7 +8,8 @@
 #include <regex>
 #include <sstream>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/text_lines.hpp"
 #include "mien/shape/landmark_io.hpp"
 
 namespace fs = std::filesystem;
@@ -21,12 +22,8 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\n\"");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r\n\"");
-  return s.substr(a, b - a + 1);
-}
+// CSV cells may be quoted.
+std::string trim_cell(const std::string& s) { return trim(s, " \t\r\n\""); }
 
 // The folder's images sorted by name (landmark_io's scan, without the .pts pairing).
 std::vector<std::string> sorted_images(const fs::path& dir) {
@@ -68,36 +65,23 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream ss(line);
   std::string cell;
-  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+  while (std::getline(ss, cell, ',')) cells.push_back(trim_cell(cell));
   if (!line.empty() && line.back() == ',') cells.push_back("");
   return cells;
 }
 
 std::vector<ExpressionSample> read_manifest(const fs::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw IoError(csv.string() + ": cannot open manifest");
-  const fs::path base = csv.parent_path();
-  auto resolve = [&](const std::string& p) {
-    if (p.empty()) return p;
-    const fs::path q(p);
-    return q.is_absolute() ? p : (base / q).lexically_normal().string();
-  };
+  const std::string path = csv.string(), base = parent_dir(path);
   std::vector<ExpressionSample> out;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const auto cells = split_csv(t);
+  for (const TextLine& line : read_text_lines(path, Comments::kSkip)) {
+    const auto cells = split_csv(line.text);
     if (out.empty() && lower(cells[0]) == "image") continue;  // the header row
     if (cells.size() < 3 || cells.size() > 4 || cells[0].empty() || cells[1].empty() ||
         cells[2].empty()) {
-      throw FormatError(csv.string() + ":" + std::to_string(line_no) +
-                        ": expected image,subject,expression[,landmarks]");
+      throw_at_line(path, line.number, "expected image,subject,expression[,landmarks]");
     }
-    out.push_back({resolve(cells[0]), cells[1], normalise_expression(cells[2]),
-                   cells.size() == 4 ? resolve(cells[3]) : ""});
+    out.push_back({resolve_path(base, cells[0]), cells[1], normalise_expression(cells[2]),
+                   cells.size() == 4 ? resolve_path(base, cells[3]) : ""});
   }
   return out;
 }
@@ -154,7 +138,7 @@ std::string normalise_expression(const std::string& name) {
       {"fearful", "fearful"},
       {"afraid", "fearful"},
   };
-  const std::string key = lower(trim(name));
+  const std::string key = lower(trim_cell(name));
   const auto it = synonyms.find(key);
   return it == synonyms.end() ? key : it->second;
 }

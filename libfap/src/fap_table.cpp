@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
 
 namespace mien::fap {

@@ -1,7 +1,7 @@
 // The FAP table file: format mien.fap_table (docs/formats.md).
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/fap_table.hpp"
-#include "mien/yaml_file.hpp"
+#include "mien/core/yaml_file.hpp"
 
 namespace mien::fap {
 namespace {
@@ -20,7 +20,8 @@ void save_fap_table(const std::string& path, const FapTable& t) {
   write_yaml_atomically(path, [&](cv::FileStorage& fs) {
     fs << "format" << kFormat << "format_version" << kFapTableFormatVersion;
     fs << "scheme" << t.scheme.name;
-    fs << "producer" << t.producer << "created" << t.created << "set_digest" << t.set_digest;
+    fs << "producer" << t.provenance.producer << "created" << t.provenance.created << "set_digest"
+       << t.provenance.digest;
     fs << "rule" << to_string(t.rule) << "fapu" << to_string(t.fapu_mode);
     fs << "n_neutral_images" << t.n_neutral_images << "n_neutral_subjects" << t.n_neutral_subjects;
     fs << "scheme_definition"
@@ -54,9 +55,7 @@ FapTable load_fap_table(const std::string& path) {
   if (r.str("scheme") != t.scheme.name)
     throw FormatError(path + ": key 'scheme' disagrees with its definition");
   const int n = t.scheme.n_points;
-  t.producer = r.str("producer");
-  t.created = r.str("created");
-  t.set_digest = r.str("set_digest");
+  t.provenance = {r.str("producer"), r.str("created"), r.str("set_digest")};
   try {
     t.rule = learn_rule_from_string(r.str("rule"));
     t.fapu_mode = fapu_mode_from_string(r.str("fapu"));

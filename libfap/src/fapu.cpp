@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::fap {
 namespace {

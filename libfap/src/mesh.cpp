@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::fap {
 namespace {

@@ -1,6 +1,6 @@
 #include "mien/fap/synthesis.hpp"
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/warp.hpp"
 
 namespace mien::fap {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::stylize {
 namespace {

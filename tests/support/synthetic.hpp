@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 #include "mien/shape/similarity.hpp"

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
 #include "synthetic.hpp"
@@ -130,7 +130,7 @@ TEST(AsmModelFile, RoundTripGivesTheSameFit) {
   const AsmModel back = load_model(path);
   EXPECT_EQ(back.scheme.name, r.model.scheme.name);
   EXPECT_EQ(back.shape_model.n_modes(), r.model.shape_model.n_modes());
-  EXPECT_EQ(back.info.list_digest, r.model.info.list_digest);
+  EXPECT_EQ(back.info.provenance.digest, r.model.info.provenance.digest);
   const cv::Mat gray = cv::imread(train_set.entries[0].image, cv::IMREAD_GRAYSCALE);
   const Shape start = train_set.truths[0];
   // Profiles are stored as float: the fits agree to well under a pixel.

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/expression_set.hpp"
 #include "synthetic.hpp"
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <random>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/fapu.hpp"
@@ -225,9 +225,7 @@ TEST(FapTableFile, RoundTripAndBadFiles) {
   lo.fapu = FapuMode::kInterOcular;
   lo.rule = LearnRule::kPaired;
   FapTable t = learn_fap_table(ibug68(), synthetic_set(3, 0.5, units, tx, ty), lo);
-  t.producer = "test";
-  t.created = "now";
-  t.set_digest = "abc";
+  t.provenance = {"test", "now", "abc"};
   const std::string dir = test::temp_dir("fap_table");
   const std::string path = dir + "/t.yml";
   save_fap_table(path, t);

@@ -4,7 +4,7 @@
 #include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/stylize/gradient_domain.hpp"
 
 using namespace mien::stylize;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "synthetic.hpp"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/metrics.hpp"
 #include "mien/shape/scheme.hpp"
 

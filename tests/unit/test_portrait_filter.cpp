@@ -3,7 +3,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/stylize/long_edges.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/scheme.hpp"
 #include "synthetic.hpp"
 

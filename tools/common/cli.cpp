@@ -9,9 +9,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
-#include "mien/memory_policy.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/memory_policy.hpp"
 
 namespace fs = std::filesystem;
 
@@ -124,16 +124,5 @@ void ensure_output_dir(const std::string& dir) {
 }
 
 std::string version_string(const std::string& tool) { return tool + " " + MIEN_VERSION; }
-
-std::string utc_timestamp() {
-  // SOURCE_DATE_EPOCH (reproducible-builds.org) makes outputs byte-identical across runs.
-  std::time_t t = std::time(nullptr);
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH")) t = std::time_t(std::atoll(epoch));
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 }  // namespace mien::cli

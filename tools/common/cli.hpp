@@ -69,7 +69,5 @@ void check_not_input(const std::string& output, const std::vector<std::string>& 
 void ensure_output_dir(const std::string& dir);
 
 std::string version_string(const std::string& tool);
-// Now in UTC (ISO 8601), or SOURCE_DATE_EPOCH when that is set.
-std::string utc_timestamp();
 
 }  // namespace mien::cli

@@ -6,9 +6,10 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "mien/error.hpp"
-#include "mien/image_io.hpp"
-#include "mien/parallel.hpp"
+#include "mien/core/digest.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/image_io.hpp"
+#include "mien/core/parallel.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
 #include "mien/shape/train.hpp"
@@ -98,7 +99,7 @@ std::string samples_digest(const std::vector<LoadedSample>& samples) {
     d << fs::path(s.sample.image).filename().string() << '|' << s.sample.subject << '|'
       << s.sample.expression << '|' << s.source << '\n';
   }
-  return shape::fnv1a_hex(d.str());
+  return mien::fnv1a_hex(d.str());
 }
 
 std::string format_points(const std::vector<int>& points) {

@@ -5,8 +5,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/cli.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/train.hpp"
 
 namespace cli = mien::cli;

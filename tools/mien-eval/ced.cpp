@@ -6,7 +6,7 @@
 #include "../common/cli.hpp"
 #include "../common/plot.hpp"
 #include "eval.hpp"
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;

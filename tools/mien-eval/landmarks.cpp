@@ -9,8 +9,8 @@
 #include "../common/cli.hpp"
 #include "../common/plot.hpp"
 #include "eval.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/metrics.hpp"
 

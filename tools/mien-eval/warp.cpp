@@ -13,14 +13,14 @@
 #include "../common/expression_data.hpp"
 #include "../common/plot.hpp"
 #include "eval.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/evaluation.hpp"
 #include "mien/fap/face_frame.hpp"
 #include "mien/fap/image_similarity.hpp"
 #include "mien/fap/synthesis.hpp"
-#include "mien/image_io.hpp"
-#include "mien/parallel.hpp"
+#include "mien/core/image_io.hpp"
+#include "mien/core/parallel.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;

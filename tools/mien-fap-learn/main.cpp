@@ -7,8 +7,8 @@
 
 #include "../common/cli.hpp"
 #include "../common/expression_data.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 #include "mien/fap/fap_table.hpp"
 
 namespace cli = mien::cli;
@@ -187,9 +187,8 @@ int main(int argc, char** argv) {
         std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
                   << " fitted with " << model_path << ", " << skipped << " skipped)\n";
         FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
-        table.producer = cli::version_string(tool);
-        table.created = cli::utc_timestamp();
-        table.set_digest = cli::samples_digest(samples);
+        table.provenance =
+            mien::provenance_now(cli::version_string(tool), cli::samples_digest(samples));
         save_fap_table(out, table);
         std::cout << "neutral: " << table.n_neutral_images << " images of "
                   << table.n_neutral_subjects << " subjects\n";

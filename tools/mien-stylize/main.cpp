@@ -6,8 +6,8 @@
 
 #include "../common/cli.hpp"
 #include "../common/plot.hpp"
-#include "mien/error.hpp"
-#include "mien/image_io.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/image_io.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 
 namespace cli = mien::cli;

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "mien/core/provenance.hpp"
 #include "mien/shape/detector.hpp"
 #include "mien/shape/profile.hpp"
 #include "mien/shape/scheme.hpp"
@@ -14,9 +15,7 @@ constexpr int kAsmModelFormatVersion = 1;
 
 // How a model was made: written into the file so that a model explains itself.
 struct TrainingInfo {
-  std::string producer;     // tool and version
-  std::string created;      // UTC time, ISO 8601
-  std::string list_digest;  // FNV-1a 64 of the training images' names and landmarks
+  Provenance provenance;  // digest: of the training images' names and landmarks
   std::string options;      // the training options, as "key=value" pairs
   int n_images = 0;         // listed
   int n_used = 0;           // trained on (before mirroring)

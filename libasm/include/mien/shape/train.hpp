@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "mien/parallel.hpp"
+#include "mien/core/parallel.hpp"
 #include "mien/shape/asm_model.hpp"
 #include "mien/shape/landmark_io.hpp"
 
@@ -47,9 +47,6 @@ struct TrainResult {
 // landmarks are missing or malformed are skipped and reported, never fatal.
 TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
                   const TrainOptions& options = {}, const ProgressFn& progress = nullptr);
-
-// FNV-1a 64-bit digest, as 16 hex digits.
-std::string fnv1a_hex(const std::string& data);
 
 // Mirrors a shape in an image of the given width (x -> width - 1 - x) and renumbers it through
 // the scheme's mirror map.

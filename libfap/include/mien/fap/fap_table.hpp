@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/provenance.hpp"
 #include "mien/fap/fapu.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
@@ -36,7 +37,7 @@ struct FapTable {
   shape::Shape reference;  // the mean aligned neutral shape, canonical frame (face_frame.hpp)
   int n_neutral_images = 0, n_neutral_subjects = 0;
   std::vector<ExpressionTable> expressions;
-  std::string producer, created, set_digest;
+  Provenance provenance;  // digest: of the labelled set (images, subjects, expressions, landmarks)
 
   std::vector<std::string> expression_names() const;
   bool has(const std::string& expression) const;

@@ -1,4 +1,4 @@
-#include "mien/image_io.hpp"
+#include "mien/core/image_io.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace mien {
 

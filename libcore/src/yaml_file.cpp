@@ -1,11 +1,11 @@
-#include "mien/yaml_file.hpp"
+#include "mien/core/yaml_file.hpp"
 
 #include <filesystem>
 // after Eigen
 #include <opencv2/core/eigen.hpp>
 
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
+#include "mien/core/atomic_file.hpp"
+#include "mien/core/error.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "mien/atomic_file.hpp"
+#include "mien/core/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <random>
 
-#include "mien/error.hpp"
+#include "mien/core/error.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "mien/parallel.hpp"
+#include "mien/core/parallel.hpp"
 
 #include <atomic>
 #include <exception>

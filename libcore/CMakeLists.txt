@@ -1,0 +1,16 @@
+# mien::core: what every library shares and nothing about faces (errors, files, YAML, threads,
+# images, digests, provenance). Everything else of the project links it; it links no part of it.
+add_library(mien_core
+  src/atomic_file.cpp
+  src/digest.cpp
+  src/error.cpp
+  src/image_io.cpp
+  src/parallel.cpp
+  src/provenance.cpp
+  src/text_lines.cpp
+  src/yaml_file.cpp)
+add_library(mien::core ALIAS mien_core)
+target_include_directories(mien_core PUBLIC include)
+target_link_libraries(mien_core
+  PUBLIC opencv_core Eigen3::Eigen Threads::Threads
+  PRIVATE opencv_imgcodecs)
