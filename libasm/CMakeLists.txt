@@ -1,5 +1,9 @@
 add_library(mien_asm
   src/asm_model_io.cpp
+  src/descriptor_hog.cpp
+  src/descriptor_normal.cpp
+  src/descriptor_patch.cpp
+  src/descriptor_table.cpp
   src/detector.cpp
   src/fit.cpp
   src/imglab_io.cpp

@@ -111,7 +111,7 @@ AsmModel load_model(const std::string& path) {
 
   ProfileOptions& po = m.profiles.options;
   try {
-    po.kind = profile_kind_from_string(r.str("profiles.kind"));
+    po.kind = descriptor_kind_from_string(r.str("profiles.kind"));
   } catch (const InvalidArgument& e) {
     throw FormatError(path + ": key 'profiles.kind': " + e.what());
   }
@@ -133,8 +133,8 @@ AsmModel load_model(const std::string& path) {
                       " levels");
   }
   const int len = po.descriptor_length();
-  const bool diagonal = po.kind != ProfileKind::kNormal;
-  // kPatch and kHog store inverse variances (one column), kNormal the full inverse covariance.
+  // Diagonal models store inverse variances (one column), full ones the whole inverse covariance.
+  const bool diagonal = descriptor(po.kind).covariance == Covariance::kDiagonal;
   const int cov_rows = len, cov_cols = diagonal ? 1 : len;
   for (int l = 0; l < po.levels; ++l) {
     const Reader lr(data[l], path);

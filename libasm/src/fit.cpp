@@ -8,20 +8,6 @@
 
 namespace mien::shape {
 
-const char* to_string(ShapeFitMethod m) {
-  return m == ShapeFitMethod::kRobust ? "robust" : "classic";
-}
-
-ShapeFitMethod shape_fit_method_from_string(const std::string& s) {
-  if (s == "robust") return ShapeFitMethod::kRobust;
-  if (s == "classic") return ShapeFitMethod::kClassic;
-  throw InvalidArgument("shape fit method: unknown value '" + s + "' (robust, classic)");
-}
-
-const char* to_string(FitStatus s) {
-  return s == FitStatus::kConverged ? "converged" : "max_iterations";
-}
-
 void FitOptions::validate() const {
   auto bad = [](const std::string& what, double v) {
     throw InvalidArgument("FitOptions: " + what + " out of range: " + std::to_string(v));
@@ -47,59 +33,6 @@ Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource sour
 }
 
 namespace {
-
-// Best offset for every point: the paper's fitting step 2 (along the normal for kNormal
-// profiles, over a square of offsets for the 2D descriptors).
-Shape suggest_points(const ProfileModel& pm, int level, const cv::Mat& image,
-                     const FeatureImage* features, const Shape& x, const Scheme& scheme, int m) {
-  const int k = pm.options.half_length;
-  Shape y(x.size());
-  if (pm.options.kind != ProfileKind::kNormal) {
-    // Single precision and a fused diagonal Mahalanobis distance: the search's inner loop.
-    const int len = pm.options.descriptor_length();
-    std::vector<float> g(len), mean(len), icov(len);
-    for (int i = 0; i < x.size(); ++i) {
-      const PointProfileModel& model = pm.models[level][i];
-      for (int j = 0; j < len; ++j)
-        mean[j] = float(model.mean[j]), icov[j] = float(model.inverse_cov(j, 0));
-      const int cx = int(std::lround(x.x(i))), cy = int(std::lround(x.y(i)));
-      float best = std::numeric_limits<float>::infinity();
-      int bx = 0, by = 0;
-      for (int dy = -m; dy <= m; ++dy) {
-        for (int dx = -m; dx <= m; ++dx) {
-          describe(*features, cx + dx, cy + dy, k, g.data());
-          float d = 0.f;
-          for (int j = 0; j < len; ++j) {
-            const float e = g[j] - mean[j];
-            d += e * e * icov[j];
-          }
-          if (d < best) best = d, bx = dx, by = dy;
-        }
-      }
-      y.set(i, cx + bx, cy + by);
-    }
-    return y;
-  }
-  const std::vector<cv::Point2d> normals = contour_normals(x, scheme);
-  Eigen::MatrixXd profiles;
-  Eigen::VectorXd g;
-  for (int i = 0; i < x.size(); ++i) {
-    sample_profiles(image, x.point(i), normals[i], k, m, profiles);
-    const PointProfileModel& model = pm.models[level][i];
-    double best = std::numeric_limits<double>::infinity();
-    int best_c = 0;
-    for (int c = 0; c < profiles.rows(); ++c) {
-      g = profiles.row(c).transpose();
-      const double d = model.mahalanobis(g);
-      if (d < best) {
-        best = d;
-        best_c = c - m;
-      }
-    }
-    y.set(i, x.x(i) + best_c * normals[i].x, x.y(i) + best_c * normals[i].y);
-  }
-  return y;
-}
 
 // Each search iteration moves the points a little: a few warm-started Gauss-Newton steps suffice.
 constexpr int kRobustIterations = 5;
@@ -146,14 +79,15 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
       pose = align_similarity(sm.reconstruct(b), at_level);
     }
     x = pose.apply(sm.reconstruct(b));
-    FeatureImage features;
-    if (pm.options.kind != ProfileKind::kNormal)
-      features = feature_image(pm.options.kind, pyr[level], pm.options.half_length);
+    // The paper's fitting step 2 reads the level's features, prepared once per level.
+    const Descriptor& descriptor_kind = descriptor(pm.options.kind);
+    const int k = pm.options.half_length;
+    const FeatureImage features = descriptor_kind.prepare(pyr[level], k);
     int it = 0;
     converged = false;
     while (it < options.max_iterations) {
       ++it;
-      const Shape y = suggest_points(pm, level, pyr[level], &features, x, model.scheme, m);
+      const Shape y = descriptor_kind.search(features, pm.models[level], x, model.scheme, k, m);
       if (options.method == ShapeFitMethod::kClassic) {
         const ClassicFit c = fit_shape_classic(sm, y, limits);
         pose = c.pose;

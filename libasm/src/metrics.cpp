@@ -7,25 +7,6 @@
 
 namespace mien::shape {
 
-const char* to_string(NmeNormalisation n) {
-  switch (n) {
-    case NmeNormalisation::kOuterCorners:
-      return "corners";
-    case NmeNormalisation::kPupils:
-      return "pupils";
-    case NmeNormalisation::kBoxDiagonal:
-      return "box";
-  }
-  return "?";
-}
-
-NmeNormalisation nme_normalisation_from_string(const std::string& s) {
-  if (s == "corners") return NmeNormalisation::kOuterCorners;
-  if (s == "pupils") return NmeNormalisation::kPupils;
-  if (s == "box") return NmeNormalisation::kBoxDiagonal;
-  throw InvalidArgument("normalisation: unknown value '" + s + "' (corners, pupils, box)");
-}
-
 namespace {
 Eigen::RowVector2d mean_of(const Shape& s, const std::vector<int>& idx) {
   Eigen::RowVector2d m(0, 0);

@@ -17,25 +17,6 @@ void ShapeModelOptions::validate() const {
   if (max_modes < 0) throw InvalidArgument("ShapeModelOptions: max_modes must be >= 0");
 }
 
-const char* to_string(BoundRule r) {
-  switch (r) {
-    case BoundRule::kThreeSigma:
-      return "three-sigma";
-    case BoundRule::kPaperPrinted:
-      return "paper";
-    case BoundRule::kNone:
-      return "none";
-  }
-  return "?";
-}
-
-BoundRule bound_rule_from_string(const std::string& s) {
-  if (s == "three-sigma") return BoundRule::kThreeSigma;
-  if (s == "paper") return BoundRule::kPaperPrinted;
-  if (s == "none") return BoundRule::kNone;
-  throw InvalidArgument("bound rule: unknown value '" + s + "' (three-sigma, paper, none)");
-}
-
 double ShapeModel::variance_explained() const {
   return total_variance > 0.0 ? eigenvalues.sum() / total_variance : 0.0;
 }

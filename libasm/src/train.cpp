@@ -37,28 +37,11 @@ std::vector<Eigen::MatrixXd> sample_training_profiles(const cv::Mat& gray, const
       make_working_frame(gray, shape, po.face_rms_px, po.upright ? eye_roll(shape, scheme) : 0.0);
   const std::vector<cv::Mat> pyr = build_pyramid(frame.image, po.levels);
   const Shape working = frame.to_working(shape);
-  const int len = po.descriptor_length();
-  std::vector<Eigen::MatrixXd> out;
-  Eigen::MatrixXd one;
-  Eigen::VectorXd patch(len);
+  const Descriptor& d = descriptor(po.kind);
+  std::vector<Eigen::MatrixXd> out(po.levels);
   for (int l = 0; l < po.levels; ++l) {
     const Shape at_level(Points(working.points() / double(1 << l)));
-    Eigen::MatrixXd rows(shape.size(), len);
-    if (po.kind != ProfileKind::kNormal) {
-      const FeatureImage f = feature_image(po.kind, pyr[l], po.half_length);
-      for (int p = 0; p < shape.size(); ++p) {
-        describe(f, int(std::lround(at_level.x(p))), int(std::lround(at_level.y(p))),
-                 po.half_length, patch.data());
-        rows.row(p) = patch.transpose();
-      }
-    } else {
-      const std::vector<cv::Point2d> normals = contour_normals(at_level, scheme);
-      for (int p = 0; p < shape.size(); ++p) {
-        sample_profiles(pyr[l], at_level.point(p), normals[p], po.half_length, 0, one);
-        rows.row(p) = one.row(0);
-      }
-    }
-    out.push_back(std::move(rows));
+    d.sample(d.prepare(pyr[l], po.half_length), at_level, scheme, po.half_length, out[l]);
   }
   return out;
 }

@@ -88,28 +88,6 @@ std::vector<ExpressionSample> read_manifest(const fs::path& csv) {
 
 }  // namespace
 
-const char* to_string(SetLayout l) {
-  switch (l) {
-    case SetLayout::kAuto:
-      return "auto";
-    case SetLayout::kJaffe:
-      return "jaffe";
-    case SetLayout::kFolders:
-      return "folders";
-    case SetLayout::kManifest:
-      return "manifest";
-  }
-  return "?";
-}
-
-SetLayout set_layout_from_string(const std::string& s) {
-  for (SetLayout l :
-       {SetLayout::kAuto, SetLayout::kJaffe, SetLayout::kFolders, SetLayout::kManifest}) {
-    if (s == to_string(l)) return l;
-  }
-  throw InvalidArgument("layout '" + s + "': expected auto, jaffe, folders or manifest");
-}
-
 std::string normalise_expression(const std::string& name) {
   static const std::map<std::string, std::string> synonyms = {
       {"ne", "neutral"},

@@ -43,14 +43,6 @@ using BySubject = std::map<std::string, std::vector<Shape>>;
 
 }  // namespace
 
-const char* to_string(LearnRule r) { return r == LearnRule::kMeanShape ? "mean-shape" : "paired"; }
-
-LearnRule learn_rule_from_string(const std::string& s) {
-  if (s == "mean-shape" || s == "paper") return LearnRule::kMeanShape;
-  if (s == "paired") return LearnRule::kPaired;
-  throw InvalidArgument("learning rule '" + s + "': expected mean-shape (the paper's) or paired");
-}
-
 std::vector<std::string> FapTable::expression_names() const {
   std::vector<std::string> out;
   for (const auto& e : expressions) out.push_back(e.name);

@@ -1,7 +1,7 @@
 // The FAP table file: format mien.fap_table (docs/formats.md).
 #include "mien/core/error.hpp"
-#include "mien/fap/fap_table.hpp"
 #include "mien/core/yaml_file.hpp"
+#include "mien/fap/fap_table.hpp"
 
 namespace mien::fap {
 namespace {

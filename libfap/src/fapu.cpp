@@ -15,24 +15,6 @@ Eigen::RowVector2d mean_of(const shape::Shape& s, const std::vector<int>& idx) {
 
 }  // namespace
 
-const char* to_string(FapuMode m) {
-  switch (m) {
-    case FapuMode::kPaper:
-      return "paper";
-    case FapuMode::kInterOcular:
-      return "inter-ocular";
-    case FapuMode::kPixels:
-      return "pixels";
-  }
-  return "?";
-}
-
-FapuMode fapu_mode_from_string(const std::string& s) {
-  for (FapuMode m : {FapuMode::kPaper, FapuMode::kInterOcular, FapuMode::kPixels})
-    if (s == to_string(m)) return m;
-  throw InvalidArgument("FAPU choice '" + s + "': expected paper, inter-ocular or pixels");
-}
-
 std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const shape::Shape& face) {
   if (face.size() != scheme.n_points) {
     throw InvalidArgument("measure_fapu: the face has " + std::to_string(face.size()) +

@@ -170,24 +170,6 @@ cv::Mat solve_pcg(const Constraints& c, const SolverOptions& o, SolveReport& rep
 
 }  // namespace
 
-const char* to_string(SolverKind k) {
-  switch (k) {
-    case SolverKind::kAuto:
-      return "auto";
-    case SolverKind::kDct:
-      return "dct";
-    case SolverKind::kPcg:
-      return "pcg";
-  }
-  return "?";
-}
-
-SolverKind solver_kind_from_string(const std::string& s) {
-  for (SolverKind k : {SolverKind::kAuto, SolverKind::kDct, SolverKind::kPcg})
-    if (s == to_string(k)) return k;
-  throw InvalidArgument("solver '" + s + "': expected auto, dct or pcg");
-}
-
 void SolverOptions::validate() const {
   if (!(tolerance > 0)) throw InvalidArgument("SolverOptions: tolerance must be > 0");
   if (max_iterations < 1) throw InvalidArgument("SolverOptions: max_iterations must be >= 1");

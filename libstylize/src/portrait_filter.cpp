@@ -51,16 +51,6 @@ double fit_range(std::vector<cv::Mat>& channels, float limit) {
 
 }  // namespace
 
-const char* to_string(ColourMode m) {
-  return m == ColourMode::kLuminance ? "luminance" : "per-channel";
-}
-
-ColourMode colour_mode_from_string(const std::string& s) {
-  if (s == "luminance") return ColourMode::kLuminance;
-  if (s == "per-channel") return ColourMode::kPerChannel;
-  throw InvalidArgument("colour mode '" + s + "': expected luminance or per-channel");
-}
-
 void PortraitOptions::validate() const {
   if (!(c1 >= 0)) throw InvalidArgument("c1 " + std::to_string(c1) + ": must be >= 0");
   if (!(c2 >= 1)) throw InvalidArgument("c2 " + std::to_string(c2) + ": must be >= 1");

@@ -65,14 +65,14 @@ StarSet make_set(const std::string& name, int count, unsigned seed) {
   return set;
 }
 
-TrainOptions star_options(ProfileKind kind) {
+TrainOptions star_options(DescriptorKind kind) {
   TrainOptions o;
   o.learn_detector_box = false;
   o.profile.kind = kind;
   o.profile.face_rms_px = 30;
   o.profile.levels = 2;
-  o.profile.search_half_length = kind == ProfileKind::kNormal ? 5 : 3;
-  o.profile.half_length = kind == ProfileKind::kHog ? 8 : 4;  // hog: 4x4 cells of 4 px
+  o.profile.search_half_length = kind == DescriptorKind::kNormal ? 5 : 3;
+  o.profile.half_length = kind == DescriptorKind::kHog ? 8 : 4;  // hog: 4x4 cells of 4 px
   o.shape.variance_kept = 0.99;
   o.threads = 2;
   return o;
@@ -97,10 +97,10 @@ double fit_error(const AsmModel& m, const StarSet& test, ShapeFitMethod method) 
 }
 
 TrainResult train_patch_model(const StarSet& set) {
-  return train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+  return train(set.entries, mien::test::ring_scheme(kPoints), star_options(DescriptorKind::kPatch));
 }
 
-class AsmOnStars : public ::testing::TestWithParam<ProfileKind> {};
+class AsmOnStars : public ::testing::TestWithParam<DescriptorKind> {};
 
 }  // namespace
 
@@ -118,8 +118,8 @@ TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars,
-                         ::testing::Values(ProfileKind::kNormal, ProfileKind::kPatch,
-                                           ProfileKind::kHog),
+                         ::testing::Values(DescriptorKind::kNormal, DescriptorKind::kPatch,
+                                           DescriptorKind::kHog),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(AsmModelFile, RoundTripGivesTheSameFit) {
@@ -177,7 +177,7 @@ TEST(Train, SkipsAndReportsBadSamples) {
   std::ofstream(set.dir + "/star1.png") << "not an image";
   std::filesystem::remove(set.dir + "/star2.pts");
   const TrainResult r =
-      train(set.entries, mien::test::ring_scheme(kPoints), star_options(ProfileKind::kPatch));
+      train(set.entries, mien::test::ring_scheme(kPoints), star_options(DescriptorKind::kPatch));
   EXPECT_EQ(r.report.n_used, 3);
   ASSERT_EQ(r.report.skipped.size(), 3u);
   EXPECT_NE(r.report.skipped[0].reason.find("expected 12"), std::string::npos)
@@ -190,7 +190,7 @@ TEST(Train, SkipsAndReportsBadSamples) {
 
 TEST(Train, ThreadCountDoesNotChangeTheModel) {
   const StarSet set = make_set("stars_threads", 12, 6);
-  TrainOptions one = star_options(ProfileKind::kNormal), two = one;
+  TrainOptions one = star_options(DescriptorKind::kNormal), two = one;
   one.threads = 1;
   two.threads = 2;
   const AsmModel a = train(set.entries, mien::test::ring_scheme(kPoints), one).model;

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
         if (data.empty()) throw cli::UsageError("--data is required");
         if (out.empty()) throw cli::UsageError("--out is required");
         opt.threads = common.threads;
-        opt.profile.kind = profile_kind_from_string(profile_kind);
+        opt.profile.kind = descriptor_kind_from_string(profile_kind);
         opt.profile.upright = !no_upright;
         opt.producer = cli::version_string(tool);
         opt.validate();

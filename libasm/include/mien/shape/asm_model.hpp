@@ -16,9 +16,9 @@ constexpr int kAsmModelFormatVersion = 1;
 // How a model was made: written into the file so that a model explains itself.
 struct TrainingInfo {
   Provenance provenance;  // digest: of the training images' names and landmarks
-  std::string options;      // the training options, as "key=value" pairs
-  int n_images = 0;         // listed
-  int n_used = 0;           // trained on (before mirroring)
+  std::string options;    // the training options, as "key=value" pairs
+  int n_images = 0;       // listed
+  int n_used = 0;         // trained on (before mirroring)
   bool mirrored = false;
 };
 

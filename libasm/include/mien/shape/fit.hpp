@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/shape/asm_model.hpp"
 
 namespace mien::shape {
@@ -13,11 +14,21 @@ enum class ShapeFitMethod {
   kRobust,   // Ceres: bounded b, Huber loss on each point's residual
   kClassic,  // Cootes et al. 1995 closed-form alignment and projection, b clamped
 };
-const char* to_string(ShapeFitMethod m);
-ShapeFitMethod shape_fit_method_from_string(const std::string& s);
+inline constexpr EnumNames<ShapeFitMethod, 2> kShapeFitMethodNames{{
+    {ShapeFitMethod::kRobust, "robust"},
+    {ShapeFitMethod::kClassic, "classic"},
+}};
+inline const char* to_string(ShapeFitMethod v) { return enum_name(kShapeFitMethodNames, v); }
+inline ShapeFitMethod shape_fit_method_from_string(const std::string& s) {
+  return enum_parse(kShapeFitMethodNames, s, "shape fit method");
+}
 
 enum class FitStatus { kConverged, kMaxIterations };
-const char* to_string(FitStatus s);
+inline constexpr EnumNames<FitStatus, 2> kFitStatusNames{{
+    {FitStatus::kConverged, "converged"},
+    {FitStatus::kMaxIterations, "max_iterations"},
+}};
+inline const char* to_string(FitStatus v) { return enum_name(kFitStatusNames, v); }
 
 struct FitOptions {
   int max_iterations = 10;    // per pyramid level

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
@@ -16,8 +17,15 @@ enum class NmeNormalisation {
   kPupils,        // distance between the eye centres ("inter-pupil")
   kBoxDiagonal,   // diagonal of the true points' bounding box
 };
-const char* to_string(NmeNormalisation n);
-NmeNormalisation nme_normalisation_from_string(const std::string& s);
+inline constexpr EnumNames<NmeNormalisation, 3> kNmeNormalisationNames{{
+    {NmeNormalisation::kOuterCorners, "corners"},
+    {NmeNormalisation::kPupils, "pupils"},
+    {NmeNormalisation::kBoxDiagonal, "box"},
+}};
+inline const char* to_string(NmeNormalisation v) { return enum_name(kNmeNormalisationNames, v); }
+inline NmeNormalisation nme_normalisation_from_string(const std::string& s) {
+  return enum_parse(kNmeNormalisationNames, s, "normalisation");
+}
 
 double reference_distance(const Shape& truth, const Scheme& scheme, NmeNormalisation norm);
 

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/shape/shape.hpp"
 #include "mien/shape/similarity.hpp"
 
@@ -21,8 +22,15 @@ enum class BoundRule {
   kPaperPrinted,  // |b_i| <= sqrt(3) lambda_i, as section 2.1 of the paper prints it
   kNone,
 };
-const char* to_string(BoundRule r);
-BoundRule bound_rule_from_string(const std::string& s);
+inline constexpr EnumNames<BoundRule, 3> kBoundRuleNames{{
+    {BoundRule::kThreeSigma, "three-sigma"},
+    {BoundRule::kPaperPrinted, "paper"},
+    {BoundRule::kNone, "none"},
+}};
+inline const char* to_string(BoundRule v) { return enum_name(kBoundRuleNames, v); }
+inline BoundRule bound_rule_from_string(const std::string& s) {
+  return enum_parse(kBoundRuleNames, s, "bound rule");
+}
 
 struct ShapeModel {
   Eigen::VectorXd mean;         // 2n, centred, unit norm, layout (x0, y0, x1, y1, ...)

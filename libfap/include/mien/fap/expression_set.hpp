@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
+
 namespace mien::fap {
 
 enum class SetLayout {
@@ -13,8 +15,16 @@ enum class SetLayout {
   kFolders,   // <set>/<expression>/<subject>.<ext>: the same stem is the same person
   kManifest,  // CSV: image,subject,expression[,landmarks]; paths relative to the CSV's folder
 };
-const char* to_string(SetLayout l);
-SetLayout set_layout_from_string(const std::string& s);
+inline constexpr EnumNames<SetLayout, 4> kSetLayoutNames{{
+    {SetLayout::kAuto, "auto"},
+    {SetLayout::kJaffe, "jaffe"},
+    {SetLayout::kFolders, "folders"},
+    {SetLayout::kManifest, "manifest"},
+}};
+inline const char* to_string(SetLayout v) { return enum_name(kSetLayoutNames, v); }
+inline SetLayout set_layout_from_string(const std::string& s) {
+  return enum_parse(kSetLayoutNames, s, "layout");
+}
 
 // The canonical name of an expression: neutral, happy, sad, surprised, angry, disgusted,
 // fearful for the JAFFE codes (NE HA SA SU AN DI FE) and their usual synonyms (normal, smiling,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/core/provenance.hpp"
 #include "mien/fap/fapu.hpp"
 #include "mien/shape/scheme.hpp"
@@ -18,8 +19,15 @@ enum class LearnRule {
   kMeanShape,  // the paper's: mean aligned expression shape minus mean aligned neutral shape
   kPaired,     // each subject's own neutral -> expression displacement, averaged over subjects
 };
-const char* to_string(LearnRule r);
-LearnRule learn_rule_from_string(const std::string& s);
+inline constexpr EnumNames<LearnRule, 3> kLearnRuleNames{{
+    {LearnRule::kMeanShape, "mean-shape"},
+    {LearnRule::kPaired, "paired"},
+    {LearnRule::kMeanShape, "paper"},
+}};
+inline const char* to_string(LearnRule v) { return enum_name(kLearnRuleNames, v); }
+inline LearnRule learn_rule_from_string(const std::string& s) {
+  return enum_parse(kLearnRuleNames, s, "learning rule");
+}
 
 struct ExpressionTable {
   std::string name;  // normalised (expression_set.hpp)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
@@ -16,8 +17,15 @@ enum class FapuMode {
   kInterOcular,  // one unit for every moved point: ESO, the distance between the eye centres
   kPixels,       // pixels of the normalised face (eye corners 100 px apart, see face_frame.hpp)
 };
-const char* to_string(FapuMode m);
-FapuMode fapu_mode_from_string(const std::string& s);
+inline constexpr EnumNames<FapuMode, 3> kFapuModeNames{{
+    {FapuMode::kPaper, "paper"},
+    {FapuMode::kInterOcular, "inter-ocular"},
+    {FapuMode::kPixels, "pixels"},
+}};
+inline const char* to_string(FapuMode v) { return enum_name(kFapuModeNames, v); }
+inline FapuMode fapu_mode_from_string(const std::string& s) {
+  return enum_parse(kFapuModeNames, s, "FAPU choice");
+}
 
 // The name pixels-mode units carry in tables.
 constexpr const char* kPixelUnit = "px";

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "mien/core/enum_names.hpp"
+
 namespace mien::stylize {
 
 // One channel's constraints; every Mat is CV_32F of one size. gx's last column and gy's last row
@@ -26,8 +28,15 @@ enum class SolverKind {
   kDct,   // exact screened Poisson solve in the DCT basis, O(N log N); constant weights only
   kPcg,   // preconditioned (Jacobi) conjugate gradients, matrix-free; any weights
 };
-const char* to_string(SolverKind k);
-SolverKind solver_kind_from_string(const std::string& s);
+inline constexpr EnumNames<SolverKind, 3> kSolverKindNames{{
+    {SolverKind::kAuto, "auto"},
+    {SolverKind::kDct, "dct"},
+    {SolverKind::kPcg, "pcg"},
+}};
+inline const char* to_string(SolverKind v) { return enum_name(kSolverKindNames, v); }
+inline SolverKind solver_kind_from_string(const std::string& s) {
+  return enum_parse(kSolverKindNames, s, "solver");
+}
 
 struct SolverOptions {
   SolverKind kind = SolverKind::kAuto;

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "mien/core/enum_names.hpp"
 #include "mien/stylize/gradient_domain.hpp"
 #include "mien/stylize/long_edges.hpp"
 
@@ -17,8 +18,14 @@ enum class ColourMode {
   kLuminance,   // filter the luma Y and carry the chroma Cr, Cb (one solve)
   kPerChannel,  // filter B, G and R, each with the luminance's edges (three solves)
 };
-const char* to_string(ColourMode m);
-ColourMode colour_mode_from_string(const std::string& s);
+inline constexpr EnumNames<ColourMode, 2> kColourModeNames{{
+    {ColourMode::kLuminance, "luminance"},
+    {ColourMode::kPerChannel, "per-channel"},
+}};
+inline const char* to_string(ColourMode v) { return enum_name(kColourModeNames, v); }
+inline ColourMode colour_mode_from_string(const std::string& s) {
+  return enum_parse(kColourModeNames, s, "colour mode");
+}
 
 struct PortraitOptions {
   double c1 = 0.05;      // data weight w^d, >= 0: how far the result may drift from the input
