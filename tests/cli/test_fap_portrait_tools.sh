@@ -41,7 +41,7 @@ for s in a b c; do
 done
 
 check "learn without --set" 2 "--set is required" -- "$tools/mien-fap-learn" --out "$work/t.yml"
-check "learn bad rule" 2 "learning rule 'median'" -- "$tools/mien-fap-learn" --set "$work/set" --rule median --out "$work/t.yml"
+check "learn bad rule" 2 "learning rule: unknown value 'median'" -- "$tools/mien-fap-learn" --set "$work/set" --rule median --out "$work/t.yml"
 check "learn the small set" 0 "Table 1" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/t.yml" --sources
 grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 subjects"
 grep -qF "smiling/a.png" "$work/out.txt" && ok || fail "learn --sources lists the images"
