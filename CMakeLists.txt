@@ -34,6 +34,7 @@ add_subdirectory(libcore)
 add_subdirectory(libasm)
 add_subdirectory(libfap)
 add_subdirectory(libstylize)
+add_subdirectory(libportrait)
 add_subdirectory(tools)
 
 if(MIEN_BUILD_TESTS)

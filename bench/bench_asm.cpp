@@ -6,7 +6,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/core/memory_policy.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
 
@@ -72,11 +71,3 @@ void BM_Train100(benchmark::State& state) {
 BENCHMARK(BM_Train100)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
-
-// Measured under the tools' memory policy (mien/memory_policy.hpp).
-int main(int argc, char** argv) {
-  mien::keep_freed_memory();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  return 0;
-}

@@ -6,12 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mien/fap/fap_table.hpp"
-#include "mien/fap/synthesis.hpp"
-#include "mien/core/memory_policy.hpp"
 #include "mien/core/parallel.hpp"
-#include "mien/shape/landmarker.hpp"
-#include "mien/stylize/portrait_filter.hpp"
+#include "mien/fap/fap_table_io.hpp"
+#include "mien/portrait/pipeline.hpp"
 
 namespace {
 
@@ -33,30 +30,19 @@ const Fixture& fixture() {
   return f;
 }
 
+// The pipeline mien-portrait runs, without reading and writing files.
 void run_pipeline(benchmark::State& state, int threads) {
   const Fixture& f = fixture();
-  const mien::shape::FaceDetector detector(f.model.detector);
-  const std::vector<std::string> expressions = {"happy", "sad", "surprised"};
+  mien::portrait::PipelineOptions options;
+  options.threads = threads;
+  mien::portrait::Pipeline pipeline(f.table, &f.model, options);
   for (auto _ : state) {
-    cv::Mat gray;
-    cv::cvtColor(f.photo, gray, cv::COLOR_BGR2GRAY);
-    const auto located = mien::shape::locate_landmarks(f.model, detector, gray);
-    if (!located.fit) {
-      state.SkipWithError("no face found");
+    try {
+      benchmark::DoNotOptimize(pipeline.run(f.photo));
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
       return;
     }
-    std::vector<cv::Mat> photos = {f.photo};
-    for (const auto& e : expressions) {
-      const auto target =
-          mien::fap::apply_expression(f.table, f.table.find(e), located.fit->shape, {1.0, 1.0});
-      photos.push_back(
-          mien::fap::synthesise_expression(f.photo, f.table.scheme, located.fit->shape, target)
-              .image);
-    }
-    std::vector<cv::Mat> portraits(photos.size());
-    mien::parallel_for(int(photos.size()), threads,
-                       [&](int i) { portraits[i] = mien::stylize::stylize(photos[i]).image; });
-    benchmark::DoNotOptimize(portraits);
   }
   state.SetLabel("640x480: landmarks, 3 expressions, 4 portraits");
 }
@@ -70,10 +56,3 @@ void BM_PipelineAllThreads(benchmark::State& state) {
 BENCHMARK(BM_PipelineAllThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  mien::keep_freed_memory();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  return 0;
-}

@@ -9,7 +9,6 @@
 
 #include "mien/fap/mesh.hpp"
 #include "mien/fap/warp.hpp"
-#include "mien/core/memory_policy.hpp"
 #include "mien/stylize/portrait_filter.hpp"
 
 namespace {
@@ -80,11 +79,3 @@ void BM_WarpMegapixel(benchmark::State& state) {
 BENCHMARK(BM_WarpMegapixel)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-// Measured under the tools' memory policy (mien/memory_policy.hpp).
-int main(int argc, char** argv) {
-  mien::keep_freed_memory();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  return 0;
-}

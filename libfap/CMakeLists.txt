@@ -3,10 +3,12 @@ add_library(mien_fap
   src/expression_set.cpp
   src/face_frame.cpp
   src/fap_table.cpp
+  src/fap_learn.cpp
   src/fap_table_io.cpp
   src/fapu.cpp
   src/image_similarity.cpp
   src/mesh.cpp
+  src/mu.cpp
   src/mouth.cpp
   src/synthesis.cpp
   src/warp.cpp)

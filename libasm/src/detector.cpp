@@ -39,7 +39,7 @@ FaceDetector::FaceDetector(const DetectorConfig& config) : config_(config) {
   if (!cascade_.load(path)) throw FormatError(path + ": not a readable OpenCV cascade");
 }
 
-std::vector<cv::Rect2d> FaceDetector::detect(const cv::Mat& gray) const {
+std::vector<cv::Rect2d> FaceDetector::detect(const cv::Mat& gray) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("FaceDetector::detect: needs a non-empty 8-bit grey image");
   }

@@ -1,15 +1,56 @@
 #include "mien/shape/landmarker.hpp"
 
-namespace mien::shape {
+#include <chrono>
 
-LocateResult locate_landmarks(const AsmModel& model, const FaceDetector& detector,
-                              const cv::Mat& gray, const FitOptions& options) {
-  LocateResult r;
+namespace mien::shape {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The start box, or a failure, by the options' rule.
+bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& options,
+              const std::optional<Shape>& truth, LocateResult& r) {
+  if (options.start == StartBox::kTruthBox) {
+    if (!truth) {
+      r.failure = "no landmarks to make the start box from";
+      return false;
+    }
+    r.box = points_box(*truth);
+    return true;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
   const auto faces = detector.detect(gray);
+  r.detect_ms = ms_since(t0);
   r.n_faces = int(faces.size());
-  if (faces.empty()) return r;
+  if (faces.empty()) {
+    r.failure = "no face found";
+    return false;
+  }
   r.box = faces.front();  // largest first
-  r.fit = fit(model, gray, initial_shape(model, r.box, BoxSource::kDetector), options);
+  if (options.start == StartBox::kMatchingDetection && truth) {
+    const int k = match_detection(faces, *truth);
+    if (k < 0) {
+      r.failure = "no detected face matches its .pts";
+      return false;
+    }
+    r.box = faces[k];
+  }
+  return true;
+}
+
+}  // namespace
+
+LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
+                              const LocateOptions& options, const std::optional<Shape>& truth) {
+  LocateResult r;
+  if (!find_box(detector, gray, options, truth, r)) return r;
+  const BoxSource source =
+      options.start == StartBox::kTruthBox ? BoxSource::kPoints : BoxSource::kDetector;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.fit = fit(model, gray, initial_shape(model, r.box, source), options.fit);
+  r.fit_ms = ms_since(t0);
   return r;
 }
 

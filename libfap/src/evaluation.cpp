@@ -4,6 +4,8 @@
 
 #include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
+#include "mien/fap/fap_learn.hpp"
+#include "mien/fap/mu.hpp"
 
 namespace mien::fap {
 

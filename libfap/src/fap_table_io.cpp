@@ -1,7 +1,8 @@
 // The FAP table file: format mien.fap_table (docs/formats.md).
+#include "mien/fap/fap_table_io.hpp"
+
 #include "mien/core/error.hpp"
 #include "mien/core/yaml_file.hpp"
-#include "mien/fap/fap_table.hpp"
 
 namespace mien::fap {
 namespace {

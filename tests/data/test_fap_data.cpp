@@ -12,6 +12,7 @@
 #include "mien/fap/image_similarity.hpp"
 #include "mien/fap/synthesis.hpp"
 #include "mien/shape/landmark_io.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "synthetic.hpp"
 
 using namespace mien;

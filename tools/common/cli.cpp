@@ -69,6 +69,27 @@ int run(const std::string& tool, const std::function<int()>& body,
   }
 }
 
+Tool::Tool(std::string name, std::string usage_line)
+    : name_(std::move(name)), usage_(std::move(usage_line)) {}
+
+int Tool::run(int argc, char** argv, const std::function<int(const po::variables_map&)>& body) {
+  add_common_options(desc_, common_);
+  const bool has_positional = positional_.max_total_count() > 0;
+  return cli::run(
+      name_,
+      [&]() -> int {
+        po::variables_map vm;
+        if (!parse(argc, argv, desc_, has_positional ? &positional_ : nullptr, vm, usage_, common_))
+          return kExitOk;
+        return body(vm);
+      },
+      &desc_, usage_);
+}
+
+void require(const po::variables_map& vm, const char* option) {
+  if (!vm.count(option)) throw UsageError(std::string("--") + option + " is required");
+}
+
 Progress::Progress(std::string tool, bool quiet)
     : tool_(std::move(tool)), quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
 

@@ -42,6 +42,28 @@ bool parse(int argc, char** argv, const po::options_description& desc,
 int run(const std::string& tool, const std::function<int()>& body,
         const po::options_description* desc = nullptr, const std::string& usage_line = "");
 
+// The skeleton every tool shares: its options, the common ones, parsing (with --help and
+// --config), and the body run under run()'s error handling. A tool adds its options, then calls
+// run(); the body gets the parsed options.
+class Tool {
+ public:
+  Tool(std::string name, std::string usage_line);
+  po::options_description& options() { return desc_; }
+  po::positional_options_description& positional() { return positional_; }
+  const CommonOptions& common() const { return common_; }
+  const std::string& name() const { return name_; }
+  int run(int argc, char** argv, const std::function<int(const po::variables_map&)>& body);
+
+ private:
+  std::string name_, usage_;
+  CommonOptions common_;
+  po::options_description desc_{"Options"};
+  po::positional_options_description positional_;
+};
+
+// Throws UsageError "--<option> is required" unless the option was given (or has a default).
+void require(const po::variables_map& vm, const char* option);
+
 // Progress with count and ETA on a terminal, a line per stage otherwise; silent when quiet.
 class Progress {
  public:

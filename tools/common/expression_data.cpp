@@ -10,6 +10,7 @@
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
 #include "mien/shape/train.hpp"

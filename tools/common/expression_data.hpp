@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "mien/fap/expression_set.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
 #include "mien/shape/scheme.hpp"
 

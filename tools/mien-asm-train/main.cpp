@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/option_groups.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/shape/train.hpp"
@@ -12,109 +13,95 @@ namespace po = boost::program_options;
 using namespace mien::shape;
 
 int main(int argc, char** argv) {
-  const std::string tool = "mien-asm-train";
-  const std::string usage = tool + " --data DIR|LIST|XML [--data ...] --out MODEL.yml [options]";
-  cli::CommonOptions common;
+  cli::Tool tool("mien-asm-train",
+                 "mien-asm-train --data DIR|LIST|XML [--data ...] --out MODEL.yml [options]");
   TrainOptions opt;
   std::vector<std::string> data;
   bool no_upright = false;
-  std::string out, scheme_name = "ibug68", report_path, profile_kind = "hog";
-  po::options_description desc("Options");
-  desc.add_options()("data", po::value(&data)->composing(),
-                     "training images: a folder of images with same-stem .pts, a list file, or an "
-                     "imglab .xml (repeatable)")("out,o", po::value(&out),
-                                                 "the model file to write (.yml)")(
-      "scheme", po::value(&scheme_name)->default_value(scheme_name),
-      "landmark scheme: a shipped name or a .yml path")(
-      "variance", po::value(&opt.shape.variance_kept)->default_value(opt.shape.variance_kept),
+  std::string out, scheme_name = kDefaultScheme, report_path,
+                   descriptor_kind = to_string(opt.profile.kind);
+  tool.options().add_options()(
+      "data", po::value(&data)->composing(),
+      "training images: a folder of images with same-stem .pts, a list file, or an "
+      "imglab .xml (repeatable)")("out,o", po::value(&out), "the model file to write (.yml)")(
+      "scheme", cli::defaulted(&scheme_name), "landmark scheme: a shipped name or a .yml path")(
+      "variance", cli::defaulted(&opt.shape.variance_kept),
       "shape variance the PCA keeps (the paper: 0.98)")(
-      "max-modes", po::value(&opt.shape.max_modes)->default_value(opt.shape.max_modes),
-      "cap on shape modes (0: none)")(
-      "profile", po::value(&profile_kind)->default_value(profile_kind),
-      "what the search matches: hog (orientation histograms), patch (2D gradient patches) or "
-      "normal (the paper's 1D normal profiles)")(
-      "levels", po::value(&opt.profile.levels)->default_value(opt.profile.levels),
-      "image pyramid levels")(
-      "profile-half-length",
-      po::value(&opt.profile.half_length)->default_value(opt.profile.half_length),
-      "k: profiles have 2k+1 samples")(
-      "search-half-length",
-      po::value(&opt.profile.search_half_length)->default_value(opt.profile.search_half_length),
-      "m: the search tries offsets -m..m along each normal")(
-      "face-size", po::value(&opt.profile.face_rms_px)->default_value(opt.profile.face_rms_px),
+      "max-modes", cli::defaulted(&opt.shape.max_modes), "cap on shape modes (0: none)")(
+      "profile", cli::defaulted(&descriptor_kind),
+      ("the descriptor the search matches (" + mien::enum_choices(kDescriptorKindNames) +
+       "): hog, orientation histograms; patch, 2D gradient patches; normal, the paper's 1D "
+       "profiles along the contour normals")
+          .c_str())("levels", cli::defaulted(&opt.profile.levels), "image pyramid levels")(
+      "profile-half-length", cli::defaulted(&opt.profile.half_length),
+      "k: the descriptor's half size (normal: 2k+1 samples; hog: 4x4 cells of k/2 px)")(
+      "search-half-length", cli::defaulted(&opt.profile.search_half_length),
+      "m: the search tries offsets -m..m (along each normal, or in x and y)")(
+      "face-size", cli::defaulted(&opt.profile.face_rms_px),
       "working resolution: RMS radius of the face in pixels")(
-      "regularisation",
-      po::value(&opt.profile.regularisation)->default_value(opt.profile.regularisation),
+      "regularisation", cli::defaulted(&opt.profile.regularisation),
       "profile covariance ridge, times the mean variance")(
       "mirror", po::bool_switch(&opt.mirror), "also train on every image flipped left-right")(
       "no-upright", po::bool_switch(&no_upright),
       "sample the descriptors unrotated (default: in a frame where the eye line is level)")(
-      "cascade", po::value(&opt.detector.cascade)->default_value(opt.detector.cascade),
+      "cascade", cli::defaulted(&opt.detector.cascade),
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
       "report", po::value(&report_path), "also write the training report as JSON here");
-  cli::add_common_options(desc, common);
-  return cli::run(
-      tool,
-      [&]() -> int {
-        po::variables_map vm;
-        if (!cli::parse(argc, argv, desc, nullptr, vm, usage, common)) return cli::kExitOk;
-        if (data.empty()) throw cli::UsageError("--data is required");
-        if (out.empty()) throw cli::UsageError("--out is required");
-        opt.threads = common.threads;
-        opt.profile.kind = descriptor_kind_from_string(profile_kind);
-        opt.profile.upright = !no_upright;
-        opt.producer = cli::version_string(tool);
-        opt.validate();
-        const Scheme scheme = find_scheme(scheme_name);
-        std::vector<ListEntry> entries;
-        std::vector<std::string> inputs = data;
-        for (const auto& d : data) {
-          auto part = read_dataset(d);
-          for (const auto& e : part) {
-            inputs.push_back(e.image);
-            if (!e.landmarks.empty()) inputs.push_back(e.landmarks);
-          }
-          entries.insert(entries.end(), part.begin(), part.end());
-        }
-        cli::check_not_input(out, inputs);
-        if (!report_path.empty()) cli::check_not_input(report_path, inputs);
-        if (entries.empty()) throw mien::IoError(data.front() + ": no images found");
-        cli::Progress progress(tool, common.quiet);
-        const TrainResult result = train(entries, scheme, opt, std::ref(progress));
-        const TrainReport& rep = result.report;
-        save_model(out, result.model);
-        const ShapeModel& sm = result.model.shape_model;
-        std::cout << "model: " << out << "\n"
-                  << "images: " << rep.n_listed << " listed, " << rep.n_used << " used, "
-                  << rep.skipped.size() << " skipped" << (opt.mirror ? " (x2 mirrored)" : "")
-                  << "\n"
-                  << "shape modes: " << sm.n_modes() << " keeping "
-                  << 100.0 * sm.variance_explained() << "% of the variance (asked "
-                  << 100.0 * opt.shape.variance_kept << "%)\n"
-                  << "procrustes: " << rep.procrustes_iterations << " iterations, "
-                  << (rep.procrustes_converged ? "converged" : "NOT converged") << "\n"
-                  << "detector: matched " << result.model.detector_box.n_samples << " of "
-                  << rep.n_used << " faces (box mapping RMS " << result.model.detector_box.rms_error
-                  << " box widths); missed " << rep.detector_missed.size() << "\n"
-                  << "time: " << rep.seconds << " s\n";
-        for (const auto& s : rep.skipped)
-          std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
-        if (!report_path.empty()) {
-          nlohmann::json j;
-          j["model"] = out;
-          j["listed"] = rep.n_listed;
-          j["used"] = rep.n_used;
-          j["modes"] = sm.n_modes();
-          j["variance_explained"] = sm.variance_explained();
-          j["detector_matched"] = result.model.detector_box.n_samples;
-          j["detector_missed"] = rep.detector_missed;
-          j["seconds"] = rep.seconds;
-          j["skipped"] = nlohmann::json::array();
-          for (const auto& s : rep.skipped)
-            j["skipped"].push_back({{"image", s.image}, {"reason", s.reason}});
-          mien::write_text_atomically(report_path, j.dump(2) + "\n");
-        }
-        return cli::kExitOk;
-      },
-      &desc, usage);
+  return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
+    cli::require(vm, "data");
+    cli::require(vm, "out");
+    opt.threads = tool.common().threads;
+    opt.profile.kind = descriptor_kind_from_string(descriptor_kind);
+    opt.profile.upright = !no_upright;
+    opt.producer = cli::version_string(tool.name());
+    opt.validate();
+    const Scheme scheme = find_scheme(scheme_name);
+    std::vector<ListEntry> entries;
+    std::vector<std::string> inputs = data;
+    for (const auto& d : data) {
+      auto part = read_dataset(d);
+      for (const auto& e : part) {
+        inputs.push_back(e.image);
+        if (!e.landmarks.empty()) inputs.push_back(e.landmarks);
+      }
+      entries.insert(entries.end(), part.begin(), part.end());
+    }
+    cli::check_not_input(out, inputs);
+    if (!report_path.empty()) cli::check_not_input(report_path, inputs);
+    if (entries.empty()) throw mien::IoError(data.front() + ": no images found");
+    cli::Progress progress(tool.name(), tool.common().quiet);
+    const TrainResult result = train(entries, scheme, opt, std::ref(progress));
+    const TrainReport& rep = result.report;
+    save_model(out, result.model);
+    const ShapeModel& sm = result.model.shape_model;
+    std::cout << "model: " << out << "\n"
+              << "images: " << rep.n_listed << " listed, " << rep.n_used << " used, "
+              << rep.skipped.size() << " skipped" << (opt.mirror ? " (x2 mirrored)" : "") << "\n"
+              << "shape modes: " << sm.n_modes() << " keeping " << 100.0 * sm.variance_explained()
+              << "% of the variance (asked " << 100.0 * opt.shape.variance_kept << "%)\n"
+              << "procrustes: " << rep.procrustes_iterations << " iterations, "
+              << (rep.procrustes_converged ? "converged" : "NOT converged") << "\n"
+              << "detector: matched " << result.model.detector_box.n_samples << " of " << rep.n_used
+              << " faces (box mapping RMS " << result.model.detector_box.rms_error
+              << " box widths); missed " << rep.detector_missed.size() << "\n"
+              << "time: " << rep.seconds << " s\n";
+    for (const auto& s : rep.skipped)
+      std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
+    if (!report_path.empty()) {
+      nlohmann::json j;
+      j["model"] = out;
+      j["listed"] = rep.n_listed;
+      j["used"] = rep.n_used;
+      j["modes"] = sm.n_modes();
+      j["variance_explained"] = sm.variance_explained();
+      j["detector_matched"] = result.model.detector_box.n_samples;
+      j["detector_missed"] = rep.detector_missed;
+      j["seconds"] = rep.seconds;
+      j["skipped"] = nlohmann::json::array();
+      for (const auto& s : rep.skipped)
+        j["skipped"].push_back({{"image", s.image}, {"reason", s.reason}});
+      mien::write_text_atomically(report_path, j.dump(2) + "\n");
+    }
+    return cli::kExitOk;
+  });
 }

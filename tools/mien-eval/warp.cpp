@@ -15,12 +15,15 @@
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
-#include "mien/fap/evaluation.hpp"
-#include "mien/fap/face_frame.hpp"
-#include "mien/fap/image_similarity.hpp"
-#include "mien/fap/synthesis.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
+#include "mien/fap/evaluation.hpp"
+#include "mien/fap/face_frame.hpp"
+#include "mien/fap/fap_learn.hpp"
+#include "mien/fap/fap_table_io.hpp"
+#include "mien/fap/image_similarity.hpp"
+#include "mien/fap/mu.hpp"
+#include "mien/fap/synthesis.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;

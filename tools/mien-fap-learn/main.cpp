@@ -9,7 +9,9 @@
 #include "../common/expression_data.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
+#include "mien/fap/fap_table_io.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;

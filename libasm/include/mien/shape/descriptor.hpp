@@ -30,10 +30,8 @@ inline constexpr EnumNames<DescriptorKind, 3> kDescriptorKindNames{{
     {DescriptorKind::kPatch, "patch"},
     {DescriptorKind::kHog, "hog"},
 }};
-inline const char* to_string(DescriptorKind k) { return enum_name(kDescriptorKindNames, k); }
-inline DescriptorKind descriptor_kind_from_string(const std::string& s) {
-  return enum_parse(kDescriptorKindNames, s, "descriptor kind");
-}
+MIEN_ENUM_FUNCTIONS(DescriptorKind, kDescriptorKindNames, descriptor_kind_from_string,
+                    "descriptor kind")
 
 // The Gaussian model of one point's descriptors at one level.
 struct PointProfileModel {

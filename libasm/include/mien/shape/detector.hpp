@@ -26,17 +26,18 @@ struct DetectorConfig {
 std::string cascade_dir();
 std::string resolve_cascade_path(const std::string& name_or_path);
 
-// Not thread-safe: use one detector per thread.
+// Thread-safety: none. cv::CascadeClassifier keeps per-call state, so detect() is not const and
+// a batch uses one detector per thread.
 class FaceDetector {
  public:
   explicit FaceDetector(const DetectorConfig& config);
   // Faces in image coordinates, largest first. `gray` is 8-bit single channel.
-  std::vector<cv::Rect2d> detect(const cv::Mat& gray) const;
+  std::vector<cv::Rect2d> detect(const cv::Mat& gray);
   const DetectorConfig& config() const { return config_; }
 
  private:
   DetectorConfig config_;
-  mutable cv::CascadeClassifier cascade_;
+  cv::CascadeClassifier cascade_;
 };
 
 // Where the face's landmarks sit inside a box: the mean of (p - box centre) / box width.

@@ -18,17 +18,15 @@ inline constexpr EnumNames<ShapeFitMethod, 2> kShapeFitMethodNames{{
     {ShapeFitMethod::kRobust, "robust"},
     {ShapeFitMethod::kClassic, "classic"},
 }};
-inline const char* to_string(ShapeFitMethod v) { return enum_name(kShapeFitMethodNames, v); }
-inline ShapeFitMethod shape_fit_method_from_string(const std::string& s) {
-  return enum_parse(kShapeFitMethodNames, s, "shape fit method");
-}
+MIEN_ENUM_FUNCTIONS(ShapeFitMethod, kShapeFitMethodNames, shape_fit_method_from_string,
+                    "shape fit method")
 
 enum class FitStatus { kConverged, kMaxIterations };
 inline constexpr EnumNames<FitStatus, 2> kFitStatusNames{{
     {FitStatus::kConverged, "converged"},
     {FitStatus::kMaxIterations, "max_iterations"},
 }};
-inline const char* to_string(FitStatus v) { return enum_name(kFitStatusNames, v); }
+MIEN_ENUM_FUNCTIONS(FitStatus, kFitStatusNames, fit_status_from_string, "fit status")
 
 struct FitOptions {
   int max_iterations = 10;    // per pyramid level

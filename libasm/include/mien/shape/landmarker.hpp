@@ -1,4 +1,6 @@
-// The whole landmarking step for one image: detect the faces, take the largest, fit the ASM.
+// The whole landmarking step for one image: find the face's box (the detector's, or one made from
+// known landmarks for evaluation), place the model's mean shape in it, fit the ASM.
+// Thread-safety: as the FaceDetector passed in (one per thread).
 #pragma once
 
 #include <optional>
@@ -9,15 +11,31 @@
 
 namespace mien::shape {
 
+enum class StartBox {
+  kLargestDetection,   // the largest face the detector finds (the tools' default)
+  kMatchingDetection,  // evaluation (300-W protocol): the detection matching the truth, else the
+                       // largest when there is no truth; a truth no detection matches fails
+  kTruthBox,           // the truth's bounding box: the search alone, without the detector
+};
+
+struct LocateOptions {
+  FitOptions fit;
+  StartBox start = StartBox::kLargestDetection;
+};
+
 struct LocateResult {
-  std::optional<FitResult> fit;  // empty when no face was found
-  cv::Rect2d box;                // the detection used
-  int n_faces = 0;               // faces detected
+  std::optional<FitResult> fit;  // empty when no start box was found: `failure` says why
+  std::string failure;
+  cv::Rect2d box;   // the start box used
+  int n_faces = 0;  // faces detected (0 with kTruthBox)
+  double detect_ms = 0, fit_ms = 0;
 };
 
 // `gray`: 8-bit single channel. `detector` must use the model's detector settings (it is passed
-// in so that a batch reuses one per thread).
-LocateResult locate_landmarks(const AsmModel& model, const FaceDetector& detector,
-                              const cv::Mat& gray, const FitOptions& options = {});
+// in so that a batch reuses one per thread). `truth`: the annotated landmarks, needed by
+// kTruthBox and used by kMatchingDetection.
+LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
+                              const LocateOptions& options = {},
+                              const std::optional<Shape>& truth = std::nullopt);
 
 }  // namespace mien::shape

@@ -22,10 +22,8 @@ inline constexpr EnumNames<NmeNormalisation, 3> kNmeNormalisationNames{{
     {NmeNormalisation::kPupils, "pupils"},
     {NmeNormalisation::kBoxDiagonal, "box"},
 }};
-inline const char* to_string(NmeNormalisation v) { return enum_name(kNmeNormalisationNames, v); }
-inline NmeNormalisation nme_normalisation_from_string(const std::string& s) {
-  return enum_parse(kNmeNormalisationNames, s, "normalisation");
-}
+MIEN_ENUM_FUNCTIONS(NmeNormalisation, kNmeNormalisationNames, nme_normalisation_from_string,
+                    "normalisation")
 
 double reference_distance(const Shape& truth, const Scheme& scheme, NmeNormalisation norm);
 

@@ -54,6 +54,9 @@ struct Scheme {
   const FapuDefinition& fapu_named(const std::string& name) const;
 };
 
+// The scheme of the shipped models and of the data (iBUG / 300-W 68-point order).
+inline constexpr const char* kDefaultScheme = "ibug68";
+
 // Reads a scheme file (cv::FileStorage YAML with `format: mien.scheme`).
 Scheme load_scheme(const std::string& path);
 // Looks a scheme up by name in $MIEN_SCHEME_DIR, then the shipped models/schemes folder; a path

@@ -27,10 +27,7 @@ inline constexpr EnumNames<BoundRule, 3> kBoundRuleNames{{
     {BoundRule::kPaperPrinted, "paper"},
     {BoundRule::kNone, "none"},
 }};
-inline const char* to_string(BoundRule v) { return enum_name(kBoundRuleNames, v); }
-inline BoundRule bound_rule_from_string(const std::string& s) {
-  return enum_parse(kBoundRuleNames, s, "bound rule");
-}
+MIEN_ENUM_FUNCTIONS(BoundRule, kBoundRuleNames, bound_rule_from_string, "bound rule")
 
 struct ShapeModel {
   Eigen::VectorXd mean;         // 2n, centred, unit norm, layout (x0, y0, x1, y1, ...)

@@ -44,3 +44,9 @@ E enum_parse(const EnumNames<E, N>& table, const std::string& s, const char* wha
 }
 
 }  // namespace mien
+
+// Declares `const char* to_string(E)` and `E FROM(const std::string&)` over the table NAMES, in
+// the namespace where it is used (next to the enum, so that argument-dependent lookup finds it).
+#define MIEN_ENUM_FUNCTIONS(E, NAMES, FROM, WHAT)                           \
+  inline const char* to_string(E v) { return ::mien::enum_name(NAMES, v); } \
+  inline E FROM(const std::string& s) { return ::mien::enum_parse(NAMES, s, WHAT); }

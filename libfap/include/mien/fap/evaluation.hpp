@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
+#include "mien/fap/mu.hpp"
 
 namespace mien::fap {
 

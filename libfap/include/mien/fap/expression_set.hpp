@@ -21,10 +21,7 @@ inline constexpr EnumNames<SetLayout, 4> kSetLayoutNames{{
     {SetLayout::kFolders, "folders"},
     {SetLayout::kManifest, "manifest"},
 }};
-inline const char* to_string(SetLayout v) { return enum_name(kSetLayoutNames, v); }
-inline SetLayout set_layout_from_string(const std::string& s) {
-  return enum_parse(kSetLayoutNames, s, "layout");
-}
+MIEN_ENUM_FUNCTIONS(SetLayout, kSetLayoutNames, set_layout_from_string, "layout")
 
 // The canonical name of an expression: neutral, happy, sad, surprised, angry, disgusted,
 // fearful for the JAFFE codes (NE HA SA SU AN DI FE) and their usual synonyms (normal, smiling,

@@ -22,10 +22,7 @@ inline constexpr EnumNames<FapuMode, 3> kFapuModeNames{{
     {FapuMode::kInterOcular, "inter-ocular"},
     {FapuMode::kPixels, "pixels"},
 }};
-inline const char* to_string(FapuMode v) { return enum_name(kFapuModeNames, v); }
-inline FapuMode fapu_mode_from_string(const std::string& s) {
-  return enum_parse(kFapuModeNames, s, "FAPU choice");
-}
+MIEN_ENUM_FUNCTIONS(FapuMode, kFapuModeNames, fapu_mode_from_string, "FAPU choice")
 
 // The name pixels-mode units carry in tables.
 constexpr const char* kPixelUnit = "px";

@@ -33,10 +33,7 @@ inline constexpr EnumNames<SolverKind, 3> kSolverKindNames{{
     {SolverKind::kDct, "dct"},
     {SolverKind::kPcg, "pcg"},
 }};
-inline const char* to_string(SolverKind v) { return enum_name(kSolverKindNames, v); }
-inline SolverKind solver_kind_from_string(const std::string& s) {
-  return enum_parse(kSolverKindNames, s, "solver");
-}
+MIEN_ENUM_FUNCTIONS(SolverKind, kSolverKindNames, solver_kind_from_string, "solver")
 
 struct SolverOptions {
   SolverKind kind = SolverKind::kAuto;

@@ -22,10 +22,7 @@ inline constexpr EnumNames<ColourMode, 2> kColourModeNames{{
     {ColourMode::kLuminance, "luminance"},
     {ColourMode::kPerChannel, "per-channel"},
 }};
-inline const char* to_string(ColourMode v) { return enum_name(kColourModeNames, v); }
-inline ColourMode colour_mode_from_string(const std::string& s) {
-  return enum_parse(kColourModeNames, s, "colour mode");
-}
+MIEN_ENUM_FUNCTIONS(ColourMode, kColourModeNames, colour_mode_from_string, "colour mode")
 
 struct PortraitOptions {
   double c1 = 0.05;      // data weight w^d, >= 0: how far the result may drift from the input

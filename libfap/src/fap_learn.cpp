@@ -1,0 +1,187 @@
+// Learning FAP tables: eq 6 (every face aligned into one frame by its rigid points) and eq 7 (the
+// mean displacement from neutral, in FAPU).
+#include "mien/fap/fap_learn.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "mien/core/error.hpp"
+#include "mien/fap/face_frame.hpp"
+
+namespace mien::fap {
+namespace {
+
+using shape::Points;
+using shape::Shape;
+
+Shape mean_of(const std::vector<Shape>& shapes) {
+  Points sum = Points::Zero(shapes.front().size(), 2);
+  for (const auto& s : shapes) sum += s.points();
+  return Shape(Points(sum / double(shapes.size())));
+}
+
+// eq 7: the displacement from `neutral` to `expressed`, per point and axis, in `sizes` units.
+void displacement(const Shape& neutral, const Shape& expressed, const UnitSizes& sizes,
+                  Eigen::VectorXd& tx, Eigen::VectorXd& ty) {
+  const int n = neutral.size();
+  tx = Eigen::VectorXd::Zero(n);
+  ty = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < n; ++k) {
+    if (sizes.x[k] > 0) tx[k] = (expressed.x(k) - neutral.x(k)) / sizes.x[k];
+    if (sizes.y[k] > 0) ty[k] = (expressed.y(k) - neutral.y(k)) / sizes.y[k];
+  }
+}
+
+Eigen::VectorXd spread(const std::vector<Eigen::VectorXd>& samples, const Eigen::VectorXd& mean) {
+  Eigen::VectorXd var = Eigen::VectorXd::Zero(mean.size());
+  for (const auto& s : samples) var += (s - mean).cwiseAbs2();
+  return samples.size() > 1 ? (var / double(samples.size() - 1)).cwiseSqrt() : var;
+}
+
+// Aligned shapes grouped by subject, for one expression.
+using BySubject = std::map<std::string, std::vector<Shape>>;
+
+void check_shapes(const shape::Scheme& scheme, const std::vector<LabelledShape>& set) {
+  for (const auto& s : set) {
+    if (s.shape.size() != scheme.n_points || !s.shape.all_finite()) {
+      throw InvalidArgument("learn_fap_table: subject " + s.subject + " (" + s.expression +
+                            ") has " + std::to_string(s.shape.size()) +
+                            " landmarks or non-finite ones; scheme " + scheme.name + " has " +
+                            std::to_string(scheme.n_points));
+    }
+  }
+}
+
+// The table's frame: units, and the reference made from the neutral faces.
+FapTable table_frame(const shape::Scheme& scheme, const std::vector<LabelledShape>& set,
+                     const LearnOptions& options) {
+  std::vector<Shape> neutrals;
+  std::set<std::string> neutral_subjects;
+  for (const auto& s : set) {
+    if (s.expression == "neutral") {
+      neutrals.push_back(s.shape);
+      neutral_subjects.insert(s.subject);
+    }
+  }
+  if (neutrals.empty())
+    throw InvalidArgument("the expression set has no neutral faces: FAP tables measure from them");
+  FapTable table;
+  table.scheme = scheme;
+  table.rule = options.rule;
+  table.fapu_mode = options.fapu;
+  table.units = point_units(scheme, options.fapu);
+  table.reference = rigid_mean(scheme, neutrals);
+  table.n_neutral_images = int(neutrals.size());
+  table.n_neutral_subjects = int(neutral_subjects.size());
+  return table;
+}
+
+// What every expression is measured against.
+struct NeutralFrame {
+  const BySubject* by_subject;
+  Shape mean;
+  UnitSizes mean_units;
+};
+
+// eq 7 for one expression, from the aligned shapes of its subjects.
+ExpressionTable learn_expression(const FapTable& table, const std::string& name,
+                                 const BySubject& expressed_by_subject, const NeutralFrame& neutral,
+                                 const LearnOptions& options) {
+  ExpressionTable e;
+  e.name = name;
+  std::vector<Eigen::VectorXd> per_x, per_y;
+  std::vector<Shape> all_expressed;
+  for (const auto& [subject, shapes] : expressed_by_subject) {
+    const Shape expressed = mean_of(shapes);
+    Eigen::VectorXd tx, ty;
+    if (options.rule == LearnRule::kPaired) {
+      const auto n = neutral.by_subject->find(subject);
+      if (n == neutral.by_subject->end()) continue;  // no own neutral: not usable
+      const Shape own = mean_of(n->second);
+      displacement(own, expressed, unit_sizes(table.scheme, table.units, own), tx, ty);
+    } else {
+      displacement(neutral.mean, expressed, neutral.mean_units, tx, ty);
+    }
+    per_x.push_back(tx);
+    per_y.push_back(ty);
+    e.n_images += int(shapes.size());
+    all_expressed.insert(all_expressed.end(), shapes.begin(), shapes.end());
+    ++e.n_subjects;
+  }
+  if (e.n_subjects < options.min_subjects) {
+    throw InvalidArgument(
+        "expression '" + name + "' has " + std::to_string(e.n_subjects) + " usable subject(s)" +
+        (options.rule == LearnRule::kPaired ? " with a neutral face" : "") + ", at least " +
+        std::to_string(options.min_subjects) + " are needed for a table");
+  }
+  if (options.rule == LearnRule::kPaired) {
+    e.tx = Eigen::VectorXd::Zero(table.scheme.n_points);
+    e.ty = e.tx;
+    for (size_t i = 0; i < per_x.size(); ++i) e.tx += per_x[i], e.ty += per_y[i];
+    e.tx /= double(per_x.size());
+    e.ty /= double(per_y.size());
+  } else {
+    // The paper: the mean over all images of the expression against the mean neutral.
+    displacement(neutral.mean, mean_of(all_expressed), neutral.mean_units, e.tx, e.ty);
+  }
+  e.spread_x = spread(per_x, e.tx);
+  e.spread_y = spread(per_y, e.ty);
+  return e;
+}
+
+}  // namespace
+
+void LearnOptions::validate() const {
+  check(min_subjects >= 1, "LearnOptions", "min_subjects", min_subjects, ">= 1");
+}
+
+FapTable learn_fap_table(const shape::Scheme& scheme, const std::vector<LabelledShape>& set,
+                         const LearnOptions& options) {
+  options.validate();
+  check_shapes(scheme, set);
+  FapTable table = table_frame(scheme, set, options);
+  // Every face in the reference frame, by its rigid points (eq 6's "aligned in one frame").
+  std::map<std::string, BySubject> aligned;
+  for (const auto& s : set) {
+    const Shape a = rigid_alignment(scheme, s.shape, table.reference).apply(s.shape);
+    aligned[s.expression][s.subject].push_back(a);
+  }
+  std::vector<std::string> wanted = options.expressions;
+  if (wanted.empty()) {
+    for (const auto& [name, _] : aligned)
+      if (name != "neutral") wanted.push_back(name);
+  }
+  NeutralFrame neutral{&aligned["neutral"], Shape(), UnitSizes()};
+  std::vector<Shape> all_neutral;
+  for (const auto& [_, shapes] : *neutral.by_subject)
+    all_neutral.insert(all_neutral.end(), shapes.begin(), shapes.end());
+  neutral.mean = mean_of(all_neutral);
+  neutral.mean_units = unit_sizes(scheme, table.units, neutral.mean);
+  for (const auto& name : wanted) {
+    if (name == "neutral") continue;
+    const auto it = aligned.find(name);
+    if (it == aligned.end())
+      throw InvalidArgument("the expression set has no '" + name + "' faces");
+    table.expressions.push_back(learn_expression(table, name, it->second, neutral, options));
+  }
+  if (table.expressions.empty())
+    throw InvalidArgument("the expression set has neutral faces only: nothing to learn");
+  return table;
+}
+
+GroupStatistics group_statistics(const FapTable& table, const ExpressionTable& e,
+                                 const shape::FapGroup& g) {
+  GroupStatistics s;
+  for (int p : g.points) {
+    const double v = g.axis == "x" ? e.tx[p] : e.ty[p];
+    s.mean_t += v, s.mean_abs_t += std::abs(v);
+    s.mean_spread += g.axis == "x" ? e.spread_x[p] : e.spread_y[p];
+  }
+  const double n = double(g.points.size());
+  s.mean_t /= n, s.mean_abs_t /= n, s.mean_spread /= n;
+  s.unit = g.axis == "x" ? table.units.x[g.points.front()] : table.units.y[g.points.front()];
+  return s;
+}
+
+}  // namespace mien::fap

@@ -1,0 +1,122 @@
+#include "mien/portrait/pipeline.hpp"
+
+#include <chrono>
+#include <iomanip>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "mien/core/error.hpp"
+#include "mien/core/parallel.hpp"
+
+namespace mien::portrait {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+Pipeline::Pipeline(const fap::FapTable& table, const shape::AsmModel* model,
+                   PipelineOptions options)
+    : table_(table), model_(model), options_(std::move(options)) {
+  options_.mu.validate();
+  options_.locate.fit.validate();
+  if (options_.stylize) options_.portrait.validate();
+  for (const auto& e : options_.expressions) {
+    if (e == "neutral") throw InvalidArgument("expressions: neutral is always made");
+    table_.find(e);  // throws, naming the table's expressions
+  }
+  if (model_) {
+    if (model_->scheme.name != table_.scheme.name) {
+      throw InvalidArgument("the FAP table's scheme is " + table_.scheme.name +
+                            ", the model's is " + model_->scheme.name);
+    }
+    detector_ = std::make_unique<shape::FaceDetector>(model_->detector);
+  }
+}
+
+Pipeline::~Pipeline() = default;
+
+shape::Shape Pipeline::find_landmarks(const cv::Mat& photo, PipelineResult& result) {
+  if (!model_) throw StageError("landmarks", "no landmarks given and no ASM model to find them");
+  cv::Mat gray;
+  cv::cvtColor(photo, gray, cv::COLOR_BGR2GRAY);
+  const auto located = shape::locate_landmarks(*model_, *detector_, gray, options_.locate);
+  if (!located.fit) throw StageError("landmarks", located.failure);
+  result.landmarks = "fitted (" + std::to_string(located.n_faces) + " face" +
+                     (located.n_faces > 1 ? "s, the largest used)" : ")");
+  return located.fit->shape;
+}
+
+void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) const {
+  const shape::Shape neutral = result.frames.front().shape;  // a copy: frames grows below
+  for (const auto& e : options_.expressions) {
+    const shape::Shape target = fap::apply_expression(table_, table_.find(e), neutral, options_.mu);
+    const auto s =
+        fap::synthesise_expression(photo, table_.scheme, neutral, target, options_.synthesis);
+    if (s.step < 1.0) {
+      std::ostringstream w;
+      w << "mesh: " << e << ": " << s.folded
+        << " triangle(s) would fold over; fold-over limited mu to " << std::setprecision(3)
+        << s.step << " of the requested move";
+      result.warnings.push_back(w.str());
+    }
+    result.frames.push_back({e, s.image, cv::Mat(), s.shape});
+  }
+}
+
+void Pipeline::make_portraits(PipelineResult& result) const {
+  std::vector<std::string> failures(result.frames.size());
+  parallel_for(int(result.frames.size()), options_.threads, [&](int i) {
+    Frame& f = result.frames[i];
+    const auto r = stylize::stylize(f.photo, options_.portrait);
+    f.portrait = r.image;
+    if (!r.solve.converged) {
+      std::ostringstream w;
+      w << f.name << ": the solver did not converge (" << r.solve.iterations
+        << " iterations, relative residual " << r.solve.relative_residual << ")";
+      failures[i] = w.str();
+    }
+  });
+  for (auto& f : failures)
+    if (!f.empty()) result.solver_failures.push_back(std::move(f));
+}
+
+PipelineResult Pipeline::run(const cv::Mat& photo, const std::optional<shape::Shape>& landmarks) {
+  PipelineResult result;
+  auto start = std::chrono::steady_clock::now();
+  shape::Shape neutral;
+  if (landmarks) {
+    if (landmarks->size() != table_.scheme.n_points)
+      throw StageError("landmarks", "the landmarks have " + std::to_string(landmarks->size()) +
+                                        " points, the table's scheme " +
+                                        std::to_string(table_.scheme.n_points));
+    neutral = *landmarks;
+  } else {
+    neutral = find_landmarks(photo, result);
+  }
+  result.frames.push_back({"neutral", photo, cv::Mat(), neutral});
+  result.landmarks_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  try {
+    make_expressions(photo, result);
+  } catch (const std::exception& e) {
+    throw StageError("expressions", e.what());
+  }
+  result.expressions_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  if (options_.stylize) make_portraits(result);
+  result.portraits_ms = ms_since(start);
+  return result;
+}
+
+cv::Rect face_crop(const shape::Shape& neutral, cv::Size image) {
+  const cv::Rect2d lm = neutral.bounding_box();
+  const double side = 1.8 * std::max(lm.width, lm.height);
+  return cv::Rect(int(lm.x + lm.width / 2 - side / 2), int(lm.y + lm.height / 2 - side / 2),
+                  int(side), int(side)) &
+         cv::Rect(0, 0, image.width, image.height);
+}
+
+}  // namespace mien::portrait

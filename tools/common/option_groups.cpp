@@ -1,0 +1,147 @@
+#include "option_groups.hpp"
+
+#include <sstream>
+
+#include "cli.hpp"
+#include "mien/fap/expression_set.hpp"
+#include "mien/fap/fap_learn.hpp"
+#include "mien/fap/mu.hpp"
+
+namespace mien::cli {
+
+std::vector<std::string> expression_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(fap::normalise_expression(item));
+  return out;
+}
+
+void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
+  shape::FitOptions& f = g.fit;
+  desc.add_options()("method", defaulted(&g.method),
+                     ("shape fit: " + enum_choices(shape::kShapeFitMethodNames) +
+                      " (robust: Ceres, Huber, bounded)")
+                         .c_str())(
+      "bound", defaulted(&g.bound),
+      "shape parameter bound: three-sigma (|b|<=3 sqrt(l)), paper (|b|<=sqrt(3) l) or none")(
+      "max-iterations", defaulted(&f.max_iterations), "per pyramid level")(
+      "tolerance", defaulted(&f.tolerance_px), "convergence: mean move in level pixels")(
+      "huber", defaulted(&f.huber_px), "Huber scale of the robust fit (level pixels)")(
+      "prior", defaulted(&f.prior_px),
+      "robust fit: Gaussian shape prior, as the point noise in level pixels at which it weighs as "
+      "much as the image (0: bounds only, the paper's)")("search-half-length",
+                                                         defaulted(&f.search_half_length),
+                                                         "search offsets -m..m (0: the model's)");
+}
+
+const shape::FitOptions& FitOptionGroup::resolve() {
+  fit.method = shape::shape_fit_method_from_string(method);
+  fit.bound = shape::bound_rule_from_string(bound);
+  fit.validate();
+  return fit;
+}
+
+void add_portrait_options(po::options_description& desc, PortraitOptionGroup& g, bool all) {
+  stylize::PortraitOptions& o = g.portrait;
+  desc.add_options()("c1", defaulted(&o.c1),
+                     "portrait data weight (>= 0): how closely the result keeps the input's "
+                     "colours")("c2", defaulted(&o.c2),
+                                "portrait contrast exaggeration of long edges (>= 1)")(
+      "sigma", defaulted(&o.sigma),
+      "portrait abstraction (> 0): larger removes more edges (luminance units per px)")(
+      "solver", defaulted(&g.solver), enum_choices(stylize::kSolverKindNames).c_str())(
+      "colour", defaulted(&g.colour),
+      "luminance (filter the luma, keep the chroma) or per-channel");
+  if (!all) return;
+  desc.add_options()("length-passes", defaulted(&o.edges.length_passes),
+                     "long edges: the tangent integration reaches about 2^passes px each way")(
+      "tolerance", defaulted(&o.solver.tolerance), "pcg: relative residual to stop at")(
+      "max-iterations", defaulted(&o.solver.max_iterations), "pcg: iteration cap");
+}
+
+const stylize::PortraitOptions& PortraitOptionGroup::resolve() {
+  portrait.solver.kind = stylize::solver_kind_from_string(solver);
+  portrait.colour = stylize::colour_mode_from_string(colour);
+  portrait.validate();
+  return portrait;
+}
+
+std::vector<std::string> PortraitOptionGroup::given(const po::variables_map& vm) const {
+  std::vector<std::string> out;
+  for (const char* name :
+       {"c1", "c2", "sigma", "solver", "colour", "length-passes", "tolerance", "max-iterations"})
+    if (vm.count(name) && !vm[name].defaulted()) out.push_back(std::string("--") + name);
+  return out;
+}
+
+namespace {
+
+std::vector<double> parse_numbers(const std::string& s, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw UsageError(std::string(option) + ": '" + item + "' is not a number");
+    }
+  }
+  if (out.empty()) throw UsageError(std::string(option) + ": empty list");
+  return out;
+}
+
+}  // namespace
+
+void add_mu_options(po::options_description& desc, MuOptionGroup& g, bool lists) {
+  const std::string what = lists ? "comma-separated " : "";
+  desc.add_options()("mu", defaulted(&g.mu),
+                     (what + "exaggeration factor(s) (eq 8), mu_x = mu_y").c_str())(
+      "mu-x", po::value(&g.mu_x), (what + "mu_x (with --mu-y, pairwise)").c_str())(
+      "mu-y", po::value(&g.mu_y), (what + "mu_y (with --mu-x, pairwise)").c_str());
+}
+
+std::vector<fap::ApplyOptions> MuOptionGroup::resolve(const po::variables_map& vm) const {
+  const bool per_axis = vm.count("mu-x") || vm.count("mu-y");
+  if (per_axis && !(vm.count("mu-x") && vm.count("mu-y")))
+    throw UsageError("--mu-x and --mu-y go together");
+  if (per_axis && !vm["mu"].defaulted()) throw UsageError("give --mu or --mu-x/--mu-y, not both");
+  std::vector<fap::ApplyOptions> out;
+  if (!per_axis) {
+    for (double m : parse_numbers(mu, "--mu")) out.push_back({m, m});
+  } else {
+    const auto xs = parse_numbers(mu_x, "--mu-x"), ys = parse_numbers(mu_y, "--mu-y");
+    if (xs.size() != ys.size()) throw UsageError("--mu-x and --mu-y differ in length");
+    for (size_t i = 0; i < xs.size(); ++i) out.push_back({xs[i], ys[i]});
+  }
+  for (const auto& a : out) a.validate();
+  return out;
+}
+
+void add_learn_options(po::options_description& desc, LearnOptionGroup& g,
+                       const std::string& prefix) {
+  desc.add_options()(
+      "rule", defaulted(&g.rule),
+      (prefix +
+       "mean-shape (the paper's: mean expression shape vs mean neutral shape) or paired (each "
+       "subject's own displacement, averaged)")
+          .c_str())(
+      "fapu", defaulted(&g.fapu),
+      (prefix + "units: paper (each group's FAPU, Table 1), inter-ocular (ESO for all), "
+                "pixels (of the normalised face, eye corners 100 px apart)")
+          .c_str())("min-subjects", defaulted(&g.learn.min_subjects),
+                    (prefix + "fewest subjects an expression needs").c_str());
+}
+
+const fap::LearnOptions& LearnOptionGroup::resolve() {
+  learn.rule = fap::learn_rule_from_string(rule);
+  learn.fapu = fap::fapu_mode_from_string(fapu);
+  learn.validate();
+  return learn;
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,73 @@
+// Option groups that several tools share: each adds its options to a tool's description with the
+// library's defaults (printed as written: 0.05, not 0.050000000000000003) and turns what was
+// given into the library's option struct, so that a default or a rule is written once.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "mien/core/error.hpp"
+#include "mien/fap/fap_learn.hpp"
+#include "mien/fap/fap_table.hpp"
+#include "mien/fap/mu.hpp"
+#include "mien/shape/fit.hpp"
+#include "mien/stylize/portrait_filter.hpp"
+
+namespace mien::cli {
+
+namespace po = boost::program_options;
+
+// po::value(target) with the target's current value as its default, printed as written.
+template <typename T>
+po::typed_value<T>* defaulted(T* target) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return po::value(target)->default_value(*target, format_number(double(*target)));
+  } else {
+    return po::value(target)->default_value(*target);
+  }
+}
+
+// A comma-separated list of expression names, normalised (expression_set.hpp); empty items are
+// dropped.
+std::vector<std::string> expression_list(const std::string& s);
+
+// --method, --bound, --max-iterations, --tolerance, --huber, --prior, --search-half-length.
+struct FitOptionGroup {
+  shape::FitOptions fit;
+  std::string method = shape::to_string(fit.method), bound = shape::to_string(fit.bound);
+  const shape::FitOptions& resolve();  // parses the names and validates
+};
+void add_fit_options(po::options_description& desc, FitOptionGroup& group);
+
+// --c1, --c2, --sigma, --solver, --colour; with `all`, also --length-passes, --tolerance and
+// --max-iterations of the solver.
+struct PortraitOptionGroup {
+  stylize::PortraitOptions portrait;
+  std::string solver = stylize::to_string(portrait.solver.kind),
+              colour = stylize::to_string(portrait.colour);
+  const stylize::PortraitOptions& resolve();
+  // The names of the group's options given on the command line (for contradictions).
+  std::vector<std::string> given(const po::variables_map& vm) const;
+};
+void add_portrait_options(po::options_description& desc, PortraitOptionGroup& group, bool all);
+
+// --mu LIST | --mu-x LIST --mu-y LIST (eq 8): one rule for every tool.
+struct MuOptionGroup {
+  std::string mu = "1", mu_x, mu_y;
+  // Pairs (mu_x, mu_y), validated. Throws UsageError for contradictions or bad numbers.
+  std::vector<fap::ApplyOptions> resolve(const po::variables_map& vm) const;
+};
+void add_mu_options(po::options_description& desc, MuOptionGroup& group, bool lists);
+
+// --rule, --fapu, --min-subjects; `prefix` starts each help line (e.g. "--learn: ").
+struct LearnOptionGroup {
+  fap::LearnOptions learn;
+  std::string rule = fap::to_string(learn.rule), fapu = fap::to_string(learn.fapu);
+  const fap::LearnOptions& resolve();
+};
+void add_learn_options(po::options_description& desc, LearnOptionGroup& group,
+                       const std::string& prefix = "");
+
+}  // namespace mien::cli
