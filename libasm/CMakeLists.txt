@@ -8,6 +8,7 @@ add_library(mien_asm
   src/fit.cpp
   src/imglab_io.cpp
   src/list_io.cpp
+  src/landmark_evaluation.cpp
   src/landmarker.cpp
   src/metrics.cpp
   src/procrustes.cpp

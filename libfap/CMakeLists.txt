@@ -11,7 +11,8 @@ add_library(mien_fap
   src/mu.cpp
   src/mouth.cpp
   src/synthesis.cpp
-  src/warp.cpp)
+  src/warp.cpp
+  src/warp_evaluation.cpp)
 add_library(mien::fap ALIAS mien_fap)
 target_include_directories(mien_fap PUBLIC include)
 target_link_libraries(mien_fap PUBLIC mien::asm mien::core opencv_core opencv_imgproc Eigen3::Eigen)

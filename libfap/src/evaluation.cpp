@@ -34,6 +34,49 @@ std::map<std::string, double> region_errors(const shape::Scheme& scheme, const s
   return out;
 }
 
+namespace {
+
+// One case: the expression of `table` applied to the subject's neutral face, against the real one.
+LosoCase make_case(const FapTable& table, const ExpressionTable& expression,
+                   const std::vector<LabelledShape>& set, int neutral, int expressed,
+                   const LosoOptions& options) {
+  const shape::Scheme& scheme = table.scheme;
+  LosoCase c;
+  c.subject = set[expressed].subject;
+  c.expression = set[expressed].expression;
+  c.neutral_index = neutral;
+  c.expressed_index = expressed;
+  const shape::Shape& n = set[neutral].shape;
+  const shape::Shape& real = set[expressed].shape;
+  c.synthesised = apply_expression(table, expression, n, options.apply);
+  c.real_aligned = rigid_alignment(scheme, real, n).apply(real);
+  c.error = region_errors(scheme, c.synthesised, c.real_aligned, n, options.regions);
+  c.baseline = region_errors(scheme, n, c.real_aligned, n, options.regions);
+  return c;
+}
+
+}  // namespace
+
+std::vector<LosoCase> table_cases(const FapTable& table, const std::vector<LabelledShape>& set,
+                                  const LosoOptions& options) {
+  options.apply.validate();
+  std::map<std::string, int> neutral;
+  for (size_t i = 0; i < set.size(); ++i)
+    if (set[i].expression == "neutral") neutral.emplace(set[i].subject, int(i));
+  std::vector<LosoCase> out;
+  std::set<std::pair<std::string, std::string>> done;
+  for (size_t i = 0; i < set.size(); ++i) {
+    const auto& s = set[i];
+    const auto n = neutral.find(s.subject);
+    if (s.expression == "neutral" || n == neutral.end() || !table.has(s.expression)) continue;
+    if (!done.insert({s.subject, s.expression}).second) continue;
+    out.push_back(make_case(table, table.find(s.expression), set, n->second, int(i), options));
+  }
+  if (out.empty())
+    throw InvalidArgument("no subject has a neutral face and an expression the table has");
+  return out;
+}
+
 std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
                                             const std::vector<LabelledShape>& set,
                                             const LosoOptions& options) {
@@ -64,18 +107,7 @@ std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
       } catch (const InvalidArgument&) {
         continue;  // too few other subjects show this expression
       }
-      LosoCase c;
-      c.subject = subject;
-      c.expression = expression;
-      c.neutral_index = neutral;
-      c.expressed_index = index;
-      const shape::Shape& n = set[neutral].shape;
-      const shape::Shape& real = set[index].shape;
-      c.synthesised = apply_expression(table, table.expressions.front(), n, options.apply);
-      c.real_aligned = rigid_alignment(scheme, real, n).apply(real);
-      c.error = region_errors(scheme, c.synthesised, c.real_aligned, n, options.regions);
-      c.baseline = region_errors(scheme, n, c.real_aligned, n, options.regions);
-      cases.push_back(std::move(c));
+      cases.push_back(make_case(table, table.expressions.front(), set, neutral, index, options));
     }
   }
   if (cases.empty()) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
+#include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "eval.hpp"
 #include "mien/core/error.hpp"
@@ -43,43 +44,34 @@ cli::Curve read_ced(const std::string& label, const std::string& path) {
 }  // namespace
 
 int eval_ced(int argc, char** argv) {
-  const std::string tool = "mien-eval ced";
-  const std::string usage = tool + " --curve LABEL=CED.csv [--curve ...] --out PLOT.png";
-  cli::CommonOptions common;
+  cli::Tool tool("mien-eval ced",
+                 "mien-eval ced --curve LABEL=CED.csv [--curve ...] --out PLOT.png");
   std::vector<std::string> curves;
   std::string out, title = "Cumulative error distribution";
   double x_max = 0.15;
-  po::options_description desc("Options");
-  desc.add_options()("curve", po::value(&curves)->composing(),
-                     "LABEL=FILE: a ced.csv written by mien-eval landmarks (repeatable)")(
-      "out,o", po::value(&out), "the PNG to write")(
-      "title", po::value(&title)->default_value(title), "plot title")(
-      "x-max", po::value(&x_max)->default_value(x_max), "largest NME on the axis");
-  cli::add_common_options(desc, common);
-  return cli::run(
-      tool,
-      [&]() -> int {
-        po::variables_map vm;
-        if (!cli::parse(argc, argv, desc, nullptr, vm, usage, common)) return cli::kExitOk;
-        if (curves.empty()) throw cli::UsageError("give at least one --curve LABEL=FILE");
-        if (out.empty()) throw cli::UsageError("--out is required");
-        if (!(x_max > 0)) throw cli::UsageError("--x-max must be > 0");
-        std::vector<cli::Curve> list;
-        for (const auto& c : curves) {
-          const auto eq = c.find('=');
-          if (eq == std::string::npos || eq == 0)
-            throw cli::UsageError("--curve '" + c + "': expected LABEL=FILE");
-          cli::check_not_input(out, {c.substr(eq + 1)});
-          list.push_back(read_ced(c.substr(0, eq), c.substr(eq + 1)));
-        }
-        cli::PlotSpec spec;
-        spec.title = title;
-        spec.x_label = "NME (normalised by outer eye corners)";
-        spec.y_label = "fraction of faces";
-        spec.x_max = x_max;
-        cli::write_png(out, cli::plot_curves(list, spec));
-        if (!common.quiet) std::cout << "wrote " << out << "\n";
-        return cli::kExitOk;
-      },
-      &desc, usage);
+  tool.options().add_options()("curve", po::value(&curves)->composing(),
+                               "LABEL=FILE: a ced.csv written by mien-eval landmarks (repeatable)")(
+      "out,o", po::value(&out), "the PNG to write")("title", cli::defaulted(&title), "plot title")(
+      "x-max", cli::defaulted(&x_max), "largest NME on the axis");
+  return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
+    if (curves.empty()) throw cli::UsageError("give at least one --curve LABEL=FILE");
+    cli::require(vm, "out");
+    if (!(x_max > 0)) throw cli::UsageError("--x-max must be > 0");
+    std::vector<cli::Curve> list;
+    for (const auto& c : curves) {
+      const auto eq = c.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw cli::UsageError("--curve '" + c + "': expected LABEL=FILE");
+      cli::check_not_input(out, {c.substr(eq + 1)});
+      list.push_back(read_ced(c.substr(0, eq), c.substr(eq + 1)));
+    }
+    cli::PlotSpec spec;
+    spec.title = title;
+    spec.x_label = "NME (normalised by outer eye corners)";
+    spec.y_label = "fraction of faces";
+    spec.x_max = x_max;
+    cli::write_png(out, cli::plot_curves(list, spec));
+    if (!tool.common().quiet) std::cout << "wrote " << out << "\n";
+    return cli::kExitOk;
+  });
 }

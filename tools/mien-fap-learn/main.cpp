@@ -7,6 +7,7 @@
 
 #include "../common/cli.hpp"
 #include "../common/expression_data.hpp"
+#include "../common/option_groups.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
@@ -18,15 +19,6 @@ namespace po = boost::program_options;
 using namespace mien::fap;
 
 namespace {
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(normalise_expression(item));
-  return out;
-}
 
 // Table 1 of the paper, from the scheme.
 void print_table1(const mien::shape::Scheme& scheme) {
@@ -51,14 +43,10 @@ void print_learned(const FapTable& t) {
   for (const auto& e : t.expressions) {
     std::cout << std::left << std::setw(12) << e.name << std::setw(9) << e.n_subjects;
     for (const auto& g : t.scheme.fap_groups) {
-      double m = 0, s = 0;
-      for (int p : g.points) {
-        m += std::abs(g.axis == "x" ? e.tx[p] : e.ty[p]);
-        s += g.axis == "x" ? e.spread_x[p] : e.spread_y[p];
-      }
+      const GroupStatistics st = group_statistics(t, e, g);
       std::ostringstream cell;
-      cell << std::fixed << std::setprecision(3) << m / g.points.size() << " +-"
-           << std::setprecision(2) << s / g.points.size();
+      cell << std::fixed << std::setprecision(3) << st.mean_abs_t << " +-" << std::setprecision(2)
+           << st.mean_spread;
       std::cout << std::setw(18) << cell.str();
     }
     std::cout << "\n";
@@ -86,17 +74,9 @@ std::string groups_csv(const FapTable& t) {
   out << "expression,subjects,fap,group,axis,unit,mean_abs_t,mean_t,mean_spread\n";
   for (const auto& e : t.expressions) {
     for (const auto& g : t.scheme.fap_groups) {
-      double m = 0, a = 0, sp = 0;
-      for (int p : g.points) {
-        const double v = g.axis == "x" ? e.tx[p] : e.ty[p];
-        m += v, a += std::abs(v);
-        sp += g.axis == "x" ? e.spread_x[p] : e.spread_y[p];
-      }
-      const double n = double(g.points.size());
-      const std::string unit =
-          g.axis == "x" ? t.units.x[g.points.front()] : t.units.y[g.points.front()];
+      const GroupStatistics st = group_statistics(t, e, g);
       out << e.name << "," << e.n_subjects << "," << g.id << "," << g.name << "," << g.axis << ","
-          << unit << "," << a / n << "," << m / n << "," << sp / n << "\n";
+          << st.unit << "," << st.mean_abs_t << "," << st.mean_t << "," << st.mean_spread << "\n";
     }
   }
   return out.str();
@@ -105,112 +85,92 @@ std::string groups_csv(const FapTable& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string tool = "mien-fap-learn";
-  const std::string usage =
-      tool +
-      " --set PATH [--set PATH ...] [--layout auto|jaffe|folders|manifest] [--model ASM.yml]"
-      " --out TABLE.yml [options]";
-  cli::CommonOptions common;
+  cli::Tool tool("mien-fap-learn", "mien-fap-learn --set PATH [--set PATH ...] [--layout " +
+                                       mien::enum_choices(kSetLayoutNames, "|") +
+                                       "] [--model ASM.yml] --out TABLE.yml [options]");
   std::vector<std::string> sets;
-  std::string layout = "auto", model_path = cli::default_asm_model(), scheme_name = "ibug68", out,
-              rule = "mean-shape", fapu = "paper", expressions, report_path, table1_path,
+  std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
+              scheme_name = mien::shape::kDefaultScheme, out, expressions, report_path, table1_path,
               groups_path;
-  LearnOptions lo;
+  cli::LearnOptionGroup learn;
   bool show_sources = false;
-  po::options_description desc("Options");
-  desc.add_options()("set", po::value(&sets)->composing(),
-                     "a labelled expression set: a folder (JAFFE names, or one folder per "
-                     "expression) or a CSV manifest (repeatable: the sets are pooled)")(
-      "layout", po::value(&layout)->default_value(layout), "auto, jaffe, folders or manifest")(
-      "model,m", po::value(&model_path)->default_value(model_path),
-      "ASM model for images without a .pts")(
-      "scheme", po::value(&scheme_name)->default_value(scheme_name),
+  tool.options().add_options()("set", po::value(&sets)->composing(),
+                               "a labelled expression set: a folder (JAFFE names, or one folder "
+                               "per expression) or a CSV manifest (repeatable: the sets are "
+                               "pooled)")("layout", cli::defaulted(&layout),
+                                          mien::enum_choices(kSetLayoutNames).c_str())(
+      "model,m", cli::defaulted(&model_path), "ASM model for images without a .pts")(
+      "scheme", cli::defaulted(&scheme_name),
       "landmark scheme (FAPU and FAP groups): a shipped name or a .yml path")(
       "out,o", po::value(&out), "the FAP table to write (.yml)")(
-      "rule", po::value(&rule)->default_value(rule),
-      "mean-shape (the paper's: mean expression shape vs mean neutral shape) or paired (each "
-      "subject's own displacement, averaged)")(
-      "fapu", po::value(&fapu)->default_value(fapu),
-      "units: paper (each group's FAPU, Table 1), inter-ocular (ESO for all), pixels (of the "
-      "normalised face, eye corners 100 px apart)")(
       "expressions", po::value(&expressions),
       "comma-separated expressions to learn (default: all but neutral)")(
-      "min-subjects", po::value(&lo.min_subjects)->default_value(lo.min_subjects),
-      "fewest subjects an expression needs")(
       "sources", po::bool_switch(&show_sources),
       "print where each image's landmarks came from (.pts or fitted)")(
       "report", po::value(&report_path), "also write per-image sources and skips as JSON")(
       "table1", po::value(&table1_path),
       "write the scheme's Table 1 as CSV (alone, without --set, it only does that)")(
       "groups", po::value(&groups_path), "write the learned T per expression and group as CSV");
-  cli::add_common_options(desc, common);
-  return cli::run(
-      tool,
-      [&]() -> int {
-        po::variables_map vm;
-        if (!cli::parse(argc, argv, desc, nullptr, vm, usage, common)) return cli::kExitOk;
-        if (sets.empty() && !table1_path.empty() && out.empty()) {
-          const auto scheme = mien::shape::find_scheme(scheme_name);
-          mien::write_text_atomically(table1_path, table1_csv(scheme));
-          print_table1(scheme);
-          std::cout << "wrote " << table1_path << "\n";
-          return cli::kExitOk;
-        }
-        if (sets.empty()) throw cli::UsageError("--set is required");
-        if (out.empty()) throw cli::UsageError("--out is required");
-        lo.rule = learn_rule_from_string(rule);
-        lo.fapu = fapu_mode_from_string(fapu);
-        lo.expressions = split_list(expressions);
-        lo.validate();
-        const SetLayout set_layout = set_layout_from_string(layout);
-        const auto scheme = mien::shape::find_scheme(scheme_name);
-        std::vector<std::string> inputs = sets;
-        inputs.push_back(model_path);
-        cli::check_not_input(out, inputs);
-        cli::Progress progress(tool, common.quiet);
-        const auto samples = cli::load_expression_sets(sets, set_layout, scheme, model_path,
-                                                       common.threads, progress);
-        for (const auto& s : samples)
-          cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
-        int from_pts = 0, fitted = 0, skipped = 0;
-        for (const auto& s : samples) {
-          if (!s.skipped.empty()) {
-            ++skipped;
-            std::cerr << tool << ": skipped " << s.sample.image << ": " << s.skipped << "\n";
-          } else if (s.source == "fitted") {
-            ++fitted;
-          } else {
-            ++from_pts;
-          }
-          if (show_sources && s.skipped.empty())
-            std::cout << s.sample.image << "\t" << s.sample.subject << "\t" << s.sample.expression
-                      << "\t" << (s.source == "fitted" ? "fitted" : ".pts") << "\n";
-        }
-        std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
-                  << " fitted with " << model_path << ", " << skipped << " skipped)\n";
-        FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
-        table.provenance =
-            mien::provenance_now(cli::version_string(tool), cli::samples_digest(samples));
-        save_fap_table(out, table);
-        std::cout << "neutral: " << table.n_neutral_images << " images of "
-                  << table.n_neutral_subjects << " subjects\n";
-        print_table1(scheme);
-        print_learned(table);
-        if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
-        if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
-        std::cout << "wrote " << out << "\n";
-        if (!report_path.empty()) {
-          nlohmann::json j = nlohmann::json::array();
-          for (const auto& s : samples) {
-            j.push_back({{"image", s.sample.image},
-                         {"subject", s.sample.subject},
-                         {"expression", s.sample.expression},
-                         {"source", s.source},
-                         {"skipped", s.skipped}});
-          }
-          mien::write_text_atomically(report_path, j.dump(2) + "\n");
-        }
-        return cli::kExitOk;
-      },
-      &desc, usage);
+  cli::add_learn_options(tool.options(), learn);
+  return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
+    if (sets.empty() && !table1_path.empty() && out.empty()) {
+      const auto scheme = mien::shape::find_scheme(scheme_name);
+      mien::write_text_atomically(table1_path, table1_csv(scheme));
+      print_table1(scheme);
+      std::cout << "wrote " << table1_path << "\n";
+      return cli::kExitOk;
+    }
+    cli::require(vm, "set");
+    cli::require(vm, "out");
+    learn.learn.expressions = cli::expression_list(expressions);
+    const LearnOptions& lo = learn.resolve();
+    const SetLayout set_layout = set_layout_from_string(layout);
+    const auto scheme = mien::shape::find_scheme(scheme_name);
+    std::vector<std::string> inputs = sets;
+    inputs.push_back(model_path);
+    cli::check_not_input(out, inputs);
+    cli::Progress progress(tool.name(), tool.common().quiet);
+    const auto samples = cli::load_expression_sets(sets, set_layout, scheme, model_path,
+                                                   tool.common().threads, progress);
+    for (const auto& s : samples) cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
+    int from_pts = 0, fitted = 0, skipped = 0;
+    for (const auto& s : samples) {
+      if (!s.skipped.empty()) {
+        ++skipped;
+        std::cerr << tool.name() << ": skipped " << s.sample.image << ": " << s.skipped << "\n";
+      } else if (s.source == "fitted") {
+        ++fitted;
+      } else {
+        ++from_pts;
+      }
+      if (show_sources && s.skipped.empty())
+        std::cout << s.sample.image << "\t" << s.sample.subject << "\t" << s.sample.expression
+                  << "\t" << (s.source == "fitted" ? "fitted" : ".pts") << "\n";
+    }
+    std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
+              << " fitted with " << model_path << ", " << skipped << " skipped)\n";
+    FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
+    table.provenance =
+        mien::provenance_now(cli::version_string(tool.name()), cli::samples_digest(samples));
+    save_fap_table(out, table);
+    std::cout << "neutral: " << table.n_neutral_images << " images of " << table.n_neutral_subjects
+              << " subjects\n";
+    print_table1(scheme);
+    print_learned(table);
+    if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
+    if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
+    std::cout << "wrote " << out << "\n";
+    if (!report_path.empty()) {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& s : samples) {
+        j.push_back({{"image", s.sample.image},
+                     {"subject", s.sample.subject},
+                     {"expression", s.sample.expression},
+                     {"source", s.source},
+                     {"skipped", s.skipped}});
+      }
+      mien::write_text_atomically(report_path, j.dump(2) + "\n");
+    }
+    return cli::kExitOk;
+  });
 }

@@ -1,6 +1,7 @@
 // Leave-one-subject-out evaluation of FAP tables on a set with the same subjects neutral and
 // expressed: learn on the other subjects, synthesise from this subject's neutral face, compare
-// with the subject's real expression.
+// with the subject's real expression (landmarks; the photos are in warp_evaluation.hpp).
+// Thread-safety: pure functions.
 #pragma once
 
 #include <map>
@@ -35,6 +36,11 @@ struct LosoCase {
 std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
                                             const std::vector<LabelledShape>& set,
                                             const LosoOptions& options = {});
+
+// Cases for a given table (no hold-out): every subject with a neutral face and an expression the
+// table has (its first image of each). Throws InvalidArgument when no case can be made.
+std::vector<LosoCase> table_cases(const FapTable& table, const std::vector<LabelledShape>& set,
+                                  const LosoOptions& options = {});
 
 // Region errors of `shape` against `truth`, normalised by `reference`'s outer eye corners.
 std::map<std::string, double> region_errors(const shape::Scheme& scheme, const shape::Shape& shape,

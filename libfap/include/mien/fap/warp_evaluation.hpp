@@ -1,0 +1,64 @@
+// How close synthesised expression photos come to real ones: every case (evaluation.hpp) at every
+// mu warped from the subject's neutral photo and compared, inside the real face's hull, with the
+// real expression photo moved onto the neutral by its rigid points (SSIM, PSNR, fold-overs); and
+// the summary per expression and mu. Thread-safety: pure functions; evaluate_warps runs on
+// `threads` workers and its result does not depend on their number.
+#pragma once
+
+#include <map>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "mien/core/parallel.hpp"
+#include "mien/fap/evaluation.hpp"
+
+namespace mien::fap {
+
+struct ImageScore {
+  double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;  // baseline: the neutral photo
+  int folded = 0;                      // triangles the synthesised shape folds
+  double step = 1;                     // fraction of the move the fold-over guard kept
+  cv::Mat neutral, synthesised, real;  // cut to the face, for contact sheets
+};
+
+// Scores one case from its two photos (8-bit BGR) and their landmarks.
+ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c,
+                             const cv::Mat& neutral_photo, const shape::Shape& neutral_shape,
+                             const cv::Mat& real_photo, const shape::Shape& real_shape);
+
+struct ScoredCase {
+  LosoCase c;
+  ApplyOptions mu;
+  ImageScore image;
+  std::string error;  // why the photos could not be scored (the landmark figures stand)
+};
+
+struct WarpEvaluationOptions {
+  LosoOptions loso;  // loso.apply is set per mu
+  std::vector<ApplyOptions> mu = {ApplyOptions{}};
+  int threads = 0;  // 0: all cores
+};
+
+// `table` null: leave one subject out (learn on the others); else the table on every subject.
+// `images[i]` is the photo of `set[i]`. Photos that cannot be read or scored are reported in the
+// case's error, never fatal.
+std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
+                                       const std::vector<LabelledShape>& set,
+                                       const std::vector<std::string>& images,
+                                       const FapTable* table, const WarpEvaluationOptions& options,
+                                       const ProgressFn& progress = nullptr);
+
+// Means per (expression, mu): landmark errors over every case, image figures over the scored ones.
+struct WarpSummary {
+  std::string expression;
+  ApplyOptions mu;
+  int cases = 0, scored = 0, foldovers = 0;
+  std::map<std::string, double> error, baseline;
+  double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;
+};
+// Sorted by expression, then mu_x, then mu_y.
+std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
+                                         const std::vector<std::string>& regions);
+
+}  // namespace mien::fap
