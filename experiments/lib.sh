@@ -1,5 +1,11 @@
-# Sourced by every experiments/*/run.sh: the tools, a logged command runner, CSV -> HTML.
-# Expects: $root (the repository), $out (the experiment's output folder).
+# Sourced by every experiments/*/run.sh as `source "$(dirname "$0")/../lib.sh" "$@"` with the
+# run's arguments DATA OUT: sets $root (the repository), $data, $out (the experiment's output
+# folder, made with an empty commands.txt), $cfg (the experiment's config.cfg); the tools, a
+# logged command runner, CSV -> HTML.
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+data=$1 out=$2
+cfg="$(cd "$(dirname "$0")" && pwd)/config.cfg"
+mkdir -p "$out" && : >"$out/commands.txt"
 tools=${MIEN_TOOLS:-$root/build/tools}
 reduced=${MIEN_REDUCED:-0}  # 1: a small configuration for the data test
 

@@ -20,6 +20,7 @@ add_library(mien_asm
   src/shape_model.cpp
   src/similarity.cpp
   src/train.cpp
+  src/train_samples.cpp
   src/working_frame.cpp)
 
 add_library(mien::asm ALIAS mien_asm)

@@ -3,11 +3,7 @@
 # Yale and back, happy): which normalisation carries across people and sets.
 # usage: run.sh DATA OUT
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-data=$1 out=$2
-mkdir -p "$out" && : >"$out/commands.txt"
-source "$root/experiments/lib.sh"
-cfg="$root/experiments/fapu/config.cfg"
+source "$(dirname "$0")/../lib.sh" "$@"
 run "$root/scripts/yale_manifest.sh" "$data/yale" "$out/yale.csv" >/dev/null
 declare -A sets=([london]="$data/london" [yale]="$out/yale.csv")
 echo "learned_on,tested_on,rule,fapu,error_mouth,baseline_mouth,ratio_mouth,error_all,ratio_all,ssim" >"$out/fapu.csv"

@@ -4,10 +4,7 @@
 # the FAP table is learned here from Yale only, so no model has seen them.
 # usage: run.sh DATA OUT
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-data=$1 out=$2
-mkdir -p "$out" && : >"$out/commands.txt"
-source "$root/experiments/lib.sh"
+source "$(dirname "$0")/../lib.sh" "$@"
 # Four faces spread over the set: its 1st, 20th, 40th and 60th photo by name.
 mapfile -t all < <(ls "$data/london/neutral/"*.jpg | sort)
 faces=()
@@ -17,7 +14,7 @@ run "$root/scripts/yale_manifest.sh" "$data/yale" "$out/yale.csv" >/dev/null
 run "$tools/mien-fap-learn" --set "$out/yale.csv" --scheme ibug68-extended --out "$out/yale_table.yml" -q >/dev/null
 inputs=()
 for f in "${faces[@]}"; do inputs+=("$data/london/neutral/$f.jpg"); done
-run "$tools/mien-portrait" --config "$root/experiments/figure4/config.cfg" --fap "$out/yale_table.yml" \
+run "$tools/mien-portrait" --config "$cfg" --fap "$out/yale_table.yml" \
   --out "$out/faces" -q "${inputs[@]}" 2>"$out/portrait_warnings.txt"
 {
   echo "<h2>Figure 4: neutral faces as neutral, happy, sad and surprised</h2>"

@@ -5,11 +5,7 @@
 # the robust fit's shape prior on and off (off: the paper's constraint alone).
 # usage: run.sh DATA OUT
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-data=$1 out=$2
-mkdir -p "$out" && : >"$out/commands.txt"
-source "$root/experiments/lib.sh"
-cfg="$root/experiments/landmarks/config.cfg"
+source "$(dirname "$0")/../lib.sh" "$@"
 run "$root/scripts/split_helen.sh" "$data" "$out/split" >/dev/null
 train_list="$out/split/helen_train.txt" test_list="$out/split/helen_test.txt"
 variances=(0.98 0.90 0.95 0.99)

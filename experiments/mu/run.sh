@@ -4,11 +4,7 @@
 # {1, 1.25, 1.5, 2, 2.5, 3} and for mu_x != mu_y; the mu that minimises the error per expression.
 # usage: run.sh DATA OUT
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-data=$1 out=$2
-mkdir -p "$out" && : >"$out/commands.txt"
-source "$root/experiments/lib.sh"
-cfg="$root/experiments/mu/config.cfg"
+source "$(dirname "$0")/../lib.sh" "$@"
 mus=()
 [ "$reduced" = 1 ] && mus=(--mu 1,2)
 run "$root/scripts/yale_manifest.sh" "$data/yale" "$out/yale.csv" >/dev/null

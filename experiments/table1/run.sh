@@ -3,11 +3,7 @@
 # learned T per expression and FAP group, with its spread over subjects.
 # usage: run.sh DATA OUT
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-data=$1 out=$2
-mkdir -p "$out" && : >"$out/commands.txt"
-source "$root/experiments/lib.sh"
-cfg="$root/experiments/table1/config.cfg"
+source "$(dirname "$0")/../lib.sh" "$@"
 for scheme in xm2vts68 ibug68 ibug68-extended; do
   run "$tools/mien-fap-learn" --scheme "$scheme" --table1 "$out/table1_$scheme.csv" -q >/dev/null
 done

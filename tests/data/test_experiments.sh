@@ -11,12 +11,7 @@ if [ -z "${MIEN_DATA:-}" ]; then
   echo "MIEN_DATA is unset: experiments test skipped"
   exit 0
 fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+source "$src/tests/cli/lib.sh"
 
 if MIEN_TOOLS=$tools MIEN_REDUCED=1 "$src/scripts/reproduce.sh" "$MIEN_DATA" "$work/out" >"$work/log1.txt" 2>&1; then ok; else
   fail "reproduce.sh failed"; cat "$work/log1.txt"; fi
@@ -54,5 +49,4 @@ else
     --screenshot="$work/report.png" "file://$work/out/report.html" >/dev/null 2>&1
   [ -s "$work/report.png" ] && ok || fail "chromium did not render report.html"
 fi
-echo "$passes passed, $failures failed"
-[ "$failures" = 0 ]
+finish

@@ -2,6 +2,7 @@
 // the detector-box mapping, from images with landmarks.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,37 @@ struct TrainResult {
   TrainReport report;
 };
 
-// Throws InvalidArgument if fewer than 2 usable images remain. Images that cannot be read or whose
+// What one training image contributes, in memory: its shape and the descriptors of each copy
+// (the image and, with mirroring, its flip).
+struct TrainingSample {
+  std::string image;
+  Shape shape;  // image coordinates
+  // [copy][level] -> points x descriptor length
+  std::vector<std::vector<Eigen::MatrixXd>> descriptors;
+  std::vector<Shape> shapes_for_model;   // per copy
+  std::optional<Shape> in_detector_box;  // the shape in the matching detection's box, if found
+};
+
+struct TrainingSamples {
+  int n_listed = 0;
+  std::vector<TrainingSample> used;          // in list order
+  std::vector<SkippedSample> skipped;        // with the reason
+  std::vector<std::string> detector_missed;  // used, but the detector did not find the face
+};
+
+// Reads every image and its landmarks and samples the descriptors (and, with
+// learn_detector_box, runs the detector) on options.threads workers; the result does not depend
+// on their number. Unusable images are skipped with the reason, never fatal.
+TrainingSamples collect_samples(const std::vector<ListEntry>& entries, const Scheme& scheme,
+                                const TrainOptions& options, const ProgressFn& progress = nullptr);
+
+// Procrustes, PCA, profile models and box mappings from samples in memory. Throws
+// InvalidArgument if fewer than 2 samples are given.
+TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& scheme,
+                               const TrainOptions& options, const ProgressFn& progress = nullptr);
+
+// collect_samples, then train_from_samples. Throws InvalidArgument if fewer than 2 usable images
+// remain. Images that cannot be read or whose
 // landmarks are missing or malformed are skipped and reported, never fatal.
 TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
                   const TrainOptions& options = {}, const ProgressFn& progress = nullptr);

@@ -1,0 +1,139 @@
+// Training, first half: from image files to samples in memory (section 2.1 of the paper: the
+// landmarks, and the descriptors around them at every pyramid level).
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/core/image_io.hpp"
+#include "mien/shape/train.hpp"
+#include "mien/shape/working_frame.hpp"
+
+namespace mien::shape {
+namespace {
+
+std::vector<Eigen::MatrixXd> sample_descriptors(const cv::Mat& gray, const Shape& shape,
+                                                const Scheme& scheme, const ProfileOptions& po) {
+  const WorkingFrame frame =
+      make_working_frame(gray, shape, po.face_rms_px, po.upright ? eye_roll(shape, scheme) : 0.0);
+  const std::vector<cv::Mat> pyr = build_pyramid(frame.image, po.levels);
+  const Shape working = frame.to_working(shape);
+  const Descriptor& d = descriptor(po.kind);
+  std::vector<Eigen::MatrixXd> out(po.levels);
+  for (int l = 0; l < po.levels; ++l) {
+    const Shape at_level(Points(working.points() / double(1 << l)));
+    d.sample(d.prepare(pyr[l], po.half_length), at_level, scheme, po.half_length, out[l]);
+  }
+  return out;
+}
+
+// One image's sample, or the reason it cannot be used.
+struct Collected {
+  TrainingSample sample;
+  std::string skip_reason;  // empty: used
+  bool detector_missed = false;
+};
+
+// The image and its landmarks, or the reason they are unusable.
+bool read_sample(const ListEntry& e, const Scheme& scheme, Collected& c, cv::Mat& gray) {
+  try {
+    const auto shape = load_landmarks(e, scheme.n_points);
+    if (!shape) {
+      c.skip_reason = "no landmarks (.pts) for this image";
+      return false;
+    }
+    c.sample.shape = *shape;
+    gray = read_image(e.image, cv::IMREAD_GRAYSCALE);
+  } catch (const std::exception& ex) {
+    c.skip_reason = ex.what();
+    return false;
+  }
+  const cv::Rect2d bb = c.sample.shape.bounding_box();
+  if (bb.x + bb.width < 0 || bb.y + bb.height < 0 || bb.x > gray.cols || bb.y > gray.rows ||
+      c.sample.shape.rms_radius() < 5.0) {
+    c.skip_reason = "landmarks lie outside the image or span under 5 px";
+    return false;
+  }
+  return true;
+}
+
+// The descriptors of the image and, with mirroring, of its flip.
+bool sample_copies(const cv::Mat& gray, const Scheme& scheme, const TrainOptions& options,
+                   Collected& c) {
+  TrainingSample& s = c.sample;
+  try {
+    s.descriptors.push_back(sample_descriptors(gray, s.shape, scheme, options.profile));
+    s.shapes_for_model.push_back(s.shape);
+    if (options.mirror) {
+      cv::Mat flipped;
+      cv::flip(gray, flipped, 1);
+      const Shape m = mirror_shape(s.shape, scheme, gray.cols);
+      s.descriptors.push_back(sample_descriptors(flipped, m, scheme, options.profile));
+      s.shapes_for_model.push_back(m);
+    }
+  } catch (const std::exception& ex) {
+    c.skip_reason = std::string("profile sampling failed: ") + ex.what();
+    return false;
+  }
+  return true;
+}
+
+Collected collect_one(const ListEntry& e, const Scheme& scheme, const TrainOptions& options,
+                      std::unique_ptr<FaceDetector>& detector) {
+  Collected c;
+  c.sample.image = e.image;
+  cv::Mat gray;
+  if (!read_sample(e, scheme, c, gray) || !sample_copies(gray, scheme, options, c)) {
+    c.sample = TrainingSample{e.image, Shape(), {}, {}, std::nullopt};
+    return c;
+  }
+  if (!options.learn_detector_box) return c;
+  if (!detector) detector = std::make_unique<FaceDetector>(options.detector);
+  const std::vector<cv::Rect2d> faces = detector->detect(gray);
+  const int match = match_detection(faces, c.sample.shape);
+  if (match >= 0) {
+    c.sample.in_detector_box = normalise_to_box(c.sample.shape, faces[match]);
+  } else {
+    c.detector_missed = true;
+  }
+  return c;
+}
+
+}  // namespace
+
+Shape mirror_shape(const Shape& s, const Scheme& scheme, int image_width) {
+  if (s.size() != scheme.n_points)
+    throw InvalidArgument("mirror_shape: size differs from the scheme");
+  Shape out(s.size());
+  for (int i = 0; i < s.size(); ++i) {
+    const int j = scheme.mirror[i];
+    out.set(j, image_width - 1 - s.x(i), s.y(i));
+  }
+  return out;
+}
+
+TrainingSamples collect_samples(const std::vector<ListEntry>& entries, const Scheme& scheme,
+                                const TrainOptions& options, const ProgressFn& progress) {
+  options.validate();
+  const int n = static_cast<int>(entries.size());
+  std::vector<Collected> collected(n);
+  const int threads = resolve_threads(options.threads);
+  // One cascade per worker: cv::CascadeClassifier is not safe to share between threads.
+  std::vector<std::unique_ptr<FaceDetector>> detectors(threads);
+  parallel_for_progress(n, threads, "train: images", progress, [&](int i, int slot) {
+    collected[i] = collect_one(entries[i], scheme, options, detectors[slot]);
+  });
+  TrainingSamples out;
+  out.n_listed = n;
+  for (auto& c : collected) {
+    if (!c.skip_reason.empty()) {
+      out.skipped.push_back({c.sample.image, c.skip_reason});
+      continue;
+    }
+    if (c.detector_missed) out.detector_missed.push_back(c.sample.image);
+    out.used.push_back(std::move(c.sample));
+  }
+  return out;
+}
+
+}  // namespace mien::shape
