@@ -1,37 +1,37 @@
+// The opened mouth: which pixels of the expression's opening to shade, and how (mouth.hpp).
 #include "mien/fap/mouth.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "lip_contours.hpp"
 #include "mien/fap/warp.hpp"
 
 namespace mien::fap {
 namespace {
 
+using detail::contour_named;
+using detail::fixed;
+using detail::polygon;
+
+// Openings smaller than this (px^2), or not larger than the neutral's, are left as warped.
+constexpr double kMinOpeningArea = 4.0;
 // Interior colour of an open neutral mouth is used above this area (px^2).
 constexpr double kOpenNeutralArea = 30.0;
-
-const shape::Contour* contour_named(const shape::Scheme& s, const std::string& name) {
-  for (const auto& c : s.contours)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-std::vector<cv::Point2f> polygon(const shape::Shape& s, const shape::Contour& c) {
-  std::vector<cv::Point2f> p;
-  for (int i : c.points) p.emplace_back(float(s.x(i)), float(s.y(i)));
-  return p;
-}
-
-// Polygon in 4-bit fixed point relative to `offset`, for fillPoly.
-std::vector<std::vector<cv::Point>> fixed(const std::vector<cv::Point2f>& p, cv::Point2f offset) {
-  std::vector<cv::Point> out;
-  for (const auto& q : p)
-    out.emplace_back(int(std::lround((q.x - offset.x) * 16)),
-                     int(std::lround((q.y - offset.y) * 16)));
-  return {out};
-}
+// The lip tone is sampled this fraction of the way from the outer lip points to the mouth's
+// centre (3x3 px each): lip even when teeth show.
+constexpr double kLipToneInset = 0.15;
+// A cavity darkens from kCavityShadeAtLips of the lip tone at the lips by kCavityShadeDrop in its
+// middle; an open mouth's own colour darkens by kOpenShadeDrop towards the middle.
+constexpr double kCavityShadeAtLips = 0.30;
+constexpr double kCavityShadeDrop = 0.14;
+constexpr double kOpenShadeDrop = 0.25;
+// The feathered edge: a Gaussian of max(kFeatherMinSigma, kFeatherSigmaPerDepth * the opening's
+// depth) px, then gained by kFeatherGain and clipped at 1.
+constexpr double kFeatherMinSigma = 0.7;
+constexpr double kFeatherSigmaPerDepth = 0.12;
+constexpr double kFeatherGain = 1.5;
 
 // Per-channel median of the masked pixels.
 cv::Scalar median_colour(const cv::Mat& image, const cv::Mat& mask) {
@@ -79,34 +79,77 @@ bool inside_triangle(const cv::Point2d& p, const cv::Point2d& a, const cv::Point
   return !(neg && pos);
 }
 
-}  // namespace
+// Where the work happens: the expression's opening in a box around its lips, and the neutral
+// mouth in the box of its lips (masks stay box-sized, not photo-sized).
+struct MouthRegion {
+  std::vector<cv::Point2f> open_poly, neutral_poly, lips, neutral_lips;
+  cv::Rect box, nbox;
+  cv::Point2f offset, noff;
+  cv::Mat opening;        // box-sized: the expression's inner-lip polygon
+  cv::Mat neutral_mouth;  // the photo in nbox
+};
 
-MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
-                          const shape::Scheme& scheme, const shape::Shape& neutral,
-                          const shape::Shape& expressed) {
-  MouthFill r;
-  const shape::Contour* inner = contour_named(scheme, "inner_lips");
-  const shape::Contour* outer = contour_named(scheme, "outer_lips");
-  if (!inner || warped.empty()) return r;
-  const auto open_poly = polygon(expressed, *inner);
-  const auto neutral_poly = polygon(neutral, *inner);
-  r.neutral_area = std::abs(cv::contourArea(neutral_poly));
-  r.expression_area = std::abs(cv::contourArea(open_poly));
-  if (r.expression_area < 4.0 || r.expression_area <= r.neutral_area) return r;
-
-  const auto lips = outer ? polygon(expressed, *outer) : open_poly;
-  cv::Rect box = cv::boundingRect(lips);
+bool find_region(const cv::Mat& warped, const cv::Mat& photo, const shape::Shape& neutral,
+                 const shape::Shape& expressed, const shape::Contour* outer, MouthRegion& m) {
+  m.lips = outer ? polygon(expressed, *outer) : m.open_poly;
+  cv::Rect box = cv::boundingRect(m.lips);
   const int pad = std::max(4, box.width / 8);
-  box = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
-        cv::Rect(0, 0, warped.cols, warped.rows);
-  if (box.area() == 0) return r;
-  const cv::Point2f offset(float(box.x), float(box.y));
-  cv::Mat opening(box.size(), CV_8U, cv::Scalar(0));
-  cv::fillPoly(opening, fixed(open_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
+  m.box = cv::Rect(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad) &
+          cv::Rect(0, 0, warped.cols, warped.rows);
+  if (m.box.area() == 0) return false;
+  m.offset = cv::Point2f(float(m.box.x), float(m.box.y));
+  m.opening = cv::Mat(m.box.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(m.opening, fixed(m.open_poly, m.offset), cv::Scalar(255), cv::LINE_8, 4);
+  m.neutral_lips = outer ? polygon(neutral, *outer) : m.neutral_poly;
+  const cv::Rect nb = cv::boundingRect(m.neutral_lips);
+  m.nbox = cv::Rect(nb.x - 2, nb.y - 2, nb.width + 4, nb.height + 4) &
+           cv::Rect(0, 0, photo.cols, photo.rows);
+  if (m.nbox.area() == 0) return false;
+  m.noff = cv::Point2f(float(m.nbox.x), float(m.nbox.y));
+  m.neutral_mouth = photo(m.nbox);
+  return true;
+}
 
-  // Which pixels of the opening took their texture from outside the neutral opening.
+// The lip tone: the median colour just inside the neutral outer lip contour, which is lip even
+// when teeth show and the inner-lip points were placed together over them.
+cv::Scalar lip_tone(const shape::Shape& neutral, const shape::Contour& outer,
+                    const MouthRegion& m) {
+  Eigen::RowVector2d centre(0, 0);
+  for (int k : outer.points) centre += neutral.points().row(k);
+  centre /= double(outer.points.size());
+  cv::Mat spots(m.nbox.size(), CV_8U, cv::Scalar(0));
+  for (int k : outer.points) {
+    const Eigen::RowVector2d q =
+        neutral.points().row(k) + kLipToneInset * (centre - neutral.points().row(k));
+    cv::rectangle(spots,
+                  cv::Rect(int(std::lround(q.x())) - 1 - m.nbox.x,
+                           int(std::lround(q.y())) - 1 - m.nbox.y, 3, 3),
+                  cv::Scalar(255), cv::FILLED);
+  }
+  return median_colour(m.neutral_mouth, spots);
+}
+
+// Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a closed
+// mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
+bool neutral_is_open(double neutral_area, const MouthRegion& m, const cv::Scalar& tone,
+                     bool have_outer) {
+  if (neutral_area < kOpenNeutralArea) return false;
+  if (!have_outer) return true;
+  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  const cv::Scalar interior = cv::mean(m.neutral_mouth, inside);
+  double d2 = 0;
+  for (int c = 0; c < m.neutral_mouth.channels(); ++c) d2 += std::pow(interior[c] - tone[c], 2);
+  return d2 > kLipColourDistance * kLipColourDistance;
+}
+
+// Which pixels of the opening took their texture from outside the neutral opening (those are the
+// stretched lip band): 255 in the returned box-sized mask.
+cv::Mat stretched_pixels(const Mesh& mesh, const shape::Shape& expressed, const MouthRegion& m,
+                         bool neutral_open) {
   const auto to = moved_vertices(mesh, expressed);
   const auto affines = triangle_affines(mesh, mesh.vertices, to);
+  const cv::Rect& box = m.box;
   std::vector<int> near;  // triangles overlapping the box
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -117,49 +160,9 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
     if (x1 >= box.x && x0 <= box.x + box.width && y1 >= box.y && y0 <= box.y + box.height)
       near.push_back(int(t));
   }
-  // The lip tone: the median colour just inside the neutral outer lip contour (15% of the way to
-  // the mouth's centre, 3x3 px each), which is lip even when teeth show and the inner-lip points
-  // were placed together over them.
-  // The neutral mouth's masks live in the box of its lips (not in photo-sized images).
-  const auto neutral_lips = outer ? polygon(neutral, *outer) : neutral_poly;
-  const cv::Rect nb = cv::boundingRect(neutral_lips);
-  const cv::Rect nbox = cv::Rect(nb.x - 2, nb.y - 2, nb.width + 4, nb.height + 4) &
-                        cv::Rect(0, 0, photo.cols, photo.rows);
-  if (nbox.area() == 0) return r;
-  const cv::Point2f noff(float(nbox.x), float(nbox.y));
-  const cv::Mat neutral_mouth = photo(nbox);
-  cv::Scalar lip_tone;
-  if (outer) {
-    Eigen::RowVector2d centre(0, 0);
-    for (int k : outer->points) centre += neutral.points().row(k);
-    centre /= double(outer->points.size());
-    cv::Mat spots(nbox.size(), CV_8U, cv::Scalar(0));
-    for (int k : outer->points) {
-      const Eigen::RowVector2d q =
-          neutral.points().row(k) + 0.15 * (centre - neutral.points().row(k));
-      cv::rectangle(spots,
-                    cv::Rect(int(std::lround(q.x())) - 1 - nbox.x,
-                             int(std::lround(q.y())) - 1 - nbox.y, 3, 3),
-                    cv::Scalar(255), cv::FILLED);
-    }
-    lip_tone = median_colour(neutral_mouth, spots);
-  }
-  // Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a
-  // closed mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
-  bool neutral_open = r.neutral_area >= kOpenNeutralArea;
-  if (neutral_open && outer) {
-    cv::Mat inside(nbox.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(inside, fixed(neutral_poly, noff), cv::Scalar(255), cv::LINE_8, 4);
-    const cv::Scalar interior = cv::mean(neutral_mouth, inside);
-    double d2 = 0;
-    for (int c = 0; c < photo.channels(); ++c) d2 += std::pow(interior[c] - lip_tone[c], 2);
-    neutral_open = d2 > kLipColourDistance * kLipColourDistance;
-  }
-  r.cavity = !neutral_open;
   cv::Mat stretched(box.size(), CV_8U, cv::Scalar(0));
-  int candidates = 0;
   for (int y = 0; y < box.height; ++y) {
-    const uchar* o = opening.ptr<uchar>(y);
+    const uchar* o = m.opening.ptr<uchar>(y);
     uchar* s = stretched.ptr<uchar>(y);
     for (int x = 0; x < box.width; ++x) {
       if (!o[x]) continue;
@@ -171,167 +174,109 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
         const cv::Point2f q(float(a(0, 0) * p.x + a(0, 1) * p.y + a(0, 2)),
                             float(a(1, 0) * p.x + a(1, 1) * p.y + a(1, 2)));
         const bool from_opening =
-            neutral_open && cv::pointPolygonTest(neutral_poly, q, true) >= 0.5;
-        if (!from_opening) {
-          s[x] = 255;
-          ++candidates;
-        }
+            neutral_open && cv::pointPolygonTest(m.neutral_poly, q, true) >= 0.5;
+        if (!from_opening) s[x] = 255;
         break;
       }
     }
   }
-  if (candidates == 0) return r;
-  // A neutral mouth that shows teeth although its inner-lip points were placed together (the
-  // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture and
-  // stays. The decision is for the whole mouth: made per pixel it leaves holes.
-  if (outer) {
-    cv::Mat lips_area(nbox.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(lips_area, fixed(neutral_lips, noff), cv::Scalar(255), cv::LINE_8, 4);
-    int area = 0, teeth = 0;
-    for (int y = 0; y < nbox.height; ++y)
-      for (int x = 0; x < nbox.width; ++x) {
-        if (!lips_area.at<uchar>(y, x)) continue;
-        ++area;
-        if (looks_like_teeth(neutral_mouth, cv::Point2f(float(x), float(y)), lip_tone)) ++teeth;
-      }
-    r.teeth_fraction = area > 0 ? double(teeth) / area : 0.0;
-    if (r.teeth_fraction >= kTeethFraction) return r;
-  }
-  r.shaded_pixels = cv::countNonZero(stretched);
-  if (r.shaded_pixels == 0) return r;
+  return stretched;
+}
 
-  // The fill tone: the neutral opening's own colour, or a dark tone of the lips.
-  cv::Scalar tone;
-  if (!r.cavity) {
-    cv::Mat m(box.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(m, fixed(neutral_poly, offset), cv::Scalar(255), cv::LINE_8, 4);
-    tone = cv::mean(photo(box), m);
-  } else {
-    cv::Mat lip_mask(box.size(), CV_8U, cv::Scalar(0));
-    cv::fillPoly(lip_mask, fixed(lips, offset), cv::Scalar(255), cv::LINE_8, 4);
-    lip_mask.setTo(0, opening);
-    tone = cv::countNonZero(lip_mask) > 0 ? cv::mean(warped(box), lip_mask)
-                                          : cv::mean(warped(box), opening);
+// The share of the neutral outer-lip area that looks like teeth. The decision is for the whole
+// mouth: made per pixel it leaves holes.
+double teeth_fraction(const MouthRegion& m, const cv::Scalar& tone) {
+  cv::Mat lips_area(m.nbox.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(lips_area, fixed(m.neutral_lips, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  int area = 0, teeth = 0;
+  for (int y = 0; y < m.nbox.height; ++y)
+    for (int x = 0; x < m.nbox.width; ++x) {
+      if (!lips_area.at<uchar>(y, x)) continue;
+      ++area;
+      if (looks_like_teeth(m.neutral_mouth, cv::Point2f(float(x), float(y)), tone)) ++teeth;
+    }
+  return area > 0 ? double(teeth) / area : 0.0;
+}
+
+// The fill tone: the neutral opening's own colour, or (a cavity) the warped lips' colour.
+cv::Scalar fill_tone(bool cavity, const MouthRegion& m, const cv::Mat& photo,
+                     const cv::Mat& warped) {
+  if (!cavity) {
+    cv::Mat inside(m.box.size(), CV_8U, cv::Scalar(0));
+    cv::fillPoly(inside, fixed(m.neutral_poly, m.offset), cv::Scalar(255), cv::LINE_8, 4);
+    return cv::mean(photo(m.box), inside);
   }
-  // Depth inside the opening: 0 at the lips, 1 in the middle.
-  cv::Mat dist;
-  cv::distanceTransform(opening, dist, cv::DIST_L2, 3);
+  cv::Mat lip_mask(m.box.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(lip_mask, fixed(m.lips, m.offset), cv::Scalar(255), cv::LINE_8, 4);
+  lip_mask.setTo(0, m.opening);
+  return cv::countNonZero(lip_mask) > 0 ? cv::mean(warped(m.box), lip_mask)
+                                        : cv::mean(warped(m.box), m.opening);
+}
+
+// Shades the stretched pixels with `tone`, darker with depth into the opening, feathered.
+void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, const cv::Scalar& tone,
+           bool cavity) {
+  cv::Mat dist;  // depth inside the opening: 0 at the lips
+  cv::distanceTransform(m.opening, dist, cv::DIST_L2, 3);
   double max_dist = 0;
   cv::minMaxLoc(dist, nullptr, &max_dist);
   cv::Mat alpha;
   stretched.convertTo(alpha, CV_32F, 1.0 / 255);
-  cv::GaussianBlur(alpha, alpha, cv::Size(), std::max(0.7, 0.12 * max_dist));
-  alpha = cv::min(alpha * 1.5, 1.0);
+  cv::GaussianBlur(alpha, alpha, cv::Size(),
+                   std::max(kFeatherMinSigma, kFeatherSigmaPerDepth * max_dist));
+  alpha = cv::min(alpha * kFeatherGain, 1.0);
   const int channels = warped.channels();
-  for (int y = 0; y < box.height; ++y) {
-    uchar* px = warped.ptr<uchar>(y + box.y) + box.x * channels;
+  for (int y = 0; y < m.box.height; ++y) {
+    uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
     const float* a = alpha.ptr<float>(y);
     const float* d = dist.ptr<float>(y);
-    for (int x = 0; x < box.width; ++x) {
+    for (int x = 0; x < m.box.width; ++x) {
       if (a[x] <= 0.f) continue;
       const double depth = max_dist > 0 ? std::min(1.0, d[x] / max_dist) : 1.0;
-      // A cavity darkens to a sixth of the lip tone in its middle; an open mouth's own colour is
-      // shaded gently towards the middle.
-      const double shade = r.cavity ? 0.30 - 0.14 * depth : 1.0 - 0.25 * depth;
+      const double s =
+          cavity ? kCavityShadeAtLips - kCavityShadeDrop * depth : 1.0 - kOpenShadeDrop * depth;
       for (int c = 0; c < channels; ++c) {
         uchar& v = px[x * channels + c];
-        v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * tone[c] * shade);
+        v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * tone[c] * s);
       }
     }
   }
-  r.applied = true;
-  return r;
 }
 
-shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape& s) {
+}  // namespace
+
+MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
+                          const shape::Scheme& scheme, const shape::Shape& neutral,
+                          const shape::Shape& expressed) {
+  MouthFill r;
   const shape::Contour* inner = contour_named(scheme, "inner_lips");
-  if (!inner || inner->points.size() < 4) return s;
-  const auto& idx = inner->points;
-  const int n = int(idx.size());
-  // The mouth frame: u along the corners (the contour's extreme points along the mouth), v across.
-  int a = 0, b = 0;
-  double best = -1;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const double d = (s.points().row(idx[i]) - s.points().row(idx[j])).squaredNorm();
-      if (d > best) best = d, a = i, b = j;
-    }
-  const Eigen::RowVector2d o = s.points().row(idx[a]);
-  const Eigen::RowVector2d u = (s.points().row(idx[b]) - o).normalized();
-  const Eigen::RowVector2d v(-u.y(), u.x());
-  auto uv = [&](int k) {
-    const Eigen::RowVector2d d = s.points().row(idx[k]) - o;
-    return Eigen::Vector2d(d.dot(u), d.dot(v));
-  };
-  // The two chains between the corners, each as (u, v) points sorted by u.
-  std::vector<int> chain1, chain2;
-  for (int k = (a + 1) % n; k != b; k = (k + 1) % n) chain1.push_back(k);
-  for (int k = (b + 1) % n; k != a; k = (k + 1) % n) chain2.push_back(k);
-  if (chain1.empty() || chain2.empty()) return s;
-  auto mean_v = [&](const std::vector<int>& c) {
-    double m = 0;
-    for (int k : c) m += uv(k).y();
-    return m / c.size();
-  };
-  // v at `at` along a chain, the corners closing it at v = 0.
-  auto v_of = [&](const std::vector<int>& c, double at) {
-    std::vector<Eigen::Vector2d> p = {{0.0, 0.0}, uv(b)};
-    p[1].y() = 0.0;
-    for (int k : c) p.push_back(uv(k));
-    std::sort(p.begin(), p.end(), [](const auto& l, const auto& r) { return l.x() < r.x(); });
-    for (size_t i = 1; i < p.size(); ++i) {
-      if (at <= p[i].x()) {
-        const double span = p[i].x() - p[i - 1].x();
-        const double t = span > 1e-12 ? (at - p[i - 1].x()) / span : 0.0;
-        return p[i - 1].y() + t * (p[i].y() - p[i - 1].y());
-      }
-    }
-    return p.back().y();
-  };
-  // Which chain is the upper lip cannot be read from the inner points themselves (crossed, they
-  // may lie the wrong way round). The outer lips, whose halves are well apart, tell which way
-  // round the contours run: the scheme lists both in the same rotational direction. Without them,
-  // the chain on the negative-v side (v points down the face for a level mouth).
-  bool first_is_upper = mean_v(chain1) < mean_v(chain2);
-  if (const shape::Contour* outer = contour_named(scheme, "outer_lips")) {
-    const auto& op = outer->points;
-    const int m = int(op.size());
-    int left = 0, right = 0;
-    for (int k = 0; k < m; ++k) {
-      const double pu = (s.points().row(op[k]) - o).dot(u);
-      if (pu < (s.points().row(op[left]) - o).dot(u)) left = k;
-      if (pu > (s.points().row(op[right]) - o).dot(u)) right = k;
-    }
-    double forward_v = 0;  // mean v of the outer chain from its left corner onwards
-    int count = 0;
-    for (int k = (left + 1) % m; k != right; k = (k + 1) % m)
-      forward_v += (s.points().row(op[k]) - o).dot(v), ++count;
-    if (count > 0 && left != right) {
-      const bool forward_is_upper = forward_v / count < 0;
-      // chain1 runs forward from corner a; it starts at the left corner when a's u is smaller.
-      const bool a_is_left = uv(a).x() < uv(b).x();
-      first_is_upper = (a_is_left == forward_is_upper);
+  const shape::Contour* outer = contour_named(scheme, "outer_lips");
+  if (!inner || warped.empty()) return r;
+  MouthRegion m;
+  m.open_poly = polygon(expressed, *inner);
+  m.neutral_poly = polygon(neutral, *inner);
+  r.neutral_area = std::abs(cv::contourArea(m.neutral_poly));
+  r.expression_area = std::abs(cv::contourArea(m.open_poly));
+  if (r.expression_area < kMinOpeningArea || r.expression_area <= r.neutral_area) return r;
+  if (!find_region(warped, photo, neutral, expressed, outer, m)) return r;
+  const cv::Scalar tone = outer ? lip_tone(neutral, *outer, m) : cv::Scalar();
+  const bool neutral_open = neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
+  r.cavity = !neutral_open;
+  const cv::Mat stretched = stretched_pixels(mesh, expressed, m, neutral_open);
+  r.shaded_pixels = cv::countNonZero(stretched);
+  if (r.shaded_pixels == 0) return r;
+  // A neutral mouth that shows teeth although its inner-lip points were placed together (the
+  // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture.
+  if (outer) {
+    r.teeth_fraction = teeth_fraction(m, tone);
+    if (r.teeth_fraction >= kTeethFraction) {
+      r.shaded_pixels = 0;
+      return r;
     }
   }
-  const std::vector<int>& upper = first_is_upper ? chain1 : chain2;
-  const std::vector<int>& lower = first_is_upper ? chain2 : chain1;
-  shape::Shape out = s;
-  auto move = [&](int k, double new_v) {
-    const Eigen::Vector2d p = uv(k);
-    const Eigen::RowVector2d q = o + p.x() * u + new_v * v;
-    out.set(idx[k], q.x(), q.y());
-  };
-  for (int k : upper) {
-    const Eigen::Vector2d p = uv(k);
-    const double other = v_of(lower, p.x());
-    if (p.y() > other) move(k, 0.5 * (p.y() + other));
-  }
-  for (int k : lower) {
-    const Eigen::Vector2d p = uv(k);
-    const double other = v_of(upper, p.x());
-    if (p.y() < other) move(k, 0.5 * (p.y() + other));
-  }
-  return out;
+  shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity);
+  r.applied = true;
+  return r;
 }
 
 }  // namespace mien::fap
