@@ -30,6 +30,30 @@ BoxMapping read_mapping(const Reader& r, const std::string& key, int n) {
   return m;
 }
 
+// The profiles' options, validated: a bad value is the file's fault.
+ProfileOptions read_profile_options(const cv::FileStorage& in, const Reader& r,
+                                    const std::string& path) {
+  ProfileOptions po;
+  try {
+    po.kind = descriptor_kind_from_string(r.str("profiles.kind"));
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'profiles.kind': " + e.what());
+  }
+  po.levels = r.integer("profiles.levels");
+  po.half_length = r.integer("profiles.half_length");
+  po.search_half_length = r.integer("profiles.search_half_length");
+  po.face_rms_px = r.real("profiles.face_rms_px");
+  // Added without a version change: files written before it searched unrotated.
+  po.upright = !in.root()["profiles"]["upright"].empty() && r.integer("profiles.upright") != 0;
+  po.regularisation = r.real("profiles.regularisation");
+  try {
+    po.validate();
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'profiles': " + e.what());
+  }
+  return po;
+}
+
 }  // namespace
 
 void save_model(const std::string& path, const AsmModel& model) {
@@ -109,24 +133,8 @@ AsmModel load_model(const std::string& path) {
   m.shape_model.eigenvalues = r.matrix("shape_model.eigenvalues", t, 1);
   m.shape_model.modes = r.matrix("shape_model.modes", 2 * n, t);
 
-  ProfileOptions& po = m.profiles.options;
-  try {
-    po.kind = descriptor_kind_from_string(r.str("profiles.kind"));
-  } catch (const InvalidArgument& e) {
-    throw FormatError(path + ": key 'profiles.kind': " + e.what());
-  }
-  po.levels = r.integer("profiles.levels");
-  po.half_length = r.integer("profiles.half_length");
-  po.search_half_length = r.integer("profiles.search_half_length");
-  po.face_rms_px = r.real("profiles.face_rms_px");
-  // Added without a version change: files written before it searched unrotated.
-  po.upright = !in.root()["profiles"]["upright"].empty() && r.integer("profiles.upright") != 0;
-  po.regularisation = r.real("profiles.regularisation");
-  try {
-    po.validate();
-  } catch (const InvalidArgument& e) {
-    throw FormatError(path + ": key 'profiles': " + e.what());
-  }
+  m.profiles.options = read_profile_options(in, r, path);
+  const ProfileOptions& po = m.profiles.options;
   const cv::FileNode data = r.node("profiles.data");
   if (!data.isSeq() || static_cast<int>(data.size()) != po.levels) {
     throw FormatError(path + ": key 'profiles.data' must hold " + std::to_string(po.levels) +

@@ -1,5 +1,4 @@
 // mien-asm-fit: finds the landmarks of faces with a trained ASM (docs/cli.md).
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -31,6 +30,77 @@ struct ItemResult {
   int iterations = 0;
   std::string status;
 };
+
+// One image: located, written as <stem>.pts (and the overlay); failures are kept, not thrown.
+ItemResult fit_one(const ListEntry& e, const AsmModel& model, const LocateOptions& lo,
+                   std::unique_ptr<FaceDetector>& detector, const std::string& out, bool overlay) {
+  ItemResult r;
+  try {
+    const cv::Mat colour = mien::read_image(e.image, cv::IMREAD_COLOR);
+    cv::Mat gray;
+    cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
+    std::optional<Shape> truth;
+    if (lo.start != StartBox::kLargestDetection) truth = load_landmarks(e, model.n_points());
+    if (lo.start == StartBox::kTruthBox && !truth)
+      throw mien::IoError(e.image + ": --box-from-pts: no .pts beside the image");
+    if (!detector) detector = std::make_unique<FaceDetector>(model.detector);
+    const LocateResult located = locate_landmarks(model, *detector, gray, lo, truth);
+    r.detect_ms = located.detect_ms;
+    if (!located.fit) throw mien::IoError(e.image + ": " + located.failure);
+    r.fit_ms = located.fit_ms;
+    r.iterations = located.fit->iterations;
+    r.status = to_string(located.fit->status);
+    const std::string stem = file_stem(e.image);
+    write_pts(out + "/" + stem + ".pts", located.fit->shape);
+    if (overlay) {
+      cli::write_png(out + "/" + stem + "_overlay.png",
+                     cli::draw_landmarks(colour, located.fit->shape, model.scheme));
+    }
+    r.ok = true;
+  } catch (const std::exception& ex) {
+    r.error = ex.what();
+  }
+  return r;
+}
+
+// Prints every failure and the counts and mean times; returns the number of failures.
+int print_summary(const std::string& tool, const std::vector<ItemResult>& results,
+                  const std::string& out, bool detected_faces) {
+  int failed = 0, fitted = 0, detected = 0;
+  double det = 0, fitms = 0;
+  for (const ItemResult& r : results) {
+    if (!r.ok) {
+      ++failed;
+      std::cerr << tool << ": " << r.error << "\n";
+      continue;
+    }
+    ++fitted;
+    fitms += r.fit_ms;
+    if (detected_faces) ++detected, det += r.detect_ms;
+  }
+  std::cout << "fitted " << fitted << " of " << results.size() << " images into " << out;
+  if (fitted > 0) std::cout << "; mean fit " << fitms / fitted << " ms";
+  if (detected > 0) std::cout << ", mean detection " << det / detected << " ms";
+  std::cout << "\n";
+  if (failed > 0) std::cout << "failed: " << failed << "\n";
+  return failed;
+}
+
+void write_report(const std::string& path, const std::vector<ListEntry>& entries,
+                  const std::vector<ItemResult>& results) {
+  nlohmann::json j = nlohmann::json::array();
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const ItemResult& r = results[i];
+    j.push_back({{"image", entries[i].image},
+                 {"ok", r.ok},
+                 {"error", r.error},
+                 {"status", r.status},
+                 {"iterations", r.iterations},
+                 {"detect_ms", r.detect_ms},
+                 {"fit_ms", r.fit_ms}});
+  }
+  mien::write_text_atomically(path, j.dump(2) + "\n");
+}
 
 }  // namespace
 
@@ -81,68 +151,10 @@ int main(int argc, char** argv) {
     cli::Progress progress(tool.name(), tool.common().quiet);
     mien::parallel_for_progress(
         int(entries.size()), threads, "fitting", std::ref(progress), [&](int i, int w) {
-          ItemResult& r = results[i];
-          const ListEntry& e = entries[i];
-          try {
-            const cv::Mat colour = mien::read_image(e.image, cv::IMREAD_COLOR);
-            cv::Mat gray;
-            cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
-            std::optional<Shape> truth;
-            if (lo.start != StartBox::kLargestDetection)
-              truth = load_landmarks(e, model.n_points());
-            if (lo.start == StartBox::kTruthBox && !truth)
-              throw mien::IoError(e.image + ": --box-from-pts: no .pts beside the image");
-            if (!detectors[w]) detectors[w] = std::make_unique<FaceDetector>(model.detector);
-            const LocateResult located = locate_landmarks(model, *detectors[w], gray, lo, truth);
-            r.detect_ms = located.detect_ms;
-            if (!located.fit) throw mien::IoError(e.image + ": " + located.failure);
-            r.fit_ms = located.fit_ms;
-            r.iterations = located.fit->iterations;
-            r.status = to_string(located.fit->status);
-            const std::string stem = file_stem(e.image);
-            write_pts(out + "/" + stem + ".pts", located.fit->shape);
-            if (overlay) {
-              cli::write_png(out + "/" + stem + "_overlay.png",
-                             cli::draw_landmarks(colour, located.fit->shape, model.scheme));
-            }
-            r.ok = true;
-          } catch (const std::exception& ex) {
-            r.error = ex.what();
-          }
+          results[i] = fit_one(entries[i], model, lo, detectors[w], out, overlay);
         });
-    int failed = 0;
-    double det = 0, fitms = 0;
-    int fitted = 0, detected = 0;
-    for (size_t i = 0; i < entries.size(); ++i) {
-      const ItemResult& r = results[i];
-      if (!r.ok) {
-        ++failed;
-        std::cerr << tool.name() << ": " << r.error << "\n";
-        continue;
-      }
-      ++fitted;
-      fitms += r.fit_ms;
-      if (!box_from_pts) ++detected, det += r.detect_ms;
-    }
-    std::cout << "fitted " << fitted << " of " << entries.size() << " images into " << out;
-    if (fitted > 0) std::cout << "; mean fit " << fitms / fitted << " ms";
-    if (detected > 0) std::cout << ", mean detection " << det / detected << " ms";
-    std::cout << "\n";
-    if (failed > 0) std::cout << "failed: " << failed << "\n";
-    if (!report_path.empty()) {
-      nlohmann::json j = nlohmann::json::array();
-      for (size_t i = 0; i < entries.size(); ++i) {
-        const ItemResult& r = results[i];
-        j.push_back({{"image", entries[i].image},
-                     {"ok", r.ok},
-                     {"error", r.error},
-                     {"status", r.status},
-                     {"iterations", r.iterations},
-                     {"detect_ms", r.detect_ms},
-                     {"fit_ms", r.fit_ms}});
-      }
-      mien::write_text_atomically(report_path, j.dump(2) + "\n");
-    }
+    const int failed = print_summary(tool.name(), results, out, !box_from_pts);
+    if (!report_path.empty()) write_report(report_path, entries, results);
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });
 }

@@ -12,6 +12,60 @@ namespace cli = mien::cli;
 namespace po = boost::program_options;
 using namespace mien::shape;
 
+namespace {
+
+// Every --data set's entries, in order; `inputs` gains every image and landmark file.
+std::vector<ListEntry> read_training_sets(const std::vector<std::string>& data,
+                                          std::vector<std::string>& inputs) {
+  std::vector<ListEntry> entries;
+  for (const auto& d : data) {
+    auto part = read_dataset(d);
+    for (const auto& e : part) {
+      inputs.push_back(e.image);
+      if (!e.landmarks.empty()) inputs.push_back(e.landmarks);
+    }
+    entries.insert(entries.end(), part.begin(), part.end());
+  }
+  return entries;
+}
+
+void print_result(const std::string& out, const TrainResult& result, const TrainOptions& opt) {
+  const TrainReport& rep = result.report;
+  const ShapeModel& sm = result.model.shape_model;
+  std::cout << "model: " << out << "\n"
+            << "images: " << rep.n_listed << " listed, " << rep.n_used << " used, "
+            << rep.skipped.size() << " skipped" << (opt.mirror ? " (x2 mirrored)" : "") << "\n"
+            << "shape modes: " << sm.n_modes() << " keeping " << 100.0 * sm.variance_explained()
+            << "% of the variance (asked " << 100.0 * opt.shape.variance_kept << "%)\n"
+            << "procrustes: " << rep.procrustes_iterations << " iterations, "
+            << (rep.procrustes_converged ? "converged" : "NOT converged") << "\n"
+            << "detector: matched " << result.model.detector_box.n_samples << " of " << rep.n_used
+            << " faces (box mapping RMS " << result.model.detector_box.rms_error
+            << " box widths); missed " << rep.detector_missed.size() << "\n"
+            << "time: " << rep.seconds << " s\n";
+  for (const auto& s : rep.skipped) std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
+}
+
+void write_report(const std::string& path, const std::string& out, const TrainResult& result) {
+  const TrainReport& rep = result.report;
+  const ShapeModel& sm = result.model.shape_model;
+  nlohmann::json j;
+  j["model"] = out;
+  j["listed"] = rep.n_listed;
+  j["used"] = rep.n_used;
+  j["modes"] = sm.n_modes();
+  j["variance_explained"] = sm.variance_explained();
+  j["detector_matched"] = result.model.detector_box.n_samples;
+  j["detector_missed"] = rep.detector_missed;
+  j["seconds"] = rep.seconds;
+  j["skipped"] = nlohmann::json::array();
+  for (const auto& s : rep.skipped)
+    j["skipped"].push_back({{"image", s.image}, {"reason", s.reason}});
+  mien::write_text_atomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   cli::Tool tool("mien-asm-train",
                  "mien-asm-train --data DIR|LIST|XML [--data ...] --out MODEL.yml [options]");
@@ -56,52 +110,16 @@ int main(int argc, char** argv) {
     opt.producer = cli::version_string(tool.name());
     opt.validate();
     const Scheme scheme = find_scheme(scheme_name);
-    std::vector<ListEntry> entries;
     std::vector<std::string> inputs = data;
-    for (const auto& d : data) {
-      auto part = read_dataset(d);
-      for (const auto& e : part) {
-        inputs.push_back(e.image);
-        if (!e.landmarks.empty()) inputs.push_back(e.landmarks);
-      }
-      entries.insert(entries.end(), part.begin(), part.end());
-    }
+    const std::vector<ListEntry> entries = read_training_sets(data, inputs);
     cli::check_not_input(out, inputs);
     if (!report_path.empty()) cli::check_not_input(report_path, inputs);
     if (entries.empty()) throw mien::IoError(data.front() + ": no images found");
     cli::Progress progress(tool.name(), tool.common().quiet);
     const TrainResult result = train(entries, scheme, opt, std::ref(progress));
-    const TrainReport& rep = result.report;
     save_model(out, result.model);
-    const ShapeModel& sm = result.model.shape_model;
-    std::cout << "model: " << out << "\n"
-              << "images: " << rep.n_listed << " listed, " << rep.n_used << " used, "
-              << rep.skipped.size() << " skipped" << (opt.mirror ? " (x2 mirrored)" : "") << "\n"
-              << "shape modes: " << sm.n_modes() << " keeping " << 100.0 * sm.variance_explained()
-              << "% of the variance (asked " << 100.0 * opt.shape.variance_kept << "%)\n"
-              << "procrustes: " << rep.procrustes_iterations << " iterations, "
-              << (rep.procrustes_converged ? "converged" : "NOT converged") << "\n"
-              << "detector: matched " << result.model.detector_box.n_samples << " of " << rep.n_used
-              << " faces (box mapping RMS " << result.model.detector_box.rms_error
-              << " box widths); missed " << rep.detector_missed.size() << "\n"
-              << "time: " << rep.seconds << " s\n";
-    for (const auto& s : rep.skipped)
-      std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
-    if (!report_path.empty()) {
-      nlohmann::json j;
-      j["model"] = out;
-      j["listed"] = rep.n_listed;
-      j["used"] = rep.n_used;
-      j["modes"] = sm.n_modes();
-      j["variance_explained"] = sm.variance_explained();
-      j["detector_matched"] = result.model.detector_box.n_samples;
-      j["detector_missed"] = rep.detector_missed;
-      j["seconds"] = rep.seconds;
-      j["skipped"] = nlohmann::json::array();
-      for (const auto& s : rep.skipped)
-        j["skipped"].push_back({{"image", s.image}, {"reason", s.reason}});
-      mien::write_text_atomically(report_path, j.dump(2) + "\n");
-    }
+    print_result(out, result, opt);
+    if (!report_path.empty()) write_report(report_path, out, result);
     return cli::kExitOk;
   });
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
 #include "../common/cli.hpp"
@@ -163,6 +164,25 @@ cv::Mat contact_sheet(const std::vector<const ScoredCase*>& rows) {
   return sheet;
 }
 
+// cases.csv, summary.csv, report.json (`report` plus the summary), mu.png with several mu, and
+// the contact sheet of the first `sheet_rows` scored cases.
+void write_outputs(const std::string& out, const std::vector<ScoredCase>& scored,
+                   const std::vector<WarpSummary>& summary, nlohmann::json report, int sheet_rows) {
+  report["summary"] = summary_json(summary);
+  mien::write_text_atomically(out + "/cases.csv", cases_csv(scored));
+  mien::write_text_atomically(out + "/summary.csv", summary_csv(summary));
+  mien::write_text_atomically(out + "/report.json", report.dump(2) + "\n");
+  std::set<std::pair<double, double>> mus;
+  for (const auto& m : summary) mus.insert({m.mu.mu_x, m.mu.mu_y});
+  if (mus.size() > 1) cli::write_png(out + "/mu.png", mu_plot(summary));
+  std::vector<const ScoredCase*> rows;
+  for (const auto& s : scored)
+    if (s.error.empty() && int(rows.size()) < sheet_rows) rows.push_back(&s);
+  if (!rows.empty()) cli::write_png(out + "/sheet.png", contact_sheet(rows));
+  std::cout << "wrote " << out << "/{report.json,cases.csv,summary.csv"
+            << (rows.empty() ? "" : ",sheet.png") << (mus.size() > 1 ? ",mu.png" : "") << "}\n";
+}
+
 }  // namespace
 
 int eval_warp(int argc, char** argv) {
@@ -229,19 +249,8 @@ int eval_warp(int argc, char** argv) {
     j["fapu"] = learn ? learn_group.fapu : to_string(table.fapu_mode);
     if (!fap_path.empty()) j["fap"] = fap_path;
     j["sets"] = sets;
-    j["summary"] = summary_json(summary);
     print_summary(summary);
-    mien::write_text_atomically(out + "/cases.csv", cases_csv(scored));
-    mien::write_text_atomically(out + "/summary.csv", summary_csv(summary));
-    mien::write_text_atomically(out + "/report.json", j.dump(2) + "\n");
-    if (options.mu.size() > 1) cli::write_png(out + "/mu.png", mu_plot(summary));
-    std::vector<const ScoredCase*> rows;
-    for (const auto& s : scored)
-      if (s.error.empty() && int(rows.size()) < sheet_rows) rows.push_back(&s);
-    if (!rows.empty()) cli::write_png(out + "/sheet.png", contact_sheet(rows));
-    std::cout << "wrote " << out << "/{report.json,cases.csv,summary.csv"
-              << (rows.empty() ? "" : ",sheet.png") << (options.mu.size() > 1 ? ",mu.png" : "")
-              << "}\n";
+    write_outputs(out, scored, summary, j, sheet_rows);
     int failed = 0;
     for (const auto& s : scored) {
       if (s.error.empty()) continue;

@@ -82,6 +82,40 @@ std::string groups_csv(const FapTable& t) {
   return out.str();
 }
 
+// Where each image's landmarks came from: counts, skips on stderr, and (with --sources) a line
+// per image.
+void print_sources(const std::string& tool, const std::vector<cli::LoadedSample>& samples,
+                   const std::string& model_path, bool per_image) {
+  int from_pts = 0, fitted = 0, skipped = 0;
+  for (const auto& s : samples) {
+    if (!s.skipped.empty()) {
+      ++skipped;
+      std::cerr << tool << ": skipped " << s.sample.image << ": " << s.skipped << "\n";
+    } else if (s.source == "fitted") {
+      ++fitted;
+    } else {
+      ++from_pts;
+    }
+    if (per_image && s.skipped.empty())
+      std::cout << s.sample.image << "\t" << s.sample.subject << "\t" << s.sample.expression << "\t"
+                << (s.source == "fitted" ? "fitted" : ".pts") << "\n";
+  }
+  std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
+            << " fitted with " << model_path << ", " << skipped << " skipped)\n";
+}
+
+void write_report(const std::string& path, const std::vector<cli::LoadedSample>& samples) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& s : samples) {
+    j.push_back({{"image", s.sample.image},
+                 {"subject", s.sample.subject},
+                 {"expression", s.sample.expression},
+                 {"source", s.source},
+                 {"skipped", s.skipped}});
+  }
+  mien::write_text_atomically(path, j.dump(2) + "\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,22 +167,7 @@ int main(int argc, char** argv) {
     const auto samples = cli::load_expression_sets(sets, set_layout, scheme, model_path,
                                                    tool.common().threads, progress);
     for (const auto& s : samples) cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
-    int from_pts = 0, fitted = 0, skipped = 0;
-    for (const auto& s : samples) {
-      if (!s.skipped.empty()) {
-        ++skipped;
-        std::cerr << tool.name() << ": skipped " << s.sample.image << ": " << s.skipped << "\n";
-      } else if (s.source == "fitted") {
-        ++fitted;
-      } else {
-        ++from_pts;
-      }
-      if (show_sources && s.skipped.empty())
-        std::cout << s.sample.image << "\t" << s.sample.subject << "\t" << s.sample.expression
-                  << "\t" << (s.source == "fitted" ? "fitted" : ".pts") << "\n";
-    }
-    std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
-              << " fitted with " << model_path << ", " << skipped << " skipped)\n";
+    print_sources(tool.name(), samples, model_path, show_sources);
     FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), cli::samples_digest(samples));
@@ -160,17 +179,7 @@ int main(int argc, char** argv) {
     if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
     if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
     std::cout << "wrote " << out << "\n";
-    if (!report_path.empty()) {
-      nlohmann::json j = nlohmann::json::array();
-      for (const auto& s : samples) {
-        j.push_back({{"image", s.sample.image},
-                     {"subject", s.sample.subject},
-                     {"expression", s.sample.expression},
-                     {"source", s.source},
-                     {"skipped", s.skipped}});
-      }
-      mien::write_text_atomically(report_path, j.dump(2) + "\n");
-    }
+    if (!report_path.empty()) write_report(report_path, samples);
     return cli::kExitOk;
   });
 }

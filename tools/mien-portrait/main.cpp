@@ -114,6 +114,22 @@ void check_outputs(const std::string& out, const std::vector<std::string>& input
   }
 }
 
+// The pipeline's options from the command line's; throws UsageError for what cannot be made.
+PipelineOptions pipeline_options(const mien::fap::ApplyOptions& mu, bool stylize,
+                                 cli::PortraitOptionGroup& portrait, const std::string& expressions,
+                                 int threads) {
+  PipelineOptions options;
+  options.mu = mu;
+  options.stylize = stylize;
+  if (options.stylize) options.portrait = portrait.resolve();
+  options.expressions = cli::expression_list(expressions);
+  if (options.expressions.empty()) throw cli::UsageError("--expressions is empty");
+  if (std::count(options.expressions.begin(), options.expressions.end(), "neutral"))
+    throw cli::UsageError("--expressions: neutral is always made");
+  options.threads = mien::resolve_threads(threads);
+  return options;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,15 +168,8 @@ int main(int argc, char** argv) {
                             std::to_string(inputs.size()) + " inputs (one per input)");
     if (no_stylize && !portrait.given(vm).empty())
       throw cli::UsageError("--no-stylize contradicts the portrait options given");
-    PipelineOptions options;
-    options.mu = mus.front();
-    options.stylize = !no_stylize;
-    if (options.stylize) options.portrait = portrait.resolve();
-    options.expressions = cli::expression_list(expressions);
-    if (options.expressions.empty()) throw cli::UsageError("--expressions is empty");
-    if (std::count(options.expressions.begin(), options.expressions.end(), "neutral"))
-      throw cli::UsageError("--expressions: neutral is always made");
-    options.threads = mien::resolve_threads(tool.common().threads);
+    const PipelineOptions options =
+        pipeline_options(mus.front(), !no_stylize, portrait, expressions, tool.common().threads);
     const mien::fap::FapTable table = mien::fap::load_fap_table(fap_path);
     for (const auto& e : options.expressions) {
       try {
