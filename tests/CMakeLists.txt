@@ -1,25 +1,24 @@
 include(GoogleTest)
 
-add_library(mien_test_support STATIC support/synthetic.cpp)
+add_library(mien_test_support STATIC support/synthetic.cpp support/stars.cpp)
 target_include_directories(mien_test_support PUBLIC support)
 target_link_libraries(mien_test_support PUBLIC mien::asm mien::fap GTest::gtest opencv_imgcodecs)
+target_compile_definitions(mien_test_support PUBLIC MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}")
 
-add_executable(mien_unit_tests
-  unit/test_similarity_procrustes.cpp
-  unit/test_shape_model.cpp
-  unit/test_shape_fit.cpp
-  unit/test_landmark_io.cpp
-  unit/test_scheme.cpp
-  unit/test_metrics.cpp
-  unit/test_asm_synthetic.cpp
-  unit/test_fap.cpp
-  unit/test_mesh_warp.cpp
-  unit/test_expression_set.cpp
-  unit/test_gradient_domain.cpp
-  unit/test_portrait_filter.cpp)
-target_link_libraries(mien_unit_tests PRIVATE mien_test_support mien::fap mien::stylize
-  GTest::gtest_main)
-gtest_discover_tests(mien_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# One unit-test program per library (tests/unit/<lib>/test_<source>.cpp), linking that library.
+function(mien_unit_tests name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/test_*.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE mien_test_support GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mien_unit_tests(mien_core_tests core mien::core)
+mien_unit_tests(mien_asm_tests asm mien::asm)
+mien_unit_tests(mien_fap_tests fap mien::fap)
+mien_unit_tests(mien_stylize_tests stylize mien::stylize)
+mien_unit_tests(mien_portrait_tests portrait mien::portrait)
+mien_unit_tests(mien_tools_tests tools mien_cli)
 
 add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
   data/test_fap_data.cpp)

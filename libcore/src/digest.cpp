@@ -7,7 +7,7 @@
 namespace mien {
 
 std::string fnv1a_hex(const std::string& data) {
-  // FNV-1a, 64-bit offset basis and prime (Fowler, Noll, Vo; IETF draft-eastlake-fnv).
+  // FNV-1a's 64-bit prime (Fowler, Noll, Vo); the basis is explained in digest.hpp.
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : data) {
     h ^= c;

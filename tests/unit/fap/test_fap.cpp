@@ -7,11 +7,11 @@
 
 #include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
-#include "mien/fap/fap_table.hpp"
-#include "mien/fap/fapu.hpp"
 #include "mien/fap/fap_learn.hpp"
-#include "mien/fap/mu.hpp"
+#include "mien/fap/fap_table.hpp"
 #include "mien/fap/fap_table_io.hpp"
+#include "mien/fap/fapu.hpp"
+#include "mien/fap/mu.hpp"
 #include "synthetic.hpp"
 
 using namespace mien;

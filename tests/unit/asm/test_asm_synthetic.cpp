@@ -9,74 +9,18 @@
 #include "mien/core/error.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
+#include "stars.hpp"
 #include "synthetic.hpp"
 
 using namespace mien::shape;
 
 namespace {
 
-constexpr int kPoints = 12;
-
-// Star corners: alternating outer and inner radius, point 0 at the top.
-Shape star(double cx, double cy, double r, double aspect, double angle) {
-  Shape s(kPoints);
-  for (int i = 0; i < kPoints; ++i) {
-    const double t = 2.0 * M_PI * i / kPoints + angle;
-    const double rr = (i % 2 == 0) ? r : 0.6 * r;
-    s.set(i, cx + rr * aspect * std::sin(t), cy - rr * std::cos(t));
-  }
-  return s;
-}
-
-cv::Mat draw(const Shape& s) {
-  cv::Mat img(220, 240, CV_8UC1, cv::Scalar(40));
-  std::vector<cv::Point> poly;
-  for (int i = 0; i < s.size(); ++i)
-    poly.emplace_back(int(std::lround(s.x(i) * 16)), int(std::lround(s.y(i) * 16)));
-  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(200), cv::LINE_AA, 4);
-  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
-  cv::Mat noise(img.size(), CV_8SC1);
-  cv::randn(noise, 0, 4);
-  cv::Mat out;
-  cv::add(img, noise, out, cv::noArray(), CV_8U);
-  return out;
-}
-
-struct StarSet {
-  std::string dir;
-  std::vector<ListEntry> entries;
-  std::vector<Shape> truths;
-};
-
-StarSet make_set(const std::string& name, int count, unsigned seed) {
-  StarSet set;
-  set.dir = mien::test::temp_dir(name);
-  std::mt19937 rng(seed);
-  cv::theRNG().state = seed;
-  std::uniform_real_distribution<double> c(-12, 12), r(55, 70), a(0.85, 1.15), ang(-0.12, 0.12);
-  for (int i = 0; i < count; ++i) {
-    const Shape s = star(120 + c(rng), 110 + c(rng), r(rng), a(rng), ang(rng));
-    const std::string img = set.dir + "/star" + std::to_string(i) + ".png";
-    cv::imwrite(img, draw(s));
-    write_pts(set.dir + "/star" + std::to_string(i) + ".pts", s);
-    set.entries.push_back({img, "", std::nullopt});
-    set.truths.push_back(s);
-  }
-  return set;
-}
-
-TrainOptions star_options(DescriptorKind kind) {
-  TrainOptions o;
-  o.learn_detector_box = false;
-  o.profile.kind = kind;
-  o.profile.face_rms_px = 30;
-  o.profile.levels = 2;
-  o.profile.search_half_length = kind == DescriptorKind::kNormal ? 5 : 3;
-  o.profile.half_length = kind == DescriptorKind::kHog ? 8 : 4;  // hog: 4x4 cells of 4 px
-  o.shape.variance_kept = 0.99;
-  o.threads = 2;
-  return o;
-}
+using mien::test::kStarPoints;
+using mien::test::make_star_set;
+using mien::test::star_options;
+using mien::test::StarSet;
+constexpr int kPoints = kStarPoints;
 
 double fit_error(const AsmModel& m, const StarSet& test, ShapeFitMethod method) {
   double sum = 0.0;
@@ -105,8 +49,8 @@ class AsmOnStars : public ::testing::TestWithParam<DescriptorKind> {};
 }  // namespace
 
 TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
-  const StarSet train_set = make_set("stars_train", 40, 1);
-  const StarSet test_set = make_set("stars_test", 8, 2);
+  const StarSet train_set = make_star_set("stars_train", 40, 1);
+  const StarSet test_set = make_star_set("stars_test", 8, 2);
   const TrainResult r =
       train(train_set.entries, mien::test::ring_scheme(kPoints), star_options(GetParam()));
   EXPECT_EQ(r.report.n_used, 40);
@@ -123,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, AsmOnStars,
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(AsmModelFile, RoundTripGivesTheSameFit) {
-  const StarSet train_set = make_set("stars_io", 20, 3);
+  const StarSet train_set = make_star_set("stars_io", 20, 3);
   const TrainResult r = train_patch_model(train_set);
   const std::string path = train_set.dir + "/model.yml";
   save_model(path, r.model);
@@ -139,7 +83,7 @@ TEST(AsmModelFile, RoundTripGivesTheSameFit) {
 }
 
 TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
-  const StarSet train_set = make_set("stars_bad", 10, 4);
+  const StarSet train_set = make_star_set("stars_bad", 10, 4);
   const TrainResult r = train_patch_model(train_set);
   const std::string good = train_set.dir + "/model.yml";
   save_model(good, r.model);
@@ -172,7 +116,7 @@ TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
 }
 
 TEST(Train, SkipsAndReportsBadSamples) {
-  StarSet set = make_set("stars_skip", 6, 5);
+  StarSet set = make_star_set("stars_skip", 6, 5);
   std::ofstream(set.dir + "/star0.pts") << "1 2\n";  // wrong point count
   std::ofstream(set.dir + "/star1.png") << "not an image";
   std::filesystem::remove(set.dir + "/star2.pts");
@@ -189,7 +133,7 @@ TEST(Train, SkipsAndReportsBadSamples) {
 }
 
 TEST(Train, ThreadCountDoesNotChangeTheModel) {
-  const StarSet set = make_set("stars_threads", 12, 6);
+  const StarSet set = make_star_set("stars_threads", 12, 6);
   TrainOptions one = star_options(DescriptorKind::kNormal), two = one;
   one.threads = 1;
   two.threads = 2;

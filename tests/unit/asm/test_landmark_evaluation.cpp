@@ -1,0 +1,49 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "mien/core/error.hpp"
+#include "mien/shape/landmark_evaluation.hpp"
+#include "synthetic.hpp"
+
+using namespace mien::shape;
+
+namespace {
+
+TEST(LandmarkEvaluation, PerfectShiftedMissingAndBadTruth) {
+  const std::string dir = mien::test::temp_dir("landmark_eval");
+  std::filesystem::create_directories(dir + "/pred");
+  const Scheme scheme = find_scheme("ibug68");
+  const Shape face = mien::test::face68(200, 200);
+  std::vector<ListEntry> truth;
+  for (const char* stem : {"a", "b", "c", "d"}) {
+    cv::imwrite(dir + "/" + stem + ".png", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
+    write_pts(dir + "/" + stem + ".pts", face);
+    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt});
+  }
+  std::ofstream(dir + "/d.pts") << "broken\n";
+  write_pts(dir + "/pred/a.pts", face);
+  Shape moved = face;
+  for (int i = 0; i < moved.size(); ++i) moved.set(i, face.x(i) + 3.2, face.y(i));
+  write_pts(dir + "/pred/b.pts", moved);  // c has no prediction
+  const LandmarkEvaluation ev =
+      evaluate_predictions(truth, dir + "/pred", scheme, NmeNormalisation::kOuterCorners);
+  ASSERT_EQ(ev.faces.size(), 3u);
+  ASSERT_EQ(ev.skipped.size(), 1u);
+  EXPECT_NE(ev.skipped[0].find("d.pts"), std::string::npos);
+  EXPECT_NEAR(ev.faces[0].nme, 0.0, 1e-9);
+  // face68's outer eye corners are 88 px apart: a 3.2 px shift is an NME of 3.2 / 88.
+  EXPECT_NEAR(ev.faces[1].nme, 3.2 / 88.0, 1e-6);
+  EXPECT_EQ(ev.faces[2].nme, kMissing);
+  EXPECT_NE(ev.faces[2].note.find("no prediction"), std::string::npos);
+  EXPECT_EQ(ev.overall.n, 3);
+  EXPECT_EQ(ev.overall.missing, 1);
+  EXPECT_NEAR(ev.overall.mean, 3.2 / 88.0 / 2, 1e-6);
+  EXPECT_EQ(ev.regions.count("mouth"), 1u);
+  EXPECT_THROW(evaluate_predictions(truth, dir + "/nope", scheme, NmeNormalisation::kPupils),
+               mien::IoError);
+}
+
+}  // namespace

@@ -1,0 +1,54 @@
+// Training in two halves: collecting samples from files, training from samples in memory.
+#include <gtest/gtest.h>
+
+#include "mien/core/error.hpp"
+#include "mien/shape/train.hpp"
+#include "stars.hpp"
+#include "synthetic.hpp"
+
+using namespace mien::shape;
+
+namespace {
+
+TEST(TrainSamples, TwoHalvesGiveTheModelOfOneCall) {
+  const auto set = mien::test::make_star_set("samples_halves", 10, 11);
+  const Scheme scheme = mien::test::ring_scheme(mien::test::kStarPoints);
+  const TrainOptions o = mien::test::star_options(DescriptorKind::kPatch);
+  const TrainingSamples samples = collect_samples(set.entries, scheme, o);
+  EXPECT_EQ(samples.n_listed, 10);
+  EXPECT_EQ(samples.used.size(), 10u);
+  const AsmModel a = train_from_samples(samples, scheme, o).model;
+  const AsmModel b = train(set.entries, scheme, o).model;
+  EXPECT_EQ((a.shape_model.modes - b.shape_model.modes).norm(), 0.0);
+  EXPECT_EQ((a.profiles.models[1][5].mean - b.profiles.models[1][5].mean).norm(), 0.0);
+  EXPECT_EQ(a.info.provenance.digest, b.info.provenance.digest);
+}
+
+TEST(TrainSamples, MirroringDoublesTheCopiesAndInMemorySamplesTrain) {
+  const auto set = mien::test::make_star_set("samples_mirror", 4, 12);
+  const Scheme scheme = mien::test::ring_scheme(mien::test::kStarPoints);
+  TrainOptions o = mien::test::star_options(DescriptorKind::kHog);
+  o.mirror = true;
+  TrainingSamples samples = collect_samples(set.entries, scheme, o);
+  ASSERT_EQ(samples.used.size(), 4u);
+  EXPECT_EQ(samples.used[0].descriptors.size(), 2u);
+  EXPECT_EQ(samples.used[0].shapes_for_model.size(), 2u);
+  EXPECT_EQ(samples.used[0].descriptors[0].size(), size_t(o.profile.levels));
+  // One sample alone is too few shapes without its mirror; with it, a model can be made.
+  samples.used.resize(1);
+  EXPECT_NO_THROW(train_from_samples(samples, scheme, o));
+  samples.used.clear();
+  EXPECT_THROW(train_from_samples(samples, scheme, o), mien::InvalidArgument);
+}
+
+TEST(TrainSamples, MirrorShapeRenumbersThroughTheScheme) {
+  const Scheme scheme = mien::test::ring_scheme(mien::test::kStarPoints);
+  const Shape s = mien::test::star(100, 100, 50, 1.0, 0.1);
+  const Shape m = mirror_shape(s, scheme, 200);
+  for (int i = 0; i < s.size(); ++i) {
+    EXPECT_DOUBLE_EQ(m.x(scheme.mirror[i]), 199 - s.x(i));
+    EXPECT_DOUBLE_EQ(m.y(scheme.mirror[i]), s.y(i));
+  }
+}
+
+}  // namespace

@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mien/core/error.hpp"
+#include "mien/core/yaml_file.hpp"
+#include "synthetic.hpp"
+
+namespace {
+
+std::string write_sample(const std::string& dir, int version) {
+  const std::string path = dir + "/t.yml";
+  Eigen::MatrixXd m(2, 3);
+  m << 1, 2, 3, 4, 5, 6;
+  mien::write_yaml_atomically(path, [&](cv::FileStorage& fs) {
+    fs << "format"
+       << "mien.test"
+       << "format_version" << version;
+    fs << "a"
+       << "{"
+       << "b" << 2.5 << "name"
+       << "x"
+       << "}";
+    mien::write_matrix(fs, "m", m);
+  });
+  return path;
+}
+
+TEST(YamlFile, RoundTripWithDottedKeys) {
+  const std::string path = write_sample(mien::test::temp_dir("yaml_rt"), 1);
+  cv::FileStorage in;
+  EXPECT_EQ(mien::open_versioned(in, path, "test file", "mien.test", 1), 1);
+  const mien::YamlReader r(in.root(), path);
+  EXPECT_DOUBLE_EQ(r.real("a.b"), 2.5);
+  EXPECT_EQ(r.str("a.name"), "x");
+  const Eigen::MatrixXd m = r.matrix("m", 2, 3);
+  EXPECT_DOUBLE_EQ(m(1, 2), 6.0);
+}
+
+TEST(YamlFile, ErrorsNameTheFileAndTheKey) {
+  const std::string path = write_sample(mien::test::temp_dir("yaml_err"), 1);
+  cv::FileStorage in;
+  mien::open_versioned(in, path, "test file", "mien.test", 1);
+  const mien::YamlReader r(in.root(), path);
+  try {
+    r.real("a.missing");
+    FAIL() << "no throw";
+  } catch (const mien::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("a.missing"), std::string::npos);
+  }
+  EXPECT_THROW(r.matrix("m", 3, 3), mien::FormatError);
+}
+
+TEST(YamlFile, ForeignOrNewerFilesAreRefused) {
+  const std::string dir = mien::test::temp_dir("yaml_version");
+  const std::string path = write_sample(dir, 2);
+  cv::FileStorage in;
+  EXPECT_THROW(mien::open_versioned(in, path, "test file", "mien.test", 1), mien::FormatError);
+  cv::FileStorage in2;
+  EXPECT_THROW(mien::open_versioned(in2, path, "test file", "mien.other", 5), mien::FormatError);
+  cv::FileStorage in3;
+  EXPECT_THROW(mien::open_versioned(in3, dir + "/missing.yml", "test file", "mien.test", 1),
+               mien::IoError);
+}
+
+}  // namespace

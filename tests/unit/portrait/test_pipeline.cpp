@@ -1,0 +1,88 @@
+// The pipeline as mien-portrait runs it, with the shipped models on the shipped sample face.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "mien/core/error.hpp"
+#include "mien/fap/fap_table_io.hpp"
+#include "mien/portrait/pipeline.hpp"
+
+using namespace mien::portrait;
+
+namespace {
+
+const std::string kSource = MIEN_SOURCE_DIR;
+
+struct Fixture {
+  mien::shape::AsmModel model = mien::shape::load_model(kSource + "/models/asm_helen68.yml");
+  mien::fap::FapTable table = mien::fap::load_fap_table(kSource + "/models/fap_default.yml");
+  cv::Mat photo = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_COLOR);
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+TEST(Pipeline, NeutralThenEveryExpressionWithItsPhotoShapeAndPortrait) {
+  const Fixture& f = fixture();
+  Pipeline pipeline(f.table, &f.model, PipelineOptions{});
+  const PipelineResult r = pipeline.run(f.photo);
+  const std::vector<std::string> names = {"neutral", "happy", "sad", "surprised"};
+  ASSERT_EQ(r.frames.size(), names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(r.frames[i].name, names[i]);
+    EXPECT_EQ(r.frames[i].photo.size(), f.photo.size());
+    EXPECT_EQ(r.frames[i].portrait.size(), f.photo.size());
+    EXPECT_EQ(r.frames[i].shape.size(), 68);
+  }
+  EXPECT_NE(r.landmarks.find("fitted"), std::string::npos);
+  EXPECT_TRUE(r.solver_failures.empty());
+  // The expression moved the landmarks.
+  EXPECT_GT(mien::shape::mean_point_distance(r.frames[1].shape, r.frames[0].shape), 0.1);
+}
+
+TEST(Pipeline, GivenLandmarksSkipTheModelAndThreadsDoNotChangeTheResult) {
+  const Fixture& f = fixture();
+  Pipeline fitter(f.table, &f.model, PipelineOptions{});
+  const mien::shape::Shape neutral = fitter.run(f.photo).frames[0].shape;
+  PipelineOptions one;
+  one.expressions = {"happy"};
+  PipelineOptions two = one;
+  two.threads = 2;
+  Pipeline a(f.table, nullptr, one), b(f.table, nullptr, two);
+  const PipelineResult ra = a.run(f.photo, neutral), rb = b.run(f.photo, neutral);
+  ASSERT_EQ(ra.frames.size(), 2u);
+  EXPECT_TRUE(ra.landmarks.empty());
+  for (size_t i = 0; i < ra.frames.size(); ++i)
+    EXPECT_EQ(cv::norm(ra.frames[i].portrait, rb.frames[i].portrait, cv::NORM_INF), 0.0);
+  EXPECT_THROW(a.run(f.photo), StageError);  // no landmarks and no model
+}
+
+TEST(Pipeline, RefusesWhatItCannotMake) {
+  const Fixture& f = fixture();
+  PipelineOptions o;
+  o.expressions = {"angry"};
+  EXPECT_THROW(Pipeline(f.table, &f.model, o), mien::InvalidArgument);
+  o.expressions = {"neutral"};
+  EXPECT_THROW(Pipeline(f.table, &f.model, o), mien::InvalidArgument);
+  o.expressions = {"happy"};
+  o.mu = {9.0, 9.0};
+  EXPECT_THROW(Pipeline(f.table, &f.model, o), mien::InvalidArgument);
+  PipelineOptions plain;
+  plain.stylize = false;
+  plain.expressions = {"sad"};
+  Pipeline p(f.table, &f.model, plain);
+  const PipelineResult r = p.run(f.photo);
+  EXPECT_TRUE(r.frames[1].portrait.empty());
+}
+
+TEST(Pipeline, FaceCropIsASquareInsideTheImage) {
+  mien::shape::Shape s(2);
+  s.set(0, 200, 200);
+  s.set(1, 300, 250);  // a 100 x 50 box: a square of 180 around its centre (250, 225)
+  EXPECT_EQ(face_crop(s, cv::Size(500, 500)), cv::Rect(160, 135, 180, 180));
+  EXPECT_EQ(face_crop(s, cv::Size(300, 300)), cv::Rect(160, 135, 140, 165));
+}
+
+}  // namespace

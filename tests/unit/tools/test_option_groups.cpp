@@ -1,0 +1,110 @@
+// The tools' shared option groups and skeleton: defaults as written, one mu rule, exit codes.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli.hpp"
+#include "option_groups.hpp"
+
+namespace cli = mien::cli;
+namespace po = boost::program_options;
+
+namespace {
+
+po::variables_map parse(const po::options_description& desc, std::vector<std::string> args) {
+  std::vector<const char*> argv = {"tool"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  po::variables_map vm;
+  po::store(po::parse_command_line(int(argv.size()), argv.data(), desc), vm);
+  po::notify(vm);
+  return vm;
+}
+
+TEST(OptionGroups, DefaultsArePrintedAsWritten) {
+  po::options_description desc;
+  cli::PortraitOptionGroup portrait;
+  cli::add_portrait_options(desc, portrait, true);
+  std::ostringstream help;
+  help << desc;
+  EXPECT_NE(help.str().find("(=0.05)"), std::string::npos) << help.str();
+  EXPECT_NE(help.str().find("(=0.015)"), std::string::npos);
+  EXPECT_EQ(help.str().find("0.050000"), std::string::npos);
+  EXPECT_NE(help.str().find("(=auto)"), std::string::npos);
+}
+
+TEST(OptionGroups, FitAndPortraitGroupsFillTheLibraryOptions) {
+  po::options_description desc;
+  cli::FitOptionGroup fit;
+  cli::PortraitOptionGroup portrait;
+  cli::add_fit_options(desc, fit);
+  desc.add_options()("c1", cli::defaulted(&portrait.portrait.c1), "");
+  const auto vm = parse(desc, {"--method", "classic", "--bound", "paper", "--prior", "0"});
+  EXPECT_EQ(fit.resolve().method, mien::shape::ShapeFitMethod::kClassic);
+  EXPECT_EQ(fit.fit.bound, mien::shape::BoundRule::kPaperPrinted);
+  EXPECT_EQ(fit.fit.prior_px, 0.0);
+  cli::FitOptionGroup bad;
+  bad.method = "sideways";
+  EXPECT_THROW(bad.resolve(), mien::InvalidArgument);
+}
+
+TEST(OptionGroups, OneMuRule) {
+  po::options_description desc;
+  cli::MuOptionGroup mu;
+  cli::add_mu_options(desc, mu, true);
+  cli::MuOptionGroup g1 = mu;
+  auto vm = parse(desc, {"--mu", "0.5,2"});
+  auto pairs = mu.resolve(vm);
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[1].mu_y, 2.0);
+  po::options_description d2;
+  cli::MuOptionGroup m2;
+  cli::add_mu_options(d2, m2, true);
+  vm = parse(d2, {"--mu-x", "1,2", "--mu-y", "3,4"});
+  pairs = m2.resolve(vm);
+  EXPECT_EQ(pairs[1].mu_x, 2.0);
+  EXPECT_EQ(pairs[1].mu_y, 4.0);
+  po::options_description d3;
+  cli::MuOptionGroup m3;
+  cli::add_mu_options(d3, m3, true);
+  EXPECT_THROW(m3.resolve(parse(d3, {"--mu-x", "1"})), cli::UsageError);
+  po::options_description d4;
+  cli::MuOptionGroup m4;
+  cli::add_mu_options(d4, m4, true);
+  EXPECT_THROW(m4.resolve(parse(d4, {"--mu", "2", "--mu-x", "1", "--mu-y", "1"})), cli::UsageError);
+  po::options_description d5;
+  cli::MuOptionGroup m5;
+  cli::add_mu_options(d5, m5, true);
+  EXPECT_THROW(m5.resolve(parse(d5, {"--mu", "1,x"})), cli::UsageError);
+  po::options_description d6;
+  cli::MuOptionGroup m6;
+  cli::add_mu_options(d6, m6, true);
+  EXPECT_THROW(m6.resolve(parse(d6, {"--mu", "9"})), mien::InvalidArgument);
+}
+
+TEST(OptionGroups, ExpressionListNormalises) {
+  const auto list = cli::expression_list("Happy,,surprise");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0], "happy");
+  EXPECT_EQ(list[1], "surprised");
+}
+
+TEST(Tool, HelpIsOkBadArgumentsAreUsageErrorsAndRequireNamesTheOption) {
+  auto run = [](std::vector<std::string> args) {
+    cli::Tool tool("t", "t --out X");
+    std::string out;
+    tool.options().add_options()("out", po::value(&out), "the output");
+    std::vector<char*> argv = {const_cast<char*>("t")};
+    for (auto& a : args) argv.push_back(a.data());
+    return tool.run(int(argv.size()), argv.data(), [&](const po::variables_map& vm) {
+      cli::require(vm, "out");
+      return cli::kExitOk;
+    });
+  };
+  EXPECT_EQ(run({"--help"}), cli::kExitOk);
+  EXPECT_EQ(run({"--out", "x"}), cli::kExitOk);
+  EXPECT_EQ(run({}), cli::kExitUsage);
+  EXPECT_EQ(run({"--bogus"}), cli::kExitUsage);
+  EXPECT_EQ(run({"--threads", "two"}), cli::kExitUsage);
+}
+
+}  // namespace
