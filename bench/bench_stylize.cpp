@@ -25,28 +25,30 @@ const cv::Mat& megapixel() {
   return m;
 }
 
-void BM_StylizeDct(benchmark::State& state) {
+void stylize_megapixel(benchmark::State& state, mien::stylize::SolverKind solver,
+                       mien::stylize::ColourMode colour, const char* label) {
   mien::stylize::PortraitOptions o;
-  o.solver.kind = mien::stylize::SolverKind::kDct;
+  o.solver.kind = solver;
+  o.colour = colour;
   for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
-  state.SetLabel("1 MP colour, luminance");
+  state.SetLabel(label);
+}
+
+void BM_StylizeDct(benchmark::State& state) {
+  stylize_megapixel(state, mien::stylize::SolverKind::kDct, mien::stylize::ColourMode::kLuminance,
+                    "1 MP colour, luminance");
 }
 BENCHMARK(BM_StylizeDct)->Unit(benchmark::kMillisecond);
 
 void BM_StylizeDctPerChannel(benchmark::State& state) {
-  mien::stylize::PortraitOptions o;
-  o.solver.kind = mien::stylize::SolverKind::kDct;
-  o.colour = mien::stylize::ColourMode::kPerChannel;
-  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
-  state.SetLabel("1 MP colour, per channel");
+  stylize_megapixel(state, mien::stylize::SolverKind::kDct, mien::stylize::ColourMode::kPerChannel,
+                    "1 MP colour, per channel");
 }
 BENCHMARK(BM_StylizeDctPerChannel)->Unit(benchmark::kMillisecond);
 
 void BM_StylizePcg(benchmark::State& state) {
-  mien::stylize::PortraitOptions o;
-  o.solver.kind = mien::stylize::SolverKind::kPcg;
-  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(megapixel(), o));
-  state.SetLabel("1 MP colour, luminance");
+  stylize_megapixel(state, mien::stylize::SolverKind::kPcg, mien::stylize::ColourMode::kLuminance,
+                    "1 MP colour, luminance");
 }
 BENCHMARK(BM_StylizePcg)->Unit(benchmark::kMillisecond);
 

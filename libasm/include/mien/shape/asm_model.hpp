@@ -1,4 +1,5 @@
 // The trained Active Shape Model and its file (docs/formats.md, `format: mien.asm_model`).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <string>

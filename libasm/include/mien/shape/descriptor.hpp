@@ -25,11 +25,10 @@ enum class DescriptorKind {
             // clipped at 0.2 and renormalised; diagonal covariance, square search
             // (descriptor_hog.cpp)
 };
-inline constexpr EnumNames<DescriptorKind, 3> kDescriptorKindNames{{
-    {DescriptorKind::kNormal, "normal"},
-    {DescriptorKind::kPatch, "patch"},
-    {DescriptorKind::kHog, "hog"},
-}};
+inline constexpr EnumNames<DescriptorKind, 3> kDescriptorKindNames{
+    {{DescriptorKind::kNormal, "normal"},
+     {DescriptorKind::kPatch, "patch"},
+     {DescriptorKind::kHog, "hog"}}};
 MIEN_ENUM_FUNCTIONS(DescriptorKind, kDescriptorKindNames, descriptor_kind_from_string,
                     "descriptor kind")
 

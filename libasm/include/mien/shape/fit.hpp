@@ -1,5 +1,6 @@
 // Fitting the ASM to an image (section 2.1 of the paper, "matching"): detector box -> initial
 // shape -> multi-resolution profile search -> bounded shape fit -> convergence test.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <optional>
@@ -14,18 +15,14 @@ enum class ShapeFitMethod {
   kRobust,   // Ceres: bounded b, Huber loss on each point's residual
   kClassic,  // Cootes et al. 1995 closed-form alignment and projection, b clamped
 };
-inline constexpr EnumNames<ShapeFitMethod, 2> kShapeFitMethodNames{{
-    {ShapeFitMethod::kRobust, "robust"},
-    {ShapeFitMethod::kClassic, "classic"},
-}};
+inline constexpr EnumNames<ShapeFitMethod, 2> kShapeFitMethodNames{
+    {{ShapeFitMethod::kRobust, "robust"}, {ShapeFitMethod::kClassic, "classic"}}};
 MIEN_ENUM_FUNCTIONS(ShapeFitMethod, kShapeFitMethodNames, shape_fit_method_from_string,
                     "shape fit method")
 
 enum class FitStatus { kConverged, kMaxIterations };
-inline constexpr EnumNames<FitStatus, 2> kFitStatusNames{{
-    {FitStatus::kConverged, "converged"},
-    {FitStatus::kMaxIterations, "max_iterations"},
-}};
+inline constexpr EnumNames<FitStatus, 2> kFitStatusNames{
+    {{FitStatus::kConverged, "converged"}, {FitStatus::kMaxIterations, "max_iterations"}}};
 MIEN_ENUM_FUNCTIONS(FitStatus, kFitStatusNames, fit_status_from_string, "fit status")
 
 struct FitOptions {

@@ -1,4 +1,5 @@
 // Landmark files: 300-W .pts, dlib imglab XML and plain list files (docs/formats.md).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <optional>

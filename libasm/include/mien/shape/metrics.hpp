@@ -1,5 +1,6 @@
 // Landmark error metrics as the field reports them (300-W protocol; ANCHORS.md): NME over a
 // reference distance, CED curves, AUC and failure rate.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <limits>
@@ -17,11 +18,10 @@ enum class NmeNormalisation {
   kPupils,        // distance between the eye centres ("inter-pupil")
   kBoxDiagonal,   // diagonal of the true points' bounding box
 };
-inline constexpr EnumNames<NmeNormalisation, 3> kNmeNormalisationNames{{
-    {NmeNormalisation::kOuterCorners, "corners"},
-    {NmeNormalisation::kPupils, "pupils"},
-    {NmeNormalisation::kBoxDiagonal, "box"},
-}};
+inline constexpr EnumNames<NmeNormalisation, 3> kNmeNormalisationNames{
+    {{NmeNormalisation::kOuterCorners, "corners"},
+     {NmeNormalisation::kPupils, "pupils"},
+     {NmeNormalisation::kBoxDiagonal, "box"}}};
 MIEN_ENUM_FUNCTIONS(NmeNormalisation, kNmeNormalisationNames, nme_normalisation_from_string,
                     "normalisation")
 

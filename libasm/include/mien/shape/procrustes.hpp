@@ -1,5 +1,6 @@
 // Generalised Procrustes analysis (Cootes et al. 1995, section 3.2): the paper's alignment step
 // before eq (2).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,6 @@
 // A landmark scheme: everything the toolkit needs to know about one point order, as data
 // (models/schemes/*.yml; docs/formats.md).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <map>

@@ -1,4 +1,5 @@
 // A set of 2D landmarks, 0-based pixel coordinates (the centre of the top-left pixel is (0,0)).
+// Thread-safety: a value type; const access from many threads is safe.
 #pragma once
 
 #include <Eigen/Core>

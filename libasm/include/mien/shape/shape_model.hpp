@@ -1,4 +1,5 @@
 // The point distribution model: eq (2)-(4) of the paper, x = mean + P b.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <vector>
@@ -22,11 +23,9 @@ enum class BoundRule {
   kPaperPrinted,  // |b_i| <= sqrt(3) lambda_i, as section 2.1 of the paper prints it
   kNone,
 };
-inline constexpr EnumNames<BoundRule, 3> kBoundRuleNames{{
-    {BoundRule::kThreeSigma, "three-sigma"},
-    {BoundRule::kPaperPrinted, "paper"},
-    {BoundRule::kNone, "none"},
-}};
+inline constexpr EnumNames<BoundRule, 3> kBoundRuleNames{{{BoundRule::kThreeSigma, "three-sigma"},
+                                                          {BoundRule::kPaperPrinted, "paper"},
+                                                          {BoundRule::kNone, "none"}}};
 MIEN_ENUM_FUNCTIONS(BoundRule, kBoundRuleNames, bound_rule_from_string, "bound rule")
 
 struct ShapeModel {

@@ -1,4 +1,5 @@
 // 2D similarity transform x' = [a -b; b a] x + t (scale s = |(a,b)|, rotation atan2(b, a)).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include "mien/shape/shape.hpp"

@@ -1,6 +1,7 @@
 // The search and the training both run on a crop of the image rescaled so that the face has a
 // fixed size (ProfileOptions::face_rms_px) and, optionally, rotated so that the face is upright
 // (its outer eye corners level): profile models are then independent of photo size and head roll.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core/mat.hpp>

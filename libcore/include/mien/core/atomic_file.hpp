@@ -1,4 +1,6 @@
 // Writing outputs so that an interrupted run never leaves a truncated file behind.
+// Thread-safety: calls on different paths may run concurrently; two writers of one path race
+// (the last rename wins, neither file is ever partial).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,5 @@
 // Reading images with errors that say what is wrong with the file.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core/mat.hpp>

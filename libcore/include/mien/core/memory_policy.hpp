@@ -1,6 +1,7 @@
 // The memory policy of the tools and benchmarks: keep freed memory in the process instead of
 // returning it to the kernel. Image buffers are large and short-lived, and on this class of VM a
 // page fault costs more than the image work (docs/design-notes.md, "Memory policy of the tools").
+// Thread-safety: call once at start-up, before any thread is made.
 #pragma once
 
 #ifdef __GLIBC__

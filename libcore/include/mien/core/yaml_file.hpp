@@ -1,5 +1,7 @@
 // Versioned, self-describing YAML files (models, tables; docs/formats.md): atomic writing, the
 // format/version check on opening, and key access whose errors name the file and the key.
+// Thread-safety: every call opens its own cv::FileStorage; a YamlReader is read-only and may be
+// shared once made.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,6 @@
 // Labelled expression sets (section 2.2.2 of the paper learns from JAFFE): the three layouts the
 // toolkit reads, and the normalisation of expression names.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <string>
@@ -15,12 +16,10 @@ enum class SetLayout {
   kFolders,   // <set>/<expression>/<subject>.<ext>: the same stem is the same person
   kManifest,  // CSV: image,subject,expression[,landmarks]; paths relative to the CSV's folder
 };
-inline constexpr EnumNames<SetLayout, 4> kSetLayoutNames{{
-    {SetLayout::kAuto, "auto"},
-    {SetLayout::kJaffe, "jaffe"},
-    {SetLayout::kFolders, "folders"},
-    {SetLayout::kManifest, "manifest"},
-}};
+inline constexpr EnumNames<SetLayout, 4> kSetLayoutNames{{{SetLayout::kAuto, "auto"},
+                                                          {SetLayout::kJaffe, "jaffe"},
+                                                          {SetLayout::kFolders, "folders"},
+                                                          {SetLayout::kManifest, "manifest"}}};
 MIEN_ENUM_FUNCTIONS(SetLayout, kSetLayoutNames, set_layout_from_string, "layout")
 
 // The canonical name of an expression: neutral, happy, sad, surprised, angry, disgusted,

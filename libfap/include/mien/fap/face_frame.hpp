@@ -2,6 +2,7 @@
 // points only (eye corners, nose), so that the expression's own movement is not absorbed by the
 // alignment, and the frame is fixed by the reference: outer eye corners 100 px apart, level,
 // their midpoint at the origin.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <vector>

@@ -19,11 +19,9 @@ enum class LearnRule {
   kMeanShape,  // the paper's: mean aligned expression shape minus mean aligned neutral shape
   kPaired,     // each subject's own neutral -> expression displacement, averaged over subjects
 };
-inline constexpr EnumNames<LearnRule, 3> kLearnRuleNames{{
-    {LearnRule::kMeanShape, "mean-shape"},
-    {LearnRule::kPaired, "paired"},
-    {LearnRule::kMeanShape, "paper"},
-}};
+inline constexpr EnumNames<LearnRule, 3> kLearnRuleNames{{{LearnRule::kMeanShape, "mean-shape"},
+                                                          {LearnRule::kPaired, "paired"},
+                                                          {LearnRule::kMeanShape, "paper"}}};
 MIEN_ENUM_FUNCTIONS(LearnRule, kLearnRuleNames, learn_rule_from_string, "learning rule")
 
 struct ExpressionTable {

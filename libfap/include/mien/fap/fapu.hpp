@@ -1,5 +1,6 @@
 // MPEG-4 face animation parameter units (eq 5 of the paper) and the unit each landmark moves in
 // (Table 1), for the three unit choices the toolkit offers for the ablation.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <map>
@@ -17,11 +18,9 @@ enum class FapuMode {
   kInterOcular,  // one unit for every moved point: ESO, the distance between the eye centres
   kPixels,       // pixels of the normalised face (eye corners 100 px apart, see face_frame.hpp)
 };
-inline constexpr EnumNames<FapuMode, 3> kFapuModeNames{{
-    {FapuMode::kPaper, "paper"},
-    {FapuMode::kInterOcular, "inter-ocular"},
-    {FapuMode::kPixels, "pixels"},
-}};
+inline constexpr EnumNames<FapuMode, 3> kFapuModeNames{{{FapuMode::kPaper, "paper"},
+                                                        {FapuMode::kInterOcular, "inter-ocular"},
+                                                        {FapuMode::kPixels, "pixels"}}};
 MIEN_ENUM_FUNCTIONS(FapuMode, kFapuModeNames, fapu_mode_from_string, "FAPU choice")
 
 // The name pixels-mode units carry in tables.

@@ -1,4 +1,5 @@
 // Image similarity inside a mask, for judging a synthesised expression photo against the real one.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>

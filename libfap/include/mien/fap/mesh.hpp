@@ -1,6 +1,7 @@
 // The face mesh (section 2.2.1 of the paper): a Delaunay triangulation of the neutral landmarks
 // plus anchor points on the image border, so that the face moves and the rest of the image stays.
 // The same triangle list serves the expression shape.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <array>

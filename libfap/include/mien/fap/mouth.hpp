@@ -5,6 +5,7 @@
 // the middle), with feathered edges. Pixels whose texture came from the neutral opening keep it,
 // and so does a neutral mouth that shows teeth (12% or more of its outer-lip area brighter than the
 // lips' tone) although its inner-lip points were placed together.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>

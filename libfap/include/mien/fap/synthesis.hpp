@@ -1,5 +1,6 @@
 // From a neutral photo and an expression shape to the expression photo: the mesh, the fold-over
 // guard, the piecewise-affine warp and the opened-mouth shading, in one call.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,6 +1,7 @@
 // Piecewise-affine texture mapping (section 2.3 of the paper, eq 9-11): every pixel of a moved
 // triangle of the expression mesh takes the colour at the same barycentric coordinates in the
 // neutral triangle; the other pixels keep the neutral photo's.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>

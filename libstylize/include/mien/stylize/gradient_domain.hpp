@@ -3,6 +3,7 @@
 //   E(f) = sum_p w^d (f - d)^2 + w^x (f_x - g^x)^2 + w^y (f_y - g^y)^2
 // with forward differences f_x(x, y) = f(x+1, y) - f(x, y) (and f_y likewise); the differences
 // leaving the image do not exist (Neumann boundary).
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -28,11 +29,8 @@ enum class SolverKind {
   kDct,   // exact screened Poisson solve in the DCT basis, O(N log N); constant weights only
   kPcg,   // preconditioned (Jacobi) conjugate gradients, matrix-free; any weights
 };
-inline constexpr EnumNames<SolverKind, 3> kSolverKindNames{{
-    {SolverKind::kAuto, "auto"},
-    {SolverKind::kDct, "dct"},
-    {SolverKind::kPcg, "pcg"},
-}};
+inline constexpr EnumNames<SolverKind, 3> kSolverKindNames{
+    {{SolverKind::kAuto, "auto"}, {SolverKind::kDct, "dct"}, {SolverKind::kPcg, "pcg"}}};
 MIEN_ENUM_FUNCTIONS(SolverKind, kSolverKindNames, solver_kind_from_string, "solver")
 
 struct SolverOptions {

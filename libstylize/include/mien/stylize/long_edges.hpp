@@ -1,6 +1,7 @@
 // The long-edge detector the portrait filter needs (after GradientShop's long edges): the edge
 // orientation e^o, and a length-aware edge strength e' that grows with the length of the
 // connected edge through a pixel, so that short texture edges fade and long contours stay.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -3,6 +3,7 @@
 //   n(p) = c2 (1 - exp(-e'(p)^2 / (2 sigma^2))).
 // Long edges keep (c2 > 1: exaggerate) their contrast, short texture edges lose theirs, and c1
 // ties the result to the input's colours.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -18,10 +19,8 @@ enum class ColourMode {
   kLuminance,   // filter the luma Y and carry the chroma Cr, Cb (one solve)
   kPerChannel,  // filter B, G and R, each with the luminance's edges (three solves)
 };
-inline constexpr EnumNames<ColourMode, 2> kColourModeNames{{
-    {ColourMode::kLuminance, "luminance"},
-    {ColourMode::kPerChannel, "per-channel"},
-}};
+inline constexpr EnumNames<ColourMode, 2> kColourModeNames{
+    {{ColourMode::kLuminance, "luminance"}, {ColourMode::kPerChannel, "per-channel"}}};
 MIEN_ENUM_FUNCTIONS(ColourMode, kColourModeNames, colour_mode_from_string, "colour mode")
 
 struct PortraitOptions {
