@@ -9,6 +9,7 @@ add_library(mien_fap
   src/image_similarity.cpp
   src/mesh.cpp
   src/mu.cpp
+  src/labelled_set.cpp
   src/lip_uncross.cpp
   src/mouth.cpp
   src/synthesis.cpp

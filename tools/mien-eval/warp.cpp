@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
-#include "../common/expression_data.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_table_io.hpp"
+#include "mien/fap/labelled_set.hpp"
 #include "mien/fap/warp_evaluation.hpp"
 
 namespace cli = mien::cli;
@@ -228,8 +228,9 @@ int eval_warp(int argc, char** argv) {
     }
     cli::ensure_output_dir(out);
     cli::Progress progress(tool.name(), tool.common().quiet);
-    const auto samples = cli::load_expression_sets(sets, mien::fap::set_layout_from_string(layout),
-                                                   scheme, model_path, options.threads, progress);
+    const auto samples =
+        load_expression_sets(sets, mien::fap::set_layout_from_string(layout), scheme, model_path,
+                             options.threads, std::ref(progress));
     std::vector<LabelledShape> set;
     std::vector<std::string> images;
     for (const auto& s : samples) {

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
-#include "../common/expression_data.hpp"
 #include "../common/option_groups.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/fap_table_io.hpp"
+#include "mien/fap/labelled_set.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;
@@ -20,12 +20,30 @@ using namespace mien::fap;
 
 namespace {
 
+// Point lists as the paper prints them: runs as ranges ("48-67", "21, 22").
+std::string format_points(const std::vector<int>& points) {
+  std::ostringstream out;
+  for (size_t i = 0; i < points.size();) {
+    size_t j = i;
+    while (j + 1 < points.size() && points[j + 1] == points[j] + 1) ++j;
+    if (!out.str().empty()) out << ", ";
+    if (j > i + 1) {
+      out << points[i] << "-" << points[j];
+    } else {
+      out << points[i];
+      if (j == i + 1) out << ", " << points[j];
+    }
+    i = j + 1;
+  }
+  return out.str();
+}
+
 // Table 1 of the paper, from the scheme.
 void print_table1(const mien::shape::Scheme& scheme) {
   std::cout << "Table 1 (scheme " << scheme.name << ", 0-based points)\n"
             << "FAP  Control FDP                          FAPU     Orient\n";
   for (const auto& g : scheme.fap_groups) {
-    std::cout << std::left << std::setw(5) << g.id << std::setw(37) << cli::format_points(g.points)
+    std::cout << std::left << std::setw(5) << g.id << std::setw(37) << format_points(g.points)
               << std::setw(9) << g.fapu << (g.axis == "x" ? "X-axis" : "Y-axis") << "\n";
   }
 }
@@ -58,7 +76,7 @@ std::string table1_csv(const mien::shape::Scheme& scheme) {
   std::ostringstream out;
   out << "fap,name,control_points,fapu,axis\n";
   for (const auto& g : scheme.fap_groups) {
-    std::string points = cli::format_points(g.points);  // "48, 54" -> "48; 54": no quoting
+    std::string points = format_points(g.points);  // "48, 54" -> "48; 54": no quoting
     for (auto& c : points)
       if (c == ',') c = ';';
     out << g.id << "," << g.name << "," << points << "," << g.fapu << ","
@@ -84,7 +102,7 @@ std::string groups_csv(const FapTable& t) {
 
 // Where each image's landmarks came from: counts, skips on stderr, and (with --sources) a line
 // per image.
-void print_sources(const std::string& tool, const std::vector<cli::LoadedSample>& samples,
+void print_sources(const std::string& tool, const std::vector<LoadedSample>& samples,
                    const std::string& model_path, bool per_image) {
   int from_pts = 0, fitted = 0, skipped = 0;
   for (const auto& s : samples) {
@@ -104,7 +122,7 @@ void print_sources(const std::string& tool, const std::vector<cli::LoadedSample>
             << " fitted with " << model_path << ", " << skipped << " skipped)\n";
 }
 
-void write_report(const std::string& path, const std::vector<cli::LoadedSample>& samples) {
+void write_report(const std::string& path, const std::vector<LoadedSample>& samples) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& s : samples) {
     j.push_back({{"image", s.sample.image},
@@ -164,13 +182,13 @@ int main(int argc, char** argv) {
     inputs.push_back(model_path);
     cli::check_not_input(out, inputs);
     cli::Progress progress(tool.name(), tool.common().quiet);
-    const auto samples = cli::load_expression_sets(sets, set_layout, scheme, model_path,
-                                                   tool.common().threads, progress);
+    const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
+                                              tool.common().threads, std::ref(progress));
     for (const auto& s : samples) cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
     print_sources(tool.name(), samples, model_path, show_sources);
-    FapTable table = learn_fap_table(scheme, cli::labelled_shapes(samples), lo);
+    FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
-        mien::provenance_now(cli::version_string(tool.name()), cli::samples_digest(samples));
+        mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
     save_fap_table(out, table);
     std::cout << "neutral: " << table.n_neutral_images << " images of " << table.n_neutral_subjects
               << " subjects\n";
