@@ -13,4 +13,5 @@ mkdir -p "$out"
 shopt -s nullglob
 inputs=("$root"/data/samples/*.png "$root"/data/samples/*.jpg)
 "$build/tools/mien-portrait" --out "$out" --expressions happy,sad,surprised "${inputs[@]}"
-echo "demo: portraits are in $out/ (open $out/<name>/sheet.png; e.g. $out/astronaut/sheet.png)" >&2
+echo "demo: portraits are in $out/: open $out/london_010_neutral/sheet.png (a neutral face, the" \
+  "method's input) and $out/astronaut/sheet.png (a face that already smiles)" >&2

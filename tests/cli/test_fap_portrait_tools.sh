@@ -79,6 +79,16 @@ cmp -s "$sample" "$work/in.png" && ok || fail "stylize changed its input"
 
 # mien-portrait: the main job on the sample.
 check "portrait of the sample" 0 "3 expressions and portraits" -- "$tools/mien-portrait" --out "$work/p" "$sample"
+grep -q "libpng\|warning" "$work/err.txt" && fail "a library spoke on stderr: $(head -1 "$work/err.txt")" || ok
+neutral="$src/data/samples/london_010_neutral.jpg"
+check "portrait of the neutral demo face, with its figure" 0 "3 expressions and portraits" -- \
+  "$tools/mien-portrait" --out "$work/pn" --figure "$work/figure.jpg" --figure-width 480 "$neutral"
+grep -q "libpng\|warning" "$work/err.txt" && fail "a library spoke on stderr: $(head -1 "$work/err.txt")" || ok
+[ "$(od -An -tx1 -N3 "$work/figure.jpg" | tr -d ' ')" = ffd8ff ] && ok || fail "--figure .jpg is not a JPEG"
+check "portrait --figure with two inputs" 2 "--figure: give exactly one input" -- \
+  "$tools/mien-portrait" --out "$work/pn2" --figure "$work/f2.jpg" "$neutral" "$sample"
+check "portrait --figure of an unknown format" 2 "cannot write images as '.gif'" -- \
+  "$tools/mien-portrait" --out "$work/pn3" --figure "$work/f3.gif" "$neutral"
 for e in neutral happy sad surprised; do
   expect_png "$work/p/astronaut/$e.png" 512x512
   expect_png "$work/p/astronaut/${e}_portrait.png" 512x512

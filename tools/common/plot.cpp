@@ -1,7 +1,9 @@
 #include "plot.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -103,6 +105,29 @@ void write_png(const std::string& path, const cv::Mat& image) {
   // zlib level 1: a third of the default's time for files about a tenth larger.
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 1};
   if (!cv::imencode(".png", image, buf, params)) throw IoError(path + ": cannot encode PNG");
+  write_text_atomically(path, std::string(buf.begin(), buf.end()));
+}
+
+namespace {
+
+// The lower-case extension of an image path we can write; throws InvalidArgument for another.
+std::string image_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg")
+    throw InvalidArgument(path + ": cannot write images as '" + ext + "' (.png, .jpg)");
+  return ext;
+}
+
+}  // namespace
+
+void check_image_path(const std::string& path) { image_extension(path); }
+
+void write_image(const std::string& path, const cv::Mat& image) {
+  if (image_extension(path) == ".png") return write_png(path, image);
+  std::vector<uchar> buf;
+  if (!cv::imencode(".jpg", image, buf, {cv::IMWRITE_JPEG_QUALITY, 88}))
+    throw IoError(path + ": cannot encode JPEG");
   write_text_atomically(path, std::string(buf.begin(), buf.end()));
 }
 

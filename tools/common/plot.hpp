@@ -23,5 +23,9 @@ cv::Mat plot_curves(const std::vector<Curve>& curves, const PlotSpec& spec);
 
 // Writes a PNG atomically; throws IoError.
 void write_png(const std::string& path, const cv::Mat& image);
+// PNG, or JPEG (quality 88) for a .jpg/.jpeg path; atomic. Throws InvalidArgument for another
+// extension (check_image_path says so before any work).
+void write_image(const std::string& path, const cv::Mat& image);
+void check_image_path(const std::string& path);
 
 }  // namespace mien::cli

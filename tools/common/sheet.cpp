@@ -46,4 +46,21 @@ cv::Mat figure4_sheet(const std::vector<SheetColumn>& columns, int tile_height) 
   return sheet;
 }
 
+cv::Mat figure4_sheet(const portrait::PipelineResult& result) {
+  const auto& frames = result.frames;
+  const cv::Rect face = portrait::face_crop(frames.front().shape, frames.front().photo.size());
+  std::vector<SheetColumn> columns;
+  for (const auto& f : frames)
+    columns.push_back({f.name, f.photo(face), f.portrait.empty() ? cv::Mat() : f.portrait(face)});
+  return figure4_sheet(columns);
+}
+
+cv::Mat figure_at_width(const cv::Mat& sheet, int width) {
+  if (width <= 0 || width == sheet.cols) return sheet;
+  cv::Mat out;
+  const int height = std::max(1, int(std::lround(double(sheet.rows) * width / sheet.cols)));
+  cv::resize(sheet, out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
 }  // namespace mien::cli

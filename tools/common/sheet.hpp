@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "mien/portrait/pipeline.hpp"
+
 namespace mien::cli {
 
 struct SheetColumn {
@@ -15,5 +17,12 @@ struct SheetColumn {
 
 // Every tile is scaled to `tile_height` pixels high.
 cv::Mat figure4_sheet(const std::vector<SheetColumn>& columns, int tile_height = 320);
+
+// The sheet of one photo's pipeline result: every frame cropped to the face (portrait::face_crop),
+// photos above portraits (without portraits when the result has none).
+cv::Mat figure4_sheet(const portrait::PipelineResult& result);
+
+// The sheet scaled to `width` pixels wide (0: as it is), for a paper or a README.
+cv::Mat figure_at_width(const cv::Mat& sheet, int width);
 
 }  // namespace mien::cli

@@ -42,17 +42,13 @@ namespace {
 double write_outputs(const std::string& dir, const PipelineResult& r, bool stylize, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   cli::ensure_output_dir(dir);
-  const cv::Mat& photo = r.frames.front().photo;
-  const cv::Rect face = mien::portrait::face_crop(r.frames.front().shape, photo.size());
-  std::vector<cli::SheetColumn> columns;
   std::vector<std::pair<std::string, cv::Mat>> pngs;
   for (const auto& f : r.frames) {
     mien::shape::write_pts(dir + "/" + f.name + ".pts", f.shape);
-    columns.push_back({f.name, f.photo(face), stylize ? f.portrait(face) : cv::Mat()});
     pngs.push_back({dir + "/" + f.name + ".png", f.photo});
     if (stylize) pngs.push_back({dir + "/" + f.name + "_portrait.png", f.portrait});
   }
-  pngs.push_back({dir + "/sheet.png", cli::figure4_sheet(columns)});
+  pngs.push_back({dir + "/sheet.png", cli::figure4_sheet(r)});
   std::vector<std::string> write_errors(pngs.size());
   mien::parallel_for(int(pngs.size()), threads, [&](int i) {
     try {
@@ -66,9 +62,15 @@ double write_outputs(const std::string& dir, const PipelineResult& r, bool styli
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Where --figure writes the sheet of the (single) input, and how wide.
+struct Figure {
+  std::string path;
+  int width = 0;
+};
+
 // One input: read, run, write, report. Throws StageError or IoError.
 void process(const std::string& tool, const std::string& input, const std::string& pts,
-             const std::string& dir, Pipeline& pipeline, bool quiet) {
+             const std::string& dir, Pipeline& pipeline, bool quiet, const Figure& figure) {
   const auto t0 = std::chrono::steady_clock::now();
   cv::Mat photo;
   std::optional<Shape> landmarks;
@@ -87,6 +89,8 @@ void process(const std::string& tool, const std::string& input, const std::strin
   const PipelineResult r = pipeline.run(photo, landmarks);
   const PipelineOptions& o = pipeline.options();
   const double writing_ms = write_outputs(dir, r, o.stylize, o.threads);
+  if (!figure.path.empty())
+    cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   for (const auto& w : r.warnings) std::cerr << tool << ": " << input << ": " << w << "\n";
   if (!r.solver_failures.empty()) throw StageError("stylize", r.solver_failures.front());
   if (quiet) return;
@@ -130,6 +134,27 @@ PipelineOptions pipeline_options(const mien::fap::ApplyOptions& mu, bool stylize
   return options;
 }
 
+// The table and, when landmarks must be found, the model; an expression the table lacks is a
+// usage error, a model of another scheme an invalid argument.
+void load_models(const std::string& fap_path, const std::string& model_path, bool need_model,
+                 const PipelineOptions& options, mien::fap::FapTable& table,
+                 mien::shape::AsmModel& model) {
+  table = mien::fap::load_fap_table(fap_path);
+  for (const auto& e : options.expressions) {
+    try {
+      table.find(e);
+    } catch (const mien::InvalidArgument& ex) {
+      throw cli::UsageError(fap_path + ": " + ex.what());
+    }
+  }
+  if (!need_model) return;
+  model = mien::shape::load_model(model_path);
+  if (model.scheme.name != table.scheme.name) {
+    throw mien::InvalidArgument(fap_path + ": the table's scheme is " + table.scheme.name +
+                                ", the model's (" + model_path + ") is " + model.scheme.name);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,6 +168,7 @@ int main(int argc, char** argv) {
                    expressions;
   for (const auto& e : defaults.expressions) expressions += (expressions.empty() ? "" : ",") + e;
   bool no_stylize = false;
+  Figure figure;
   cli::MuOptionGroup mu;
   cli::PortraitOptionGroup portrait;
   tool.options().add_options()("input,i", po::value(&inputs)->composing(),
@@ -154,7 +180,10 @@ int main(int argc, char** argv) {
       "comma-separated expressions to make (names as in the table: happy, sad, ...)")(
       "no-stylize", po::bool_switch(&no_stylize), "expression photos only, no portraits")(
       "pts", po::value(&pts)->composing(),
-      "landmarks to use instead of fitting: one .pts per input, in order");
+      "landmarks to use instead of fitting: one .pts per input, in order")(
+      "figure", po::value(&figure.path),
+      "also write the Figure 4 sheet of the one input here (.png or .jpg), e.g. for a paper")(
+      "figure-width", cli::defaulted(&figure.width), "--figure: scaled to this width (0: as made)");
   cli::add_mu_options(tool.options(), mu, false);
   cli::add_portrait_options(tool.options(), portrait, false);
   tool.positional().add("input", -1);
@@ -166,39 +195,33 @@ int main(int argc, char** argv) {
     if (!pts.empty() && pts.size() != inputs.size())
       throw cli::UsageError("--pts: " + std::to_string(pts.size()) + " files for " +
                             std::to_string(inputs.size()) + " inputs (one per input)");
+    if (!figure.path.empty() && inputs.size() != 1)
+      throw cli::UsageError("--figure: give exactly one input");
+    if (figure.width < 0) throw cli::UsageError("--figure-width must be >= 0");
     if (no_stylize && !portrait.given(vm).empty())
       throw cli::UsageError("--no-stylize contradicts the portrait options given");
     const PipelineOptions options =
         pipeline_options(mus.front(), !no_stylize, portrait, expressions, tool.common().threads);
-    const mien::fap::FapTable table = mien::fap::load_fap_table(fap_path);
-    for (const auto& e : options.expressions) {
-      try {
-        table.find(e);
-      } catch (const mien::InvalidArgument& ex) {
-        throw cli::UsageError(fap_path + ": " + ex.what());
-      }
-    }
+    mien::fap::FapTable table;
     mien::shape::AsmModel model;
-    if (pts.empty()) {
-      model = mien::shape::load_model(model_path);
-      if (model.scheme.name != table.scheme.name) {
-        throw mien::InvalidArgument(fap_path + ": the table's scheme is " + table.scheme.name +
-                                    ", the model's (" + model_path + ") is " + model.scheme.name);
-      }
-    }
+    load_models(fap_path, model_path, pts.empty(), options, table, model);
     Pipeline pipeline(table, pts.empty() ? &model : nullptr, options);
     std::vector<std::string> all_inputs = inputs;
     all_inputs.insert(all_inputs.end(), pts.begin(), pts.end());
     all_inputs.push_back(fap_path);
     all_inputs.push_back(model_path);
     check_outputs(out, inputs, all_inputs, options.expressions);
+    if (!figure.path.empty()) {
+      cli::check_image_path(figure.path);
+      cli::check_not_input(figure.path, all_inputs);
+    }
     cli::ensure_output_dir(out);
     int failed = 0;
     for (size_t i = 0; i < inputs.size(); ++i) {
       const std::string dir = out + "/" + mien::shape::file_stem(inputs[i]);
       try {
         process(tool.name(), inputs[i], pts.empty() ? "" : pts[i], dir, pipeline,
-                tool.common().quiet);
+                tool.common().quiet, figure);
       } catch (const StageError& e) {
         ++failed;
         std::cerr << tool.name() << ": " << inputs[i] << ": " << e.what() << "\n";
