@@ -157,4 +157,84 @@ double largest_unfolded_step(const Mesh& mesh, const std::vector<cv::Point2d>& t
   return lo;
 }
 
+namespace {
+
+// Caps every fraction at its mesh neighbours' plus `slope`, so that a held-back point's
+// neighbourhood tapers towards it instead of meeting it at a kink.
+void taper(const Mesh& mesh, double slope, std::vector<double>& fraction) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& tri : mesh.triangles)
+      for (int a : tri)
+        for (int b : tri)
+          if (fraction[a] > fraction[b] + slope + 1e-12) {
+            fraction[a] = fraction[b] + slope;
+            changed = true;
+          }
+  }
+}
+
+// Neighbours of every vertex through the triangles.
+std::vector<std::vector<int>> neighbours(const Mesh& mesh) {
+  std::vector<std::vector<int>> out(mesh.vertices.size());
+  for (const auto& tri : mesh.triangles)
+    for (int a : tri)
+      for (int b : tri)
+        if (a != b && std::find(out[a].begin(), out[a].end(), b) == out[a].end())
+          out[a].push_back(b);
+  return out;
+}
+
+// Gives every held-back point back as much of its move as it can take without a fold (and
+// within the taper), one point at a time by bisection: the shrinking overshoots.
+void grow_back(const Mesh& mesh, const std::vector<cv::Point2d>& to, const std::vector<char>& skip,
+               double slope, std::vector<double>& fraction, std::vector<cv::Point2d>& at) {
+  const auto nb = neighbours(mesh);
+  auto place = [&](size_t i, double f) {
+    at[i] = mesh.vertices[i] + f * (to[i] - mesh.vertices[i]);
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (size_t i = 0; i < to.size(); ++i) {
+      if (fraction[i] >= 1.0) continue;
+      double hi = 1.0;
+      for (int j : nb[i]) hi = std::min(hi, fraction[j] + slope);
+      double lo = fraction[i];
+      for (int k = 0; k < 10 && hi > lo + 1e-3; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        place(i, mid);
+        (folded_triangles(mesh, at, &skip).empty() ? lo : hi) = mid;
+      }
+      fraction[i] = lo;
+      place(i, lo);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<double> local_move_fractions(const Mesh& mesh, const std::vector<cv::Point2d>& to,
+                                         const std::vector<char>* ignore) {
+  // Shortening by kShrink per step, kMaxSteps steps reach 0.95^300 < 1e-6: the rest position,
+  // which folds nothing once its own degenerate triangles are left out. kSlope: how much more of
+  // its move a point may make than its neighbour (the taper around a held-back point).
+  constexpr double kShrink = 0.95;
+  constexpr int kMaxSteps = 300;
+  constexpr double kSlope = 0.25;
+  std::vector<char> skip = ignore ? *ignore : std::vector<char>(mesh.triangles.size(), 0);
+  for (int t : folded_triangles(mesh, mesh.vertices, nullptr)) skip[t] = 1;
+  std::vector<double> fraction(to.size(), 1.0);
+  std::vector<cv::Point2d> at = to;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const std::vector<int> folded = folded_triangles(mesh, at, &skip);
+    if (folded.empty()) break;
+    for (int t : folded)
+      for (int v : mesh.triangles[t]) fraction[v] *= kShrink;
+    taper(mesh, kSlope, fraction);
+    for (size_t i = 0; i < to.size(); ++i)
+      at[i] = mesh.vertices[i] + fraction[i] * (to[i] - mesh.vertices[i]);
+  }
+  if (folded_triangles(mesh, at, &skip).empty()) grow_back(mesh, to, skip, kSlope, fraction, at);
+  return fraction;
+}
+
 }  // namespace mien::fap

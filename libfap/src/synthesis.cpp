@@ -1,22 +1,30 @@
 #include "mien/fap/synthesis.hpp"
 
+#include <algorithm>
+
 #include "mien/core/error.hpp"
 #include "mien/fap/warp.hpp"
 
 namespace mien::fap {
 
-Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& scheme,
-                                const shape::Shape& neutral, const shape::Shape& target,
-                                const SynthesisOptions& options) {
+std::vector<std::pair<int, double>> limited_points(const Synthesis& s) {
+  std::vector<std::pair<int, double>> out;
+  for (size_t i = 0; i < s.fraction.size(); ++i)
+    if (s.fraction[i] < 1.0) out.push_back({int(i), s.fraction[i]});
+  return out;
+}
+
+Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const shape::Shape& neutral,
+                          const shape::Shape& target, const SynthesisOptions& options) {
   if (neutral.size() != scheme.n_points || target.size() != scheme.n_points)
     throw InvalidArgument("synthesise_expression: the shapes do not have the scheme's points");
   Synthesis s;
   // Crossed inner lips would fold the lip triangles of any opening move: let them meet instead,
   // and carry the same correction to the target.
-  const shape::Shape neutral_fixed = uncross_inner_lips(scheme, neutral);
+  s.neutral = uncross_inner_lips(scheme, neutral);
   const shape::Shape target_fixed(
-      shape::Points(target.points() + (neutral_fixed.points() - neutral.points())));
-  s.mesh = build_mesh(neutral_fixed, photo.size(), options.mesh, &target_fixed);
+      shape::Points(target.points() + (s.neutral.points() - neutral.points())));
+  s.mesh = build_mesh(s.neutral, image, options.mesh, &target_fixed);
   const Mesh& mesh = s.mesh;
   std::vector<char> ignore;
   if (options.fill_mouth) {
@@ -26,19 +34,33 @@ Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& schem
   const std::vector<char>* skip = ignore.empty() ? nullptr : &ignore;
   const auto requested = moved_vertices(mesh, target_fixed);
   s.folded = int(folded_triangles(mesh, requested, skip).size());
-  s.step =
-      options.limit_foldover && s.folded > 0 ? largest_unfolded_step(mesh, requested, skip) : 1.0;
-  s.shape = target_fixed;
-  if (s.step < 1.0) {
-    shape::Points p =
-        neutral_fixed.points() + s.step * (target_fixed.points() - neutral_fixed.points());
-    s.shape = shape::Shape(p);
+  s.fraction.assign(scheme.n_points, 1.0);
+  if (s.folded > 0 && options.fold_limit == FoldLimit::kGlobal) {
+    s.fraction.assign(scheme.n_points, largest_unfolded_step(mesh, requested, skip));
+  } else if (s.folded > 0 && options.fold_limit == FoldLimit::kLocal) {
+    const std::vector<double> f = local_move_fractions(mesh, requested, skip);
+    s.fraction.assign(f.begin(), f.begin() + scheme.n_points);
   }
-  WarpResult w = warp_piecewise_affine(photo, mesh, moved_vertices(mesh, s.shape));
+  s.shape = target_fixed;
+  for (int i = 0; i < scheme.n_points; ++i) {
+    const double f = s.fraction[i];
+    s.step = std::min(s.step, f);
+    if (f < 1.0)
+      s.shape.set(i, s.neutral.x(i) + f * (target_fixed.x(i) - s.neutral.x(i)),
+                  s.neutral.y(i) + f * (target_fixed.y(i) - s.neutral.y(i)));
+  }
+  return s;
+}
+
+Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& scheme,
+                                const shape::Shape& neutral, const shape::Shape& target,
+                                const SynthesisOptions& options) {
+  Synthesis s = plan_expression(photo.size(), scheme, neutral, target, options);
+  WarpResult w = warp_piecewise_affine(photo, s.mesh, moved_vertices(s.mesh, s.shape));
   s.moved_triangles = w.moved_triangles;
   s.image = std::move(w.image);
   if (options.fill_mouth)
-    s.mouth = fill_open_mouth(s.image, photo, mesh, scheme, neutral_fixed, s.shape);
+    s.mouth = fill_open_mouth(s.image, photo, s.mesh, scheme, s.neutral, s.shape);
   return s;
 }
 

@@ -17,6 +17,7 @@ ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c, con
   const Synthesis syn = synthesise_expression(neutral, scheme, ns, c.synthesised);
   s.folded = syn.folded;
   s.step = syn.step;
+  s.limited = limited_points(syn);
   const auto sim = rigid_alignment(scheme, rs, ns);
   const cv::Matx23d m(sim.a, -sim.b, sim.tx, sim.b, sim.a, sim.ty);
   cv::Mat real_aligned;
@@ -82,6 +83,7 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     if (!s.error.empty()) continue;
     ++m.scored;
     m.foldovers += s.image.folded;
+    m.limited_cases += !s.image.limited.empty();
     m.ssim += s.image.ssim, m.ssim_baseline += s.image.ssim_baseline;
     m.psnr += s.image.psnr, m.psnr_baseline += s.image.psnr_baseline;
   }

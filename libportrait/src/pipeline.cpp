@@ -55,14 +55,15 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
     const shape::Shape target = fap::apply_expression(table_, table_.find(e), neutral, options_.mu);
     const auto s =
         fap::synthesise_expression(photo, table_.scheme, neutral, target, options_.synthesis);
-    if (s.step < 1.0) {
+    Frame f{e, s.image, cv::Mat(), s.shape, s.folded, fap::limited_points(s)};
+    if (!f.limited.empty()) {
       std::ostringstream w;
-      w << "mesh: " << e << ": " << s.folded
-        << " triangle(s) would fold over; fold-over limited mu to " << std::setprecision(3)
-        << s.step << " of the requested move";
+      w << "mesh: " << e << ": " << s.folded << " triangle(s) would fold over; " << f.limited.size()
+        << " point(s) held back, the most to " << std::setprecision(3) << s.step
+        << " of its move; the rest of the face moves in full";
       result.warnings.push_back(w.str());
     }
-    result.frames.push_back({e, s.image, cv::Mat(), s.shape});
+    result.frames.push_back(std::move(f));
   }
 }
 
@@ -96,7 +97,7 @@ PipelineResult Pipeline::run(const cv::Mat& photo, const std::optional<shape::Sh
   } else {
     neutral = find_landmarks(photo, result);
   }
-  result.frames.push_back({"neutral", photo, cv::Mat(), neutral});
+  result.frames.push_back({"neutral", photo, cv::Mat(), neutral, 0, {}});
   result.landmarks_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
   try {

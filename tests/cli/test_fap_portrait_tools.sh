@@ -95,6 +95,7 @@ for e in neutral happy sad surprised; do
   [ "$(grep -c '^[0-9]' "$work/p/astronaut/$e.pts")" = 68 ] && ok || fail "$e.pts should hold 68 points"
 done
 [ -s "$work/p/astronaut/sheet.png" ] && ok || fail "no sheet.png"
+grep -q '"held_back_points"' "$work/p/astronaut/report.json" && ok || fail "no report.json with the fold limit"
 sheet=$(png_size "$work/p/astronaut/sheet.png")
 [ "${sheet#*x}" = 694 ] && ok || fail "sheet.png should be two rows of 320 px tiles (694 high), is $sheet"
 check "portrait --no-stylize" 0 "" -- "$tools/mien-portrait" --out "$work/p2" --no-stylize --expressions happy "$sample"

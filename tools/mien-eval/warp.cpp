@@ -33,13 +33,16 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   std::ostringstream out;
   out << "mu_x,mu_y,subject,expression";
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r;
-  out << ",ssim,ssim_baseline,psnr,psnr_baseline,folded,step,error\n";
+  out << ",ssim,ssim_baseline,psnr,psnr_baseline,folded,step,error,limited\n";
   for (const auto& s : scored) {
     out << s.mu.mu_x << "," << s.mu.mu_y << "," << s.c.subject << "," << s.c.expression;
     for (const auto& r : kRegions) out << "," << s.c.error.at(r) << "," << s.c.baseline.at(r);
     const ImageScore& i = s.image;
     out << "," << i.ssim << "," << i.ssim_baseline << "," << i.psnr << "," << i.psnr_baseline << ","
-        << i.folded << "," << i.step << ",\"" << s.error << "\"\n";
+        << i.folded << "," << i.step << ",\"" << s.error << "\",\"";
+    for (size_t k = 0; k < i.limited.size(); ++k)
+      out << (k ? " " : "") << i.limited[k].first << ":" << i.limited[k].second;
+    out << "\"\n";
   }
   return out.str();
 }
@@ -75,6 +78,7 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     row["psnr"] = m.psnr;
     row["psnr_baseline"] = m.psnr_baseline;
     row["foldovers"] = m.foldovers;
+    row["limited_cases"] = m.limited_cases;
     rows.push_back(row);
   }
   return rows;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "../common/sheet.hpp"
+#include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
@@ -68,6 +70,31 @@ struct Figure {
   int width = 0;
 };
 
+// report.json: where the landmarks came from, mu, and per expression what the fold limit did
+// (which points it held back, and to what fraction of their move), and the stages' times.
+void write_report(const std::string& dir, const std::string& input, const std::string& landmarks,
+                  const PipelineResult& r, const PipelineOptions& o, double writing_ms) {
+  nlohmann::json j;
+  j["input"] = input;
+  j["landmarks"] = landmarks;
+  j["mu_x"] = o.mu.mu_x;
+  j["mu_y"] = o.mu.mu_y;
+  j["expressions"] = nlohmann::json::array();
+  for (size_t i = 1; i < r.frames.size(); ++i) {
+    const auto& f = r.frames[i];
+    nlohmann::json limited = nlohmann::json::array();
+    for (const auto& [point, fraction] : f.limited)
+      limited.push_back({{"point", point}, {"fraction", fraction}});
+    j["expressions"].push_back(
+        {{"name", f.name}, {"folding_triangles", f.folded}, {"held_back_points", limited}});
+  }
+  j["ms"] = {{"landmarks", r.landmarks_ms},
+             {"expressions", r.expressions_ms},
+             {"portraits", r.portraits_ms},
+             {"writing", writing_ms}};
+  mien::write_text_atomically(dir + "/report.json", j.dump(2) + "\n");
+}
+
 // One input: read, run, write, report. Throws StageError or IoError.
 void process(const std::string& tool, const std::string& input, const std::string& pts,
              const std::string& dir, Pipeline& pipeline, bool quiet, const Figure& figure) {
@@ -89,6 +116,7 @@ void process(const std::string& tool, const std::string& input, const std::strin
   const PipelineResult r = pipeline.run(photo, landmarks);
   const PipelineOptions& o = pipeline.options();
   const double writing_ms = write_outputs(dir, r, o.stylize, o.threads);
+  write_report(dir, input, pts.empty() ? r.landmarks : "from " + pts, r, o, writing_ms);
   if (!figure.path.empty())
     cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   for (const auto& w : r.warnings) std::cerr << tool << ": " << input << ": " << w << "\n";
@@ -112,6 +140,7 @@ void check_outputs(const std::string& out, const std::vector<std::string>& input
   for (const auto& input : inputs) {
     const std::string dir = out + "/" + mien::shape::file_stem(input);
     cli::check_not_input(dir + "/sheet.png", all_inputs);
+    cli::check_not_input(dir + "/report.json", all_inputs);
     for (const auto& n : names)
       for (const char* suffix : {".png", ".pts", "_portrait.png"})
         cli::check_not_input(dir + "/" + n + suffix, all_inputs);

@@ -1,6 +1,7 @@
 // The mesh and the piecewise-affine warp (eq 9-11), fold-overs, the opened mouth, image metrics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
@@ -230,4 +231,42 @@ TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   const Synthesis s = synthesise_expression(img, ibug68(), face, open);
   EXPECT_FALSE(s.mouth.applied);
   EXPECT_GE(s.mouth.teeth_fraction, 0.12);
+}
+
+TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
+  const shape::Shape face = test::face68();
+  // The nose tip dragged below the chin (it folds), and the mouth corners widened (they do not).
+  shape::Shape target = face;
+  target.set(30, face.x(30), face.y(30) + 120);
+  target.set(48, face.x(48) - 4, face.y(48));
+  target.set(54, face.x(54) + 4, face.y(54));
+  const Synthesis local = synthesise_expression(test_image({400, 400}), ibug68(), face, target);
+  EXPECT_GT(local.folded, 0);
+  EXPECT_LT(local.fraction[30], 1.0);
+  EXPECT_EQ(local.fraction[48], 1.0);  // far from the fold: moved in full
+  EXPECT_EQ(local.fraction[54], 1.0);
+  EXPECT_DOUBLE_EQ(local.shape.x(48), target.x(48));
+  EXPECT_TRUE(folded_triangles(local.mesh, moved_vertices(local.mesh, local.shape)).empty());
+  const auto limited = limited_points(local);
+  ASSERT_FALSE(limited.empty());
+  EXPECT_EQ(limited.size(), size_t(std::count_if(local.fraction.begin(), local.fraction.end(),
+                                                 [](double f) { return f < 1.0; })));
+  // The first sessions' global rule shortens every point's move alike.
+  SynthesisOptions global;
+  global.fold_limit = FoldLimit::kGlobal;
+  const Synthesis g = synthesise_expression(test_image({400, 400}), ibug68(), face, target, global);
+  EXPECT_LT(g.fraction[48], 1.0);
+  EXPECT_DOUBLE_EQ(g.fraction[48], g.fraction[30]);
+  // The rest of the face at full strength: the local limit keeps more of the move in all.
+  EXPECT_GT(shape::mean_point_distance(local.shape, face),
+            shape::mean_point_distance(g.shape, face));
+}
+
+TEST(Mesh, LocalFractionsAreOneWhenNothingFolds) {
+  const shape::Shape face = test::face68();
+  const Mesh mesh = build_mesh(face, {400, 400});
+  shape::Shape small = face;
+  small.set(48, face.x(48) - 2, face.y(48));
+  const auto f = local_move_fractions(mesh, moved_vertices(mesh, small));
+  for (double v : f) EXPECT_EQ(v, 1.0);
 }

@@ -48,6 +48,14 @@ std::vector<int> folded_triangles(const Mesh& mesh, const std::vector<cv::Point2
 double largest_unfolded_step(const Mesh& mesh, const std::vector<cv::Point2d>& to,
                              const std::vector<char>* ignore = nullptr);
 
+// Per vertex, the fraction of its move (mesh.vertices -> to) that it may make so that no triangle
+// folds, as large as may be: only the vertices of triangles that would fold are held back (each
+// step shortens their moves by 5%), their neighbours taper towards them (a point makes at most
+// 0.25 more of its move than any neighbour), the rest move in full. Triangles already degenerate at
+// rest, or flagged in `ignore`, are left out. All fractions 1 when `to` folds nothing.
+std::vector<double> local_move_fractions(const Mesh& mesh, const std::vector<cv::Point2d>& to,
+                                         const std::vector<char>* ignore = nullptr);
+
 // Flags the triangles whose three vertices all belong to `points` (e.g. the inner lips).
 std::vector<char> triangles_within(const Mesh& mesh, const std::vector<int>& points);
 

@@ -17,9 +17,10 @@ namespace mien::fap {
 
 struct ImageScore {
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;  // baseline: the neutral photo
-  int folded = 0;                      // triangles the synthesised shape folds
-  double step = 1;                     // fraction of the move the fold-over guard kept
-  cv::Mat neutral, synthesised, real;  // cut to the face, for contact sheets
+  int folded = 0;   // triangles the synthesised shape folds
+  double step = 1;  // the smallest fraction of a point's move the fold limit kept
+  std::vector<std::pair<int, double>> limited;  // the points it held back, with their fraction
+  cv::Mat neutral, synthesised, real;           // cut to the face, for contact sheets
 };
 
 // Scores one case from its two photos (8-bit BGR) and their landmarks.
@@ -54,6 +55,7 @@ struct WarpSummary {
   std::string expression;
   ApplyOptions mu;
   int cases = 0, scored = 0, foldovers = 0;
+  int limited_cases = 0;  // cases in which the fold limit held points back
   std::map<std::string, double> error, baseline;
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;
 };

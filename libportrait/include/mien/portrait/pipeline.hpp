@@ -34,6 +34,8 @@ struct Frame {
   std::string name;
   cv::Mat photo, portrait;  // portrait: empty without stylize
   shape::Shape shape;
+  int folded = 0;  // triangles the requested expression would have folded
+  std::vector<std::pair<int, double>> limited;  // points the fold limit held back, fraction made
 };
 
 struct PipelineResult {
