@@ -270,3 +270,36 @@ TEST(Mesh, LocalFractionsAreOneWhenNothingFolds) {
   const auto f = local_move_fractions(mesh, moved_vertices(mesh, small));
   for (double v : f) EXPECT_EQ(v, 1.0);
 }
+
+// Every pixel of the moved face takes its colour through exactly one triangle's affine map: no
+// pixel along a triangle edge keeps the neutral photo's colour (a seam), and a constant photo
+// stays constant bit for bit.
+TEST(Warp, NoSeamsAlongTriangleEdgesAndConstantStaysConstant) {
+  const shape::Shape face = test::face68(200, 200);
+  const Mesh mesh = build_mesh(face, {400, 400});
+  shape::Shape moved = face;
+  for (int i = 0; i < face.size(); ++i) moved.set(i, face.x(i) + 3.3, face.y(i) - 2.1);
+  const auto to = moved_vertices(mesh, moved);
+  cv::Mat ramp(400, 400, CV_8UC1);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) ramp.at<uchar>(y, x) = cv::saturate_cast<uchar>(0.3 * x + 0.3 * y);
+  const cv::Mat out = warp_piecewise_affine(ramp, mesh, to).image;
+  // Inside the face every triangle is the same translation: out(p) = ramp(p - d).
+  std::vector<cv::Point> hull_pts, hull;
+  for (int i = 0; i < 17; ++i) hull_pts.emplace_back(int(moved.x(i)), int(moved.y(i)));
+  for (int i = 17; i < 27; ++i) hull_pts.emplace_back(int(moved.x(i)), int(moved.y(i)));
+  cv::convexHull(hull_pts, hull);
+  int checked = 0, seams = 0;
+  for (int y = 130; y < 280; ++y)
+    for (int x = 140; x < 270; ++x) {
+      if (cv::pointPolygonTest(hull, cv::Point2f(float(x), float(y)), true) < 3) continue;
+      ++checked;
+      const double want = 0.3 * (x - 3.3) + 0.3 * (y + 2.1);
+      if (std::abs(out.at<uchar>(y, x) - want) > 1.01) ++seams;
+    }
+  EXPECT_GT(checked, 5000);
+  EXPECT_EQ(seams, 0);
+  const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(37, 140, 201));
+  const cv::Mat warped = warp_piecewise_affine(flat, mesh, to).image;
+  EXPECT_EQ(cv::norm(warped, flat, cv::NORM_INF), 0.0);
+}
