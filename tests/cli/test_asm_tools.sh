@@ -81,4 +81,11 @@ check "train small" 0 "skipped: $work/train/c.png" -- "$tools/mien-asm-train" --
 expect_file "$work/small.yml"
 check "train refuses to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-train" --data "$work/train" --out "$work/train/a.pts" --quiet
 
+# Regressions (issue "Reliability"): a tiny axis range once made the tick loop endless; a
+# negative thread count was accepted.
+printf 'nme,fraction\n0,0\n1e-21,1\n' >"$work/tiny_ced.csv"
+check "ced with a tiny axis ends" 0 "wrote" -- timeout 20 "$tools/mien-eval" ced --curve "t=$work/tiny_ced.csv" \
+  --x-max 1e-20 --out "$work/tiny.png"
+check "negative threads" 2 "--threads -3: must be >= 0" -- "$tools/mien-asm-fit" --out "$work/o" --threads -3 "$sample"
+
 finish

@@ -81,6 +81,8 @@ int Tool::run(int argc, char** argv, const std::function<int(const po::variables
         po::variables_map vm;
         if (!parse(argc, argv, desc_, has_positional ? &positional_ : nullptr, vm, usage_, common_))
           return kExitOk;
+        if (common_.threads < 0)
+          throw UsageError("--threads " + std::to_string(common_.threads) + ": must be >= 0");
         return body(vm);
       },
       &desc_, usage_);

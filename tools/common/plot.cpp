@@ -32,6 +32,19 @@ double nice_step(double range) {
   return 10.0 * mag;
 }
 
+// The tick values of an axis: multiples of a "nice" step, by integer index so that the loop ends
+// whatever the range (a step below the values' precision once made it endless).
+std::vector<double> axis_ticks(double lo, double hi) {
+  if (!(std::isfinite(lo) && std::isfinite(hi) && hi > lo))
+    throw InvalidArgument("plot: the axis range [" + format_number(lo) + ", " + format_number(hi) +
+                          "] is empty or not finite");
+  const double step = nice_step(hi - lo);
+  const double first = std::ceil(lo / step), last = std::floor(hi / step + 1e-9);
+  std::vector<double> out;
+  for (double k = first; k <= last && out.size() < 50; k += 1.0) out.push_back(k * step);
+  return out;
+}
+
 void centred_text(cv::Mat& img, const std::string& s, cv::Point centre, double scale, int thick) {
   int base = 0;
   const cv::Size sz = cv::getTextSize(s, kFont, scale, thick, &base);
@@ -50,13 +63,12 @@ cv::Mat plot_curves(const std::vector<Curve>& curves, const PlotSpec& spec) {
     const double fy = (y - spec.y_min) / (spec.y_max - spec.y_min);
     return cv::Point2d(area.x + fx * area.width, area.y + area.height - fy * area.height);
   };
-  const double xs = nice_step(spec.x_max - spec.x_min), ys = nice_step(spec.y_max - spec.y_min);
-  for (double x = std::ceil(spec.x_min / xs) * xs; x <= spec.x_max + 1e-9; x += xs) {
+  for (double x : axis_ticks(spec.x_min, spec.x_max)) {
     const cv::Point2d p = to_px(x, spec.y_min);
     cv::line(img, p, cv::Point2d(p.x, area.y), cv::Scalar::all(225), 1);
     centred_text(img, tick_label(x), {int(p.x), area.y + area.height + 18}, 0.5, 1);
   }
-  for (double y = std::ceil(spec.y_min / ys) * ys; y <= spec.y_max + 1e-9; y += ys) {
+  for (double y : axis_ticks(spec.y_min, spec.y_max)) {
     const cv::Point2d p = to_px(spec.x_min, y);
     cv::line(img, p, cv::Point2d(area.x + area.width, p.y), cv::Scalar::all(225), 1);
     const std::string s = tick_label(y);
