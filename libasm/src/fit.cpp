@@ -9,17 +9,17 @@
 namespace mien::shape {
 
 void FitOptions::validate() const {
-  auto bad = [](const std::string& what, double v) {
-    throw InvalidArgument("FitOptions: " + what + " out of range: " + std::to_string(v));
-  };
-  if (max_iterations < 1 || max_iterations > 1000) bad("max_iterations (1..1000)", max_iterations);
-  if (!(tolerance_px > 0.0)) bad("tolerance_px (> 0)", tolerance_px);
-  if (!(k_sigma > 0.0)) bad("k_sigma (> 0)", k_sigma);
-  if (!(huber_px > 0.0)) bad("huber_px (> 0)", huber_px);
-  if (!(prior_px >= 0.0)) bad("prior_px (>= 0)", prior_px);
-  if (search_half_length < 0 || search_half_length > 30)
-    bad("search_half_length (0..30)", search_half_length);
-  if (levels < 0 || levels > 6) bad("levels (0..6)", levels);
+  const char* w = "FitOptions";
+  check(max_iterations >= 1 && max_iterations <= 1000, w, "max_iterations", max_iterations,
+        "1..1000");
+  check(tolerance_px > 0.0 && tolerance_px <= 100, w, "tolerance_px", tolerance_px, "(0, 100]");
+  check(k_sigma > 0.0 && k_sigma <= 100, w, "k_sigma", k_sigma, "(0, 100]");
+  check(huber_px > 0.0 && huber_px <= 1e3, w, "huber_px", huber_px, "(0, 1000]");
+  // Finite: an infinite prior once drowned the fit in solver log lines.
+  check(prior_px >= 0.0 && prior_px <= 1e3, w, "prior_px", prior_px, "0..1000");
+  check(search_half_length >= 0 && search_half_length <= 30, w, "search_half_length",
+        search_half_length, "0..30");
+  check(levels >= 0 && levels <= 6, w, "levels", levels, "0..6");
 }
 
 Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource source) {

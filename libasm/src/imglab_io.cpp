@@ -12,6 +12,12 @@
 namespace fs = std::filesystem;
 
 namespace mien::shape {
+namespace {
+
+// Landmark schemes have tens to a few hundred points.
+constexpr int kMaxPartIndex = 9999;
+
+}  // namespace
 
 std::vector<ImglabImage> read_imglab(const std::string& path) {
   tinyxml2::XMLDocument doc;
@@ -53,6 +59,11 @@ std::vector<ImglabImage> read_imglab(const std::string& path) {
         if (index < 0 || p->QueryDoubleAttribute("x", &x) || p->QueryDoubleAttribute("y", &y)) {
           throw FormatError(path + ":" + std::to_string(p->GetLineNum()) +
                             ": <part> needs a numeric name and x, y");
+        }
+        // A part index sizes the shape: a huge one once asked for gigabytes.
+        if (index > kMaxPartIndex) {
+          throw FormatError(path + ":" + std::to_string(p->GetLineNum()) + ": <part> index " +
+                            std::to_string(index) + " beyond " + std::to_string(kMaxPartIndex));
         }
         parts.emplace_back(index, cv::Point2d(x, y));
         max_index = std::max(max_index, index);

@@ -15,7 +15,8 @@ void ProfileOptions::validate() const {
   check(search_half_length >= 1 && search_half_length <= 30, w, "search_half_length",
         search_half_length, "1..30");
   check(face_rms_px >= 10.0 && face_rms_px <= 500.0, w, "face_rms_px", face_rms_px, "10..500");
-  check(regularisation >= 0.0, w, "regularisation", regularisation, ">= 0");
+  check(regularisation >= 0.0 && regularisation <= 1e3, w, "regularisation", regularisation,
+        "0..1000");
 }
 
 namespace {

@@ -14,6 +14,7 @@ namespace {
 // 300-W files are 1-based (the top-left pixel centre is (1,1)); memory is 0-based. This constant
 // is the one place the two conventions meet.
 constexpr double kPtsOrigin = 1.0;
+constexpr double kMaxPtsCoordinate = 1e6;
 
 bool parse_xy(const std::string& line, double& x, double& y) {
   std::istringstream in(line);
@@ -65,6 +66,9 @@ Shape read_pts(const std::string& path, int expected_points) {
     if (!parse_xy(t, x, y)) throw_at_line(path, line_no, "expected 'x y', got '" + t + "'");
     if (!std::isfinite(x) || !std::isfinite(y))
       throw_at_line(path, line_no, "coordinate is not finite");
+    // No photo is a million pixels wide: larger values overflow the integer casts downstream.
+    if (std::abs(x) > kMaxPtsCoordinate || std::abs(y) > kMaxPtsCoordinate)
+      throw_at_line(path, line_no, "coordinate beyond +-1e6 px");
     pts.emplace_back(x - kPtsOrigin, y - kPtsOrigin);
   }
   if (in_braces) throw FormatError(path + ": truncated: no closing '}'");

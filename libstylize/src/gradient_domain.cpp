@@ -171,7 +171,7 @@ cv::Mat solve_pcg(const Constraints& c, const SolverOptions& o, SolveReport& rep
 }  // namespace
 
 void SolverOptions::validate() const {
-  if (!(tolerance > 0)) throw InvalidArgument("SolverOptions: tolerance must be > 0");
+  check(tolerance > 0 && tolerance < 1, "SolverOptions", "tolerance", tolerance, "(0, 1)");
   if (max_iterations < 1) throw InvalidArgument("SolverOptions: max_iterations must be >= 1");
 }
 

@@ -52,9 +52,12 @@ double fit_range(std::vector<cv::Mat>& channels, float limit) {
 }  // namespace
 
 void PortraitOptions::validate() const {
-  if (!(c1 >= 0)) throw InvalidArgument("c1 " + std::to_string(c1) + ": must be >= 0");
-  if (!(c2 >= 1)) throw InvalidArgument("c2 " + std::to_string(c2) + ": must be >= 1");
-  if (!(sigma > 0)) throw InvalidArgument("sigma " + std::to_string(sigma) + ": must be > 0");
+  // Finite and within what the filter can use: an infinite c2 or a vanishing sigma once gave
+  // black portraits without a word.
+  const char* w = "PortraitOptions";
+  check(c1 >= 0 && c1 <= 1e3, w, "c1", c1, "0..1000");
+  check(c2 >= 1 && c2 <= 100, w, "c2", c2, "1..100");
+  check(sigma >= 1e-6 && sigma <= 10, w, "sigma", sigma, "1e-06..10");
   if (c1 == 0 && solver.kind == SolverKind::kPcg)
     throw InvalidArgument("c1 = 0 leaves the PCG system singular; use c1 > 0 or the dct solver");
   edges.validate();

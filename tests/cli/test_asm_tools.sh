@@ -27,7 +27,7 @@ expect_file "$work/fit/astronaut_overlay.png"
 # Bad images: the batch goes on, names each failure, exits 3.
 printf 'not an image' > "$work/text.jpg"
 head -c 3000 "$src/data/samples/astronaut.png" > "$work/cut.png"
-printf '\xff\xd8\xff\xe0 partial jpeg' > "$work/cut.jpg"
+printf '\xff\xd8\xff\xe0 partial jpeg' > "$work/cutjpeg.jpg"
 "$tools/mien-asm-fit" --help >/dev/null
 python3 - "$work/blank.png" <<'PY' 2>/dev/null || cp "$sample" "$work/blank.png"
 import sys, zlib, struct
@@ -37,8 +37,8 @@ def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zl
 open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 0, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
 PY
 check "fit batch with bad items" 3 "$work/missing.png: cannot read image: no such file" -- \
-  "$tools/mien-asm-fit" --model "$model" --out "$work/batch" "$sample" "$work/missing.png" "$work/text.jpg" "$work/cut.png" "$work/cut.jpg" "$work/blank.png"
-for needle in "$work/text.jpg: not a readable image" "$work/cut.png: not a readable image" "$work/cut.jpg: truncated JPEG" "$work/blank.png: no face found" "fitted 1 of 6"; do
+  "$tools/mien-asm-fit" --model "$model" --out "$work/batch" "$sample" "$work/missing.png" "$work/text.jpg" "$work/cut.png" "$work/cutjpeg.jpg" "$work/blank.png"
+for needle in "$work/text.jpg: not a readable image" "$work/cut.png: not a readable image" "$work/cutjpeg.jpg: truncated JPEG" "$work/blank.png: no face found" "fitted 1 of 6"; do
   grep -qF -- "$needle" "$work/out.txt" "$work/err.txt" && passes=$((passes + 1)) || { echo "FAIL batch lacks '$needle'"; failures=$((failures + 1)); }
 done
 expect_file "$work/batch/astronaut.pts"
@@ -87,5 +87,23 @@ printf 'nme,fraction\n0,0\n1e-21,1\n' >"$work/tiny_ced.csv"
 check "ced with a tiny axis ends" 0 "wrote" -- timeout 20 "$tools/mien-eval" ced --curve "t=$work/tiny_ced.csv" \
   --x-max 1e-20 --out "$work/tiny.png"
 check "negative threads" 2 "--threads -3: must be >= 0" -- "$tools/mien-asm-fit" --out "$work/o" --threads -3 "$sample"
+
+# Outputs never replace inputs: the annotation beside an image, the image itself as a report,
+# and two images of one stem.
+mkdir -p "$work/annotated" "$work/a" "$work/b"
+cp "$sample" "$work/annotated/x.png"
+printf 'version: 1\nn_points: 1\n{\n1 2\n}\n' >"$work/annotated/x.pts"
+cp "$work/annotated/x.pts" "$work/x.pts.orig"
+check "fit refuses to overwrite the .pts beside its image" 2 "refusing to overwrite" -- \
+  "$tools/mien-asm-fit" --out "$work/annotated" "$work/annotated/x.png"
+cmp -s "$work/annotated/x.pts" "$work/x.pts.orig" && ok || fail "the annotation was changed"
+check "fit refuses a report onto its input" 2 "refusing to overwrite" -- \
+  "$tools/mien-asm-fit" --out "$work/o9" --report "$work/annotated/x.png" "$work/annotated/x.png"
+cp "$sample" "$work/a/same.png" && cp "$sample" "$work/b/same.png"
+check "fit refuses two inputs of one stem" 2 "share the stem 'same'" -- \
+  "$tools/mien-asm-fit" --out "$work/o10" "$work/a/same.png" "$work/b/same.png"
+# Values that pass a naive check but make garbage.
+check "fit with an infinite prior" 2 "prior_px out of range: inf" -- \
+  "$tools/mien-asm-fit" --out "$work/o11" --prior inf "$sample"
 
 finish

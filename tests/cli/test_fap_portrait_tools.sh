@@ -70,7 +70,7 @@ check "eval warp bad mu" 2 "'x' is not a number" -- "$tools/mien-eval" warp --se
 check "stylize the sample" 0 "dct solver" -- "$tools/mien-stylize" "$sample" "$work/s.png"
 expect_png "$work/s.png" 512x512
 check "stylize with pcg" 0 "pcg solver" -- "$tools/mien-stylize" "$sample" "$work/s2.png" --solver pcg --colour per-channel
-check "stylize bad c2" 2 "c2 0.5" -- "$tools/mien-stylize" "$sample" "$work/s3.png" --c2 0.5
+check "stylize bad c2" 2 "c2 out of range: 0.5" -- "$tools/mien-stylize" "$sample" "$work/s3.png" --c2 0.5
 check "stylize missing input" 1 "$work/missing.png" -- "$tools/mien-stylize" "$work/missing.png" "$work/s4.png"
 [ ! -e "$work/s4.png" ] && ok || fail "stylize wrote an output for a missing input"
 cp "$sample" "$work/in.png"

@@ -1,6 +1,7 @@
 // mien-asm-fit: finds the landmarks of faces with a trained ASM (docs/cli.md).
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -61,6 +62,31 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const LocateOption
     r.error = ex.what();
   }
   return r;
+}
+
+// Before any work: no prediction may land on an input (the image, its landmarks, or the .pts
+// beside it, which the evaluation reads), nor the report; two inputs may not share a stem (their
+// predictions would be one file).
+void check_outputs(const std::string& out, const std::string& report,
+                   const std::vector<ListEntry>& entries, const std::string& model_path) {
+  std::vector<std::string> inputs = {model_path};
+  std::map<std::string, std::string> by_stem;
+  for (const auto& e : entries) {
+    const std::string beside = fs::path(e.image).replace_extension(".pts").string();
+    inputs.insert(inputs.end(), {e.image, e.landmarks, beside});
+    const auto [it, fresh] = by_stem.emplace(file_stem(e.image), e.image);
+    if (!fresh)
+      throw cli::UsageError("inputs " + it->second + " and " + e.image + " share the stem '" +
+                            it->first + "': their predictions would be one file");
+  }
+  for (const auto& [stem, image] : by_stem) {
+    const std::string pts = out + "/" + stem + ".pts";
+    for (const auto& e : inputs)
+      if (mien::same_file(pts, e))
+        throw cli::UsageError("output " + pts + " is the input " + e +
+                              ": refusing to overwrite it");
+  }
+  if (!report.empty()) cli::check_not_input(report, inputs);
 }
 
 // Prints every failure and the counts and mean times; returns the number of failures.
@@ -140,11 +166,8 @@ int main(int argc, char** argv) {
       for (const auto& i : images) entries.push_back({i, "", std::nullopt});
     }
     const AsmModel model = load_model(model_path);
+    check_outputs(out, report_path, entries, model_path);
     cli::ensure_output_dir(out);
-    for (const auto& e : entries) {
-      const std::string stem = file_stem(e.image);
-      cli::check_not_input(out + "/" + stem + ".pts", {e.image, e.landmarks, model_path});
-    }
     const int threads = mien::resolve_threads(tool.common().threads);
     std::vector<std::unique_ptr<FaceDetector>> detectors(threads);
     std::vector<ItemResult> results(entries.size());

@@ -48,7 +48,8 @@ TEST(Pts, RejectsBadFilesNamingTheFile) {
   write(dir + "/count.pts", "version: 1\nn_points: 3\n{\n1 1\n2 2\n}\n");
   write(dir + "/trunc.pts", "version: 1\nn_points: 3\n{\n1 1\n2 2\n");
   write(dir + "/junk.pts", "hello world\n");
-  for (const std::string name : {"67", "nan", "count", "trunc", "junk"}) {
+  write(dir + "/huge.pts", "version: 1\nn_points: 1\n{\n1e12 5\n}\n");  // overflowed int casts
+  for (const std::string name : {"67", "nan", "count", "trunc", "junk", "huge"}) {
     const std::string path = dir + "/" + name + ".pts";
     try {
       read_pts(path, 68);
@@ -58,6 +59,23 @@ TEST(Pts, RejectsBadFilesNamingTheFile) {
     }
   }
   EXPECT_THROW(read_pts(dir + "/missing.pts"), mien::IoError);
+}
+
+// A part index sizes the shape: 2147483647 overflowed, 1e9 asked for gigabytes (fuzzing finds).
+TEST(Imglab, HugePartIndicesAreFormatErrors) {
+  const std::string dir = mien::test::temp_dir("imglab_huge");
+  for (const char* index : {"2147483647", "1000000000", "99999999999"}) {
+    const std::string path = dir + "/h.xml";
+    write(path, std::string("<dataset><images><image file='a.jpg'><box top='1' left='1' "
+                            "width='5' height='5'><part name='") +
+                    index + "' x='1' y='2'/></box></image></images></dataset>\n");
+    try {
+      read_imglab(path);
+      ADD_FAILURE() << index << " was accepted";
+    } catch (const mien::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Imglab, RoundTripBoxesAndParts) {
