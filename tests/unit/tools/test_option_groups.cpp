@@ -47,38 +47,27 @@ TEST(OptionGroups, FitAndPortraitGroupsFillTheLibraryOptions) {
   EXPECT_THROW(bad.resolve(), mien::InvalidArgument);
 }
 
-TEST(OptionGroups, OneMuRule) {
+// The (mu_x, mu_y) pairs a command line gives, through a fresh group.
+std::vector<mien::fap::ApplyOptions> mu_pairs(std::vector<std::string> args) {
   po::options_description desc;
   cli::MuOptionGroup mu;
   cli::add_mu_options(desc, mu, true);
-  cli::MuOptionGroup g1 = mu;
-  auto vm = parse(desc, {"--mu", "0.5,2"});
-  auto pairs = mu.resolve(vm);
+  return mu.resolve(parse(desc, std::move(args)));
+}
+
+TEST(OptionGroups, OneMuRule) {
+  auto pairs = mu_pairs({"--mu", "0.5,2"});
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[1].mu_y, 2.0);
-  po::options_description d2;
-  cli::MuOptionGroup m2;
-  cli::add_mu_options(d2, m2, true);
-  vm = parse(d2, {"--mu-x", "1,2", "--mu-y", "3,4"});
-  pairs = m2.resolve(vm);
+  pairs = mu_pairs({"--mu-x", "1,2", "--mu-y", "3,4"});
   EXPECT_EQ(pairs[1].mu_x, 2.0);
   EXPECT_EQ(pairs[1].mu_y, 4.0);
-  po::options_description d3;
-  cli::MuOptionGroup m3;
-  cli::add_mu_options(d3, m3, true);
-  EXPECT_THROW(m3.resolve(parse(d3, {"--mu-x", "1"})), cli::UsageError);
-  po::options_description d4;
-  cli::MuOptionGroup m4;
-  cli::add_mu_options(d4, m4, true);
-  EXPECT_THROW(m4.resolve(parse(d4, {"--mu", "2", "--mu-x", "1", "--mu-y", "1"})), cli::UsageError);
-  po::options_description d5;
-  cli::MuOptionGroup m5;
-  cli::add_mu_options(d5, m5, true);
-  EXPECT_THROW(m5.resolve(parse(d5, {"--mu", "1,x"})), cli::UsageError);
-  po::options_description d6;
-  cli::MuOptionGroup m6;
-  cli::add_mu_options(d6, m6, true);
-  EXPECT_THROW(m6.resolve(parse(d6, {"--mu", "9"})), mien::InvalidArgument);
+  EXPECT_EQ(mu_pairs({}).size(), 1u);  // the default, 1
+  EXPECT_THROW(mu_pairs({"--mu-x", "1"}), cli::UsageError);
+  EXPECT_THROW(mu_pairs({"--mu", "2", "--mu-x", "1", "--mu-y", "1"}), cli::UsageError);
+  EXPECT_THROW(mu_pairs({"--mu-x", "1,2", "--mu-y", "1"}), cli::UsageError);
+  EXPECT_THROW(mu_pairs({"--mu", "1,x"}), cli::UsageError);
+  EXPECT_THROW(mu_pairs({"--mu", "9"}), mien::InvalidArgument);
 }
 
 TEST(OptionGroups, ExpressionListNormalises) {
