@@ -17,7 +17,7 @@ std::vector<std::pair<int, double>> limited_points(const Synthesis& s) {
 Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const shape::Shape& neutral,
                           const shape::Shape& target, const SynthesisOptions& options) {
   if (neutral.size() != scheme.n_points || target.size() != scheme.n_points)
-    throw InvalidArgument("synthesise_expression: the shapes do not have the scheme's points");
+    throw InvalidArgument("plan_expression: the shapes do not have the scheme's points");
   Synthesis s;
   // Crossed inner lips would fold the lip triangles of any opening move: let them meet instead,
   // and carry the same correction to the target.
