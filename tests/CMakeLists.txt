@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(mien_test_support STATIC support/synthetic.cpp support/stars.cpp)
+add_library(mien_test_support STATIC support/synthetic.cpp support/stars.cpp support/shipped.cpp)
 target_include_directories(mien_test_support PUBLIC support)
 target_link_libraries(mien_test_support PUBLIC mien::asm mien::fap GTest::gtest opencv_imgcodecs)
 target_compile_definitions(mien_test_support PUBLIC MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}")

@@ -4,17 +4,16 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mien/shape/landmarker.hpp"
+#include "shipped.hpp"
 #include "synthetic.hpp"
 
 using namespace mien::shape;
 
 namespace {
 
-const std::string kSource = MIEN_SOURCE_DIR;
-
 struct Fixture {
-  AsmModel model = load_model(kSource + "/models/asm_helen68.yml");
-  cv::Mat gray = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_GRAYSCALE);
+  const AsmModel& model = mien::test::shipped_model();
+  cv::Mat gray = mien::test::sample_photo("astronaut.png", cv::IMREAD_GRAYSCALE);
 };
 
 const Fixture& fixture() {

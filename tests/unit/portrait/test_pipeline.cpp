@@ -6,17 +6,16 @@
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/portrait/pipeline.hpp"
+#include "shipped.hpp"
 
 using namespace mien::portrait;
 
 namespace {
 
-const std::string kSource = MIEN_SOURCE_DIR;
-
 struct Fixture {
-  mien::shape::AsmModel model = mien::shape::load_model(kSource + "/models/asm_helen68.yml");
-  mien::fap::FapTable table = mien::fap::load_fap_table(kSource + "/models/fap_default.yml");
-  cv::Mat photo = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_COLOR);
+  const mien::shape::AsmModel& model = mien::test::shipped_model();
+  const mien::fap::FapTable& table = mien::test::shipped_table();
+  cv::Mat photo = mien::test::sample_photo("astronaut.png", cv::IMREAD_COLOR);
 };
 
 const Fixture& fixture() {

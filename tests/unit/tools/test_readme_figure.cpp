@@ -7,10 +7,9 @@
 
 #include "mien/fap/fap_table_io.hpp"
 #include "sheet.hpp"
+#include "shipped.hpp"
 
 namespace {
-
-const std::string kSource = MIEN_SOURCE_DIR;
 
 // The largest mean absolute difference over 16 x 16 pixel blocks: JPEG moves a block by a few
 // grey levels; a changed mouth, brow or portrait moves its blocks by far more.
@@ -25,18 +24,17 @@ double worst_block_difference(const cv::Mat& a, const cv::Mat& b) {
 }
 
 cv::Mat figure(double mu) {
-  static const auto model = mien::shape::load_model(kSource + "/models/asm_helen68.yml");
-  static const auto table = mien::fap::load_fap_table(kSource + "/models/fap_default.yml");
-  const cv::Mat photo =
-      cv::imread(kSource + "/data/samples/london_010_neutral.jpg", cv::IMREAD_COLOR);
+  const cv::Mat photo = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_COLOR);
   mien::portrait::PipelineOptions options;
   options.mu = {mu, mu};
-  mien::portrait::Pipeline pipeline(table, &model, options);
+  mien::portrait::Pipeline pipeline(mien::test::shipped_table(), &mien::test::shipped_model(),
+                                    options);
   return mien::cli::figure_at_width(mien::cli::figure4_sheet(pipeline.run(photo)), 960);
 }
 
 TEST(ReadmeFigure, IsTheCurrentOutput) {
-  const cv::Mat shipped = cv::imread(kSource + "/docs/demo_sheet.jpg", cv::IMREAD_COLOR);
+  const cv::Mat shipped =
+      cv::imread(mien::test::source_dir() + "/docs/demo_sheet.jpg", cv::IMREAD_COLOR);
   const cv::Mat made = figure(1.0);
   ASSERT_EQ(shipped.size(), made.size()) << "remake it: scripts/readme_figure.sh";
   EXPECT_LT(worst_block_difference(made, shipped), 6.0)
