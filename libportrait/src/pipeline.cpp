@@ -94,6 +94,9 @@ PipelineResult Pipeline::run(const cv::Mat& photo, const std::optional<shape::Sh
                                         " points, the table's scheme " +
                                         std::to_string(table_.scheme.n_points));
     neutral = *landmarks;
+    const cv::Rect2d box = neutral.bounding_box();
+    if (!neutral.all_finite() || (box & cv::Rect2d(0, 0, photo.cols, photo.rows)).area() <= 0)
+      throw StageError("landmarks", "the landmarks lie outside the photo");
   } else {
     neutral = find_landmarks(photo, result);
   }

@@ -85,6 +85,13 @@ check "portrait of the neutral demo face, with its figure" 0 "3 expressions and 
   "$tools/mien-portrait" --out "$work/pn" --figure "$work/figure.jpg" --figure-width 480 "$neutral"
 grep -q "libpng\|warning" "$work/err.txt" && fail "a library spoke on stderr: $(head -1 "$work/err.txt")" || ok
 [ "$(od -An -tx1 -N3 "$work/figure.jpg" | tr -d ' ')" = ffd8ff ] && ok || fail "--figure .jpg is not a JPEG"
+awk 'NR<=3{print;next} /^}/{print;next} {printf "%.3f %.3f\n", $1+5000, $2+5000}' \
+  "$work/pn/london_010_neutral/neutral.pts" >"$work/off.pts"
+check "portrait batch goes on past landmarks off the photo" 3 "landmarks: the landmarks lie outside the photo" -- \
+  "$tools/mien-portrait" --out "$work/pb" --pts "$work/off.pts" --pts "$work/pn/london_010_neutral/neutral.pts" \
+  "$sample" "$neutral"
+[ ! -e "$work/pb/astronaut" ] && ok || fail "the failed input left files behind"
+[ -s "$work/pb/london_010_neutral/sheet.png" ] && ok || fail "the batch stopped at the failed input"
 check "portrait --figure with two inputs" 2 "--figure: give exactly one input" -- \
   "$tools/mien-portrait" --out "$work/pn2" --figure "$work/f2.jpg" "$neutral" "$sample"
 check "portrait --figure of an unknown format" 2 "cannot write images as '.gif'" -- \

@@ -43,6 +43,13 @@ namespace {
 // the Figure 4 sheet. PNG encoding is the slowest part: spread over the threads.
 double write_outputs(const std::string& dir, const PipelineResult& r, bool stylize, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
+  // The sheet first: what can fail before a file is written fails before any is.
+  cv::Mat sheet;
+  try {
+    sheet = cli::figure4_sheet(r);
+  } catch (const std::exception& e) {
+    throw StageError("sheet", e.what());
+  }
   cli::ensure_output_dir(dir);
   std::vector<std::pair<std::string, cv::Mat>> pngs;
   for (const auto& f : r.frames) {
@@ -50,7 +57,7 @@ double write_outputs(const std::string& dir, const PipelineResult& r, bool styli
     pngs.push_back({dir + "/" + f.name + ".png", f.photo});
     if (stylize) pngs.push_back({dir + "/" + f.name + "_portrait.png", f.portrait});
   }
-  pngs.push_back({dir + "/sheet.png", cli::figure4_sheet(r)});
+  pngs.push_back({dir + "/sheet.png", sheet});
   std::vector<std::string> write_errors(pngs.size());
   mien::parallel_for(int(pngs.size()), threads, [&](int i) {
     try {
@@ -184,6 +191,30 @@ void load_models(const std::string& fap_path, const std::string& model_path, boo
   }
 }
 
+// Every input in turn; a failure of one is named with its stage and the batch goes on. Returns
+// the number of failed inputs.
+int run_batch(const std::string& tool, const std::vector<std::string>& inputs,
+              const std::vector<std::string>& pts, const std::string& out, Pipeline& pipeline,
+              bool quiet, const Figure& figure) {
+  int failed = 0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const std::string dir = out + "/" + mien::shape::file_stem(inputs[i]);
+    try {
+      process(tool, inputs[i], pts.empty() ? "" : pts[i], dir, pipeline, quiet, figure);
+    } catch (const StageError& e) {
+      ++failed;
+      std::cerr << tool << ": " << inputs[i] << ": " << e.what() << "\n";
+    } catch (const mien::IoError& e) {
+      ++failed;
+      std::cerr << tool << ": " << inputs[i] << ": write: " << e.what() << "\n";
+    } catch (const std::exception& e) {  // whatever else one input raises ends only that input
+      ++failed;
+      std::cerr << tool << ": " << inputs[i] << ": " << e.what() << "\n";
+    }
+  }
+  return failed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -245,20 +276,8 @@ int main(int argc, char** argv) {
       cli::check_not_input(figure.path, all_inputs);
     }
     cli::ensure_output_dir(out);
-    int failed = 0;
-    for (size_t i = 0; i < inputs.size(); ++i) {
-      const std::string dir = out + "/" + mien::shape::file_stem(inputs[i]);
-      try {
-        process(tool.name(), inputs[i], pts.empty() ? "" : pts[i], dir, pipeline,
-                tool.common().quiet, figure);
-      } catch (const StageError& e) {
-        ++failed;
-        std::cerr << tool.name() << ": " << inputs[i] << ": " << e.what() << "\n";
-      } catch (const mien::IoError& e) {
-        ++failed;
-        std::cerr << tool.name() << ": " << inputs[i] << ": write: " << e.what() << "\n";
-      }
-    }
+    const int failed =
+        run_batch(tool.name(), inputs, pts, out, pipeline, tool.common().quiet, figure);
     if (failed > 0)
       std::cerr << tool.name() << ": " << failed << " of " << inputs.size() << " inputs failed\n";
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;

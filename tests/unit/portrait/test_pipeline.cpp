@@ -56,6 +56,14 @@ TEST(Pipeline, GivenLandmarksSkipTheModelAndThreadsDoNotChangeTheResult) {
   for (size_t i = 0; i < ra.frames.size(); ++i)
     EXPECT_EQ(cv::norm(ra.frames[i].portrait, rb.frames[i].portrait, cv::NORM_INF), 0.0);
   EXPECT_THROW(a.run(f.photo), StageError);  // no landmarks and no model
+  mien::shape::Shape outside = neutral;
+  for (int i = 0; i < outside.size(); ++i) outside.set(i, neutral.x(i) + 5000, neutral.y(i));
+  try {
+    a.run(f.photo, outside);
+    ADD_FAILURE() << "landmarks off the photo were taken";
+  } catch (const StageError& e) {
+    EXPECT_EQ(e.stage(), "landmarks");
+  }
 }
 
 TEST(Pipeline, RefusesWhatItCannotMake) {
