@@ -8,9 +8,13 @@ add_library(mien_core
   src/parallel.cpp
   src/provenance.cpp
   src/text_lines.cpp
-  src/yaml_file.cpp)
+  src/yaml_file.cpp
+  src/yaml_syntax.cpp)
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC include)
+# libyaml checks YAML syntax before OpenCV's parser sees a file (yaml_syntax.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 target_link_libraries(mien_core
   PUBLIC opencv_core Eigen3::Eigen Threads::Threads
-  PRIVATE opencv_imgcodecs)
+  PRIVATE opencv_imgcodecs PkgConfig::YAML)

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "mien/core/error.hpp"
+#include "mien/core/yaml_syntax.hpp"
 
 namespace fs = std::filesystem;
 
@@ -189,6 +190,7 @@ void write_scheme(cv::FileStorage& fs, const Scheme& s) {
 
 Scheme load_scheme(const std::string& path) {
   if (!fs::exists(path)) throw IoError(path + ": cannot open: no such file");
+  check_yaml_syntax(path);  // before OpenCV's parser, which can loop on hostile input
   cv::FileStorage in;
   try {
     in.open(path, cv::FileStorage::READ);

@@ -6,6 +6,7 @@
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/yaml_syntax.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,6 +50,7 @@ int open_versioned(cv::FileStorage& in, const std::string& path, const std::stri
   if (!fs::exists(path, ec)) throw IoError(path + ": cannot open " + what + ": no such file");
   if (fs::is_directory(path, ec))
     throw IoError(path + ": cannot open " + what + ": it is a folder");
+  check_yaml_syntax(path);  // before OpenCV's parser, which can loop on hostile input
   try {
     in.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception&) {

@@ -106,4 +106,13 @@ check "fit refuses two inputs of one stem" 2 "share the stem 'same'" -- \
 check "fit with an infinite prior" 2 "prior_px out of range: inf" -- \
   "$tools/mien-asm-fit" --out "$work/o11" --prior inf "$sample"
 
+# 22 bytes that made OpenCV's YAML parser loop forever: every loader refuses them at once.
+printf '%%YAML:1.0\n  -_\n xx -:\n' >"$work/hang.yml"
+check "a hostile model file ends" 1 "not valid YAML" -- timeout 20 "$tools/mien-asm-fit" --model "$work/hang.yml" \
+  --out "$work/o13" "$sample"
+check "a hostile FAP table ends" 1 "not valid YAML" -- timeout 20 "$tools/mien-portrait" --fap "$work/hang.yml" \
+  --out "$work/o14" "$sample"
+check "a hostile scheme ends" 1 "not valid YAML" -- timeout 20 "$tools/mien-fap-learn" --scheme "$work/hang.yml" \
+  --table1 "$work/t.csv"
+
 finish

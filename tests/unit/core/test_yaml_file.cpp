@@ -4,6 +4,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/core/yaml_file.hpp"
+#include "mien/core/yaml_syntax.hpp"
 #include "synthetic.hpp"
 
 namespace {
@@ -62,6 +63,30 @@ TEST(YamlFile, ForeignOrNewerFilesAreRefused) {
   cv::FileStorage in3;
   EXPECT_THROW(mien::open_versioned(in3, dir + "/missing.yml", "test file", "mien.test", 1),
                mien::IoError);
+}
+
+}  // namespace
+
+namespace {
+
+// 22 bytes that send OpenCV 4.6's FileStorage parser into an endless loop (found by fuzzing).
+TEST(YamlSyntax, HostileBytesAreRefusedBeforeOpenCvSeesThem) {
+  const std::string dir = mien::test::temp_dir("yaml_hostile");
+  const std::string path = dir + "/hang.yml";
+  std::ofstream(path) << "%YAML:1.0\n  -_\n xx -:\n";
+  try {
+    mien::check_yaml_syntax(path);
+    FAIL() << "accepted";
+  } catch (const mien::FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":3: not valid YAML"), std::string::npos)
+        << e.what();
+  }
+  cv::FileStorage in;
+  EXPECT_THROW(mien::open_versioned(in, path, "test file", "mien.test", 1), mien::FormatError);
+  // What OpenCV writes passes: the shipped model and a file written here.
+  EXPECT_NO_THROW(
+      mien::check_yaml_syntax(std::string(MIEN_SOURCE_DIR) + "/models/asm_helen68.yml"));
+  EXPECT_NO_THROW(mien::check_yaml_syntax(write_sample(dir, 1)));
 }
 
 }  // namespace
