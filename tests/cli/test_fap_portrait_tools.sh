@@ -41,6 +41,14 @@ for s in a b c; do
 done
 
 check "learn without --set" 2 "--set is required" -- "$tools/mien-fap-learn" --out "$work/t.yml"
+first=$(ls "$work/set/neutral/"*.png | head -1)
+cp "$first" "$work/image.before"
+check "learn refuses a report onto a set's image" 2 "refusing to overwrite" -- "$tools/mien-fap-learn" \
+  --set "$work/set" --out "$work/t0.yml" --report "$first"
+cmp -s "$first" "$work/image.before" && ok || fail "the set's image was changed"
+check "learn refuses groups onto an annotation" 2 "refusing to overwrite" -- "$tools/mien-fap-learn" \
+  --set "$work/set" --out "$work/t0.yml" --groups "${first%.png}.pts"
+[ ! -e "$work/t0.yml" ] && ok || fail "a refused run still wrote the table"
 check "learn bad rule" 2 "learning rule: unknown value 'median'" -- "$tools/mien-fap-learn" --set "$work/set" --rule median --out "$work/t.yml"
 check "learn the small set" 0 "Table 1" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/t.yml" --sources
 grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 subjects"

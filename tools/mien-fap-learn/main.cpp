@@ -1,5 +1,6 @@
 // mien-fap-learn: learns FAP tables (eq 5-7) from a labelled expression set (docs/cli.md).
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -122,6 +123,24 @@ void print_sources(const std::string& tool, const std::vector<LoadedSample>& sam
             << " fitted with " << model_path << ", " << skipped << " skipped)\n";
 }
 
+// Before any work: no output (the table, --report, --groups, --table1) may land on an input: a
+// set or manifest, an image, its landmarks or the .pts beside it, the model, the scheme file.
+void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& sets,
+                   SetLayout layout, const std::string& model_path,
+                   const std::string& scheme_name) {
+  std::vector<std::string> inputs = sets;
+  inputs.insert(inputs.end(), {model_path, scheme_name});
+  for (const auto& set : sets) {
+    for (const auto& e : read_expression_set(set, layout)) {
+      inputs.insert(inputs.end(),
+                    {e.image, e.landmarks,
+                     std::filesystem::path(e.image).replace_extension(".pts").string()});
+    }
+  }
+  for (const auto& out : outputs)
+    if (!out.empty()) cli::check_not_input(out, inputs);
+}
+
 void write_report(const std::string& path, const std::vector<LoadedSample>& samples) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& s : samples) {
@@ -166,6 +185,7 @@ int main(int argc, char** argv) {
   cli::add_learn_options(tool.options(), learn);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (sets.empty() && !table1_path.empty() && out.empty()) {
+      check_outputs({table1_path}, {}, SetLayout::kAuto, model_path, scheme_name);
       const auto scheme = mien::shape::find_scheme(scheme_name);
       mien::write_text_atomically(table1_path, table1_csv(scheme));
       print_table1(scheme);
@@ -178,13 +198,11 @@ int main(int argc, char** argv) {
     const LearnOptions& lo = learn.resolve();
     const SetLayout set_layout = set_layout_from_string(layout);
     const auto scheme = mien::shape::find_scheme(scheme_name);
-    std::vector<std::string> inputs = sets;
-    inputs.push_back(model_path);
-    cli::check_not_input(out, inputs);
+    check_outputs({out, report_path, groups_path, table1_path}, sets, set_layout, model_path,
+                  scheme_name);
     cli::Progress progress(tool.name(), tool.common().quiet);
     const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
                                               tool.common().threads, std::ref(progress));
-    for (const auto& s : samples) cli::check_not_input(out, {s.sample.image, s.sample.landmarks});
     print_sources(tool.name(), samples, model_path, show_sources);
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
