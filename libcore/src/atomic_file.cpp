@@ -1,5 +1,6 @@
 #include "mien/core/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +14,28 @@
 namespace fs = std::filesystem;
 
 namespace mien {
+namespace {
+
+// The program's name for temporary files, so that one left by a killed run says whose it is.
+std::string program_name() {
+#ifdef __GLIBC__
+  return program_invocation_short_name;
+#else
+  return "mien";
+#endif
+}
+
+// fsync of a file or folder by path; a failure to sync is a failure to write.
+void sync_path(const fs::path& p, int flags, const std::string& what) {
+  const int fd = ::open(p.c_str(), flags);
+  if (fd < 0) throw IoError(what + ": cannot write: " + std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0 && err != EINVAL) throw IoError(what + ": cannot write: " + std::strerror(err));
+}
+
+}  // namespace
 
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write) {
@@ -25,20 +48,25 @@ void write_atomically(const std::string& path,
   }
   if (fs::is_directory(target, ec)) throw IoError(path + ": cannot write: it is a folder");
   std::random_device rd;
-  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()) +
-                              "_" + std::to_string(rd() % 1000000));
+  const fs::path tmp =
+      dir / ("." + target.filename().string() + "." + program_name() + "." +
+             std::to_string(getpid()) + "_" + std::to_string(rd() % 1000000) + ".tmp");
   try {
     write(tmp.string());
+    if (!fs::exists(tmp, ec)) throw IoError(path + ": cannot write: nothing was written");
+    // On disk before it takes the name: a crash then leaves the old file or the new, never a
+    // truncated one.
+    sync_path(tmp, O_RDONLY, path);
   } catch (...) {
     fs::remove(tmp, ec);
     throw;
   }
-  if (!fs::exists(tmp, ec)) throw IoError(path + ": cannot write: nothing was written");
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);
     throw IoError(path + ": cannot write: " + ec.message());
   }
+  sync_path(dir, O_RDONLY | O_DIRECTORY, path);  // the rename itself
 }
 
 void write_text_atomically(const std::string& path, const std::string& content) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -53,6 +54,24 @@ TEST(AtomicFile, SameFileSeesThroughDotDot) {
   fs::create_directories(dir + "/sub");
   EXPECT_TRUE(mien::same_file(dir + "/a.txt", dir + "/sub/../a.txt"));
   EXPECT_FALSE(mien::same_file(dir + "/a.txt", dir + "/b.txt"));
+}
+
+}  // namespace
+
+namespace {
+
+// A temporary file left by a killed run names its program; it is hidden and ends in .tmp.
+TEST(AtomicFile, TemporaryFilesNameTheirProgram) {
+  const std::string dir = mien::test::temp_dir("atomic_name");
+  std::string seen;
+  mien::write_atomically(dir + "/out.txt", [&](const std::string& tmp) {
+    seen = fs::path(tmp).filename().string();
+    std::ofstream(tmp) << "x";
+  });
+  EXPECT_EQ(seen.rfind(".out.txt.", 0), 0u) << seen;
+  EXPECT_NE(seen.find(program_invocation_short_name), std::string::npos) << seen;
+  EXPECT_EQ(seen.substr(seen.size() - 4), ".tmp");
+  EXPECT_EQ(slurp(dir + "/out.txt"), "x");
 }
 
 }  // namespace

@@ -8,9 +8,10 @@
 
 namespace mien {
 
-// Calls write(tmp) with a temporary path in the folder of `path`, then renames tmp onto `path`.
-// On any exception the temporary file is removed and the exception propagates. Throws IoError if
-// the folder is not writable or the rename fails.
+// Calls write(tmp) with a temporary path in the folder of `path`
+// (`.<name>.<program>.<pid>_<n>.tmp`), fsyncs it, renames it onto `path` and fsyncs the folder. On
+// any exception the temporary file is removed and the exception propagates. Throws IoError if the
+// folder is not writable or the rename fails.
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
 
