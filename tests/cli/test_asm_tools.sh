@@ -77,7 +77,7 @@ check "eval missing pred folder" 1 "predictions folder does not exist" -- "$tool
 mkdir -p "$work/train" && cp "$sample" "$work/train/a.png" && cp "$work/fit/astronaut.pts" "$work/train/a.pts"
 cp "$sample" "$work/train/b.png" && cp "$work/fit/astronaut.pts" "$work/train/b.pts"
 printf 'broken' > "$work/train/c.png" && cp "$work/fit/astronaut.pts" "$work/train/c.pts"
-check "train small" 0 "skipped: $work/train/c.png" -- "$tools/mien-asm-train" --data "$work/train" --mirror --out "$work/small.yml" --quiet
+check "train small (one image skipped: exit 3)" 3 "skipped: $work/train/c.png" -- "$tools/mien-asm-train" --data "$work/train" --mirror --out "$work/small.yml" --quiet
 expect_file "$work/small.yml"
 check "train refuses to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-train" --data "$work/train" --out "$work/train/a.pts" --quiet
 
@@ -114,5 +114,11 @@ check "a hostile FAP table ends" 1 "not valid YAML" -- timeout 20 "$tools/mien-p
   --out "$work/o14" "$sample"
 check "a hostile scheme ends" 1 "not valid YAML" -- timeout 20 "$tools/mien-fap-learn" --scheme "$work/hang.yml" \
   --table1 "$work/t.csv"
+
+# Output locations are checked before the work, not at its end.
+check "train into a missing folder fails at once" 1 "does not exist" -- "$tools/mien-asm-train" \
+  --data "$work/train" --out "$work/no/such/folder/m.yml" --quiet
+check "learn into a missing folder fails at once" 1 "does not exist" -- "$tools/mien-fap-learn" \
+  --scheme ibug68 --table1 "$work/no/such/folder/t.csv"
 
 finish

@@ -135,6 +135,17 @@ void check_not_input(const std::string& output, const std::vector<std::string>& 
   }
 }
 
+void check_output_file(const std::string& path) {
+  std::error_code ec;
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (fs::is_directory(path, ec)) throw IoError(path + ": cannot write: it is a folder");
+  if (!fs::is_directory(dir, ec))
+    throw IoError(path + ": cannot write: folder " + dir.string() + " does not exist");
+  if (access(dir.c_str(), W_OK) != 0)
+    throw IoError(path + ": cannot write: permission denied in " + dir.string());
+}
+
 void ensure_output_dir(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {

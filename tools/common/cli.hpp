@@ -89,6 +89,9 @@ std::string default_fap_table();
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs);
 // Creates the folder (and parents); throws IoError naming it if that fails or it is not writable.
 void ensure_output_dir(const std::string& dir);
+// Throws IoError naming the file unless its folder exists and is writable and it is not a folder:
+// checked before the work, so that a long run does not fail at its very end.
+void check_output_file(const std::string& path);
 
 std::string version_string(const std::string& tool);
 

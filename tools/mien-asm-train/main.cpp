@@ -113,13 +113,18 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs = data;
     const std::vector<ListEntry> entries = read_training_sets(data, inputs);
     cli::check_not_input(out, inputs);
-    if (!report_path.empty()) cli::check_not_input(report_path, inputs);
+    cli::check_output_file(out);
+    if (!report_path.empty()) {
+      cli::check_not_input(report_path, inputs);
+      cli::check_output_file(report_path);
+    }
     if (entries.empty()) throw mien::IoError(data.front() + ": no images found");
     cli::Progress progress(tool.name(), tool.common().quiet);
     const TrainResult result = train(entries, scheme, opt, std::ref(progress));
     save_model(out, result.model);
     print_result(out, result, opt);
     if (!report_path.empty()) write_report(report_path, out, result);
-    return cli::kExitOk;
+    // A batch that skipped images finished, but not with all of them (docs/cli.md, exit 3).
+    return result.report.skipped.empty() ? cli::kExitOk : cli::kExitSomeFailed;
   });
 }

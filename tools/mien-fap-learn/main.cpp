@@ -137,8 +137,11 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
                      std::filesystem::path(e.image).replace_extension(".pts").string()});
     }
   }
-  for (const auto& out : outputs)
-    if (!out.empty()) cli::check_not_input(out, inputs);
+  for (const auto& out : outputs) {
+    if (out.empty()) continue;
+    cli::check_not_input(out, inputs);
+    cli::check_output_file(out);
+  }
 }
 
 void write_report(const std::string& path, const std::vector<LoadedSample>& samples) {
