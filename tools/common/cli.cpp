@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -127,12 +128,27 @@ std::string models_dir() {
 std::string default_asm_model() { return models_dir() + "/asm_helen68.yml"; }
 std::string default_fap_table() { return models_dir() + "/fap_default.yml"; }
 
+InputFiles::InputFiles(const std::vector<std::string>& inputs) {
+  struct stat st {};
+  for (const auto& in : inputs)
+    if (!in.empty() && ::stat(in.c_str(), &st) == 0)
+      by_inode_.emplace(std::make_pair(static_cast<unsigned long long>(st.st_dev),
+                                       static_cast<unsigned long long>(st.st_ino)),
+                        in);
+}
+
+void InputFiles::check(const std::string& output) const {
+  struct stat st {};
+  if (::stat(output.c_str(), &st) != 0) return;  // a new file replaces nothing
+  const auto it = by_inode_.find(
+      {static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino)});
+  if (it != by_inode_.end())
+    throw UsageError("output " + output + " is the input " + it->second +
+                     ": refusing to overwrite it");
+}
+
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs) {
-  for (const auto& in : inputs) {
-    if (same_file(output, in)) {
-      throw UsageError("output " + output + " is the input " + in + ": refusing to overwrite it");
-    }
-  }
+  InputFiles(inputs).check(output);
 }
 
 void check_output_file(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,18 @@ class Progress {
 std::string models_dir();
 std::string default_asm_model();
 std::string default_fap_table();
+
+// The files a run reads, indexed once by device and inode, so that checking each of many outputs
+// against all of them costs one stat (a batch of n images was n x n checks).
+class InputFiles {
+ public:
+  explicit InputFiles(const std::vector<std::string>& inputs);
+  // Throws UsageError if `output` is the same file as one of the inputs.
+  void check(const std::string& output) const;
+
+ private:
+  std::map<std::pair<unsigned long long, unsigned long long>, std::string> by_inode_;
+};
 
 // Throws UsageError if `output` is the same file as any of `inputs`.
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs);

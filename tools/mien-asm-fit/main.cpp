@@ -79,14 +79,9 @@ void check_outputs(const std::string& out, const std::string& report,
       throw cli::UsageError("inputs " + it->second + " and " + e.image + " share the stem '" +
                             it->first + "': their predictions would be one file");
   }
-  for (const auto& [stem, image] : by_stem) {
-    const std::string pts = out + "/" + stem + ".pts";
-    for (const auto& e : inputs)
-      if (mien::same_file(pts, e))
-        throw cli::UsageError("output " + pts + " is the input " + e +
-                              ": refusing to overwrite it");
-  }
-  if (!report.empty()) cli::check_not_input(report, inputs);
+  const cli::InputFiles files(inputs);
+  for (const auto& [stem, image] : by_stem) files.check(out + "/" + stem + ".pts");
+  if (!report.empty()) files.check(report);
 }
 
 // Prints every failure and the counts and mean times; returns the number of failures.

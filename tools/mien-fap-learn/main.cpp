@@ -137,9 +137,10 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
                      std::filesystem::path(e.image).replace_extension(".pts").string()});
     }
   }
+  const cli::InputFiles files(inputs);
   for (const auto& out : outputs) {
     if (out.empty()) continue;
-    cli::check_not_input(out, inputs);
+    files.check(out);
     cli::check_output_file(out);
   }
 }

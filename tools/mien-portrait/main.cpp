@@ -144,13 +144,14 @@ void check_outputs(const std::string& out, const std::vector<std::string>& input
                    const std::vector<std::string>& expressions) {
   std::vector<std::string> names = {"neutral"};
   names.insert(names.end(), expressions.begin(), expressions.end());
+  const cli::InputFiles files(all_inputs);
   for (const auto& input : inputs) {
     const std::string dir = out + "/" + mien::shape::file_stem(input);
-    cli::check_not_input(dir + "/sheet.png", all_inputs);
-    cli::check_not_input(dir + "/report.json", all_inputs);
+    files.check(dir + "/sheet.png");
+    files.check(dir + "/report.json");
     for (const auto& n : names)
       for (const char* suffix : {".png", ".pts", "_portrait.png"})
-        cli::check_not_input(dir + "/" + n + suffix, all_inputs);
+        files.check(dir + "/" + n + suffix);
   }
 }
 
