@@ -13,6 +13,10 @@ add_library(mien_fap
   src/lip_uncross.cpp
   src/mouth.cpp
   src/synthesis.cpp
+  src/texture.cpp
+  src/texture_apply.cpp
+  src/texture_learn.cpp
+  src/texture_io.cpp
   src/warp.cpp
   src/warp_evaluation.cpp)
 add_library(mien::fap ALIAS mien_fap)

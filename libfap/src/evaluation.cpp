@@ -37,9 +37,10 @@ std::map<std::string, double> region_errors(const shape::Scheme& scheme, const s
 namespace {
 
 // One case: the expression of `table` applied to the subject's neutral face, against the real one.
-LosoCase make_case(const FapTable& table, const ExpressionTable& expression,
+LosoCase make_case(const std::shared_ptr<const FapTable>& shared, const ExpressionTable& expression,
                    const std::vector<LabelledShape>& set, int neutral, int expressed,
                    const LosoOptions& options) {
+  const FapTable& table = *shared;
   const shape::Scheme& scheme = table.scheme;
   LosoCase c;
   c.subject = set[expressed].subject;
@@ -52,6 +53,7 @@ LosoCase make_case(const FapTable& table, const ExpressionTable& expression,
   c.real_aligned = rigid_alignment(scheme, real, n).apply(real);
   c.error = region_errors(scheme, c.synthesised, c.real_aligned, n, options.regions);
   c.baseline = region_errors(scheme, n, c.real_aligned, n, options.regions);
+  c.table = shared;
   return c;
 }
 
@@ -64,13 +66,14 @@ std::vector<LosoCase> table_cases(const FapTable& table, const std::vector<Label
   for (size_t i = 0; i < set.size(); ++i)
     if (set[i].expression == "neutral") neutral.emplace(set[i].subject, int(i));
   std::vector<LosoCase> out;
+  const auto shared = std::make_shared<const FapTable>(table);
   std::set<std::pair<std::string, std::string>> done;
   for (size_t i = 0; i < set.size(); ++i) {
     const auto& s = set[i];
     const auto n = neutral.find(s.subject);
     if (s.expression == "neutral" || n == neutral.end() || !table.has(s.expression)) continue;
     if (!done.insert({s.subject, s.expression}).second) continue;
-    out.push_back(make_case(table, table.find(s.expression), set, n->second, int(i), options));
+    out.push_back(make_case(shared, table.find(s.expression), set, n->second, int(i), options));
   }
   if (out.empty())
     throw InvalidArgument("no subject has a neutral face and an expression the table has");
@@ -107,7 +110,8 @@ std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
       } catch (const InvalidArgument&) {
         continue;  // too few other subjects show this expression
       }
-      cases.push_back(make_case(table, table.expressions.front(), set, neutral, index, options));
+      const auto shared = std::make_shared<const FapTable>(std::move(table));
+      cases.push_back(make_case(shared, shared->expressions.front(), set, neutral, index, options));
     }
   }
   if (cases.empty()) {

@@ -84,6 +84,37 @@ struct NeutralFrame {
   UnitSizes mean_units;
 };
 
+// LearnOptions::shrink: from the subjects' own (paired) moves, whatever the rule.
+void shrink_towards_zero(const FapTable& table, const BySubject& expressed_by_subject,
+                         const NeutralFrame& neutral, double weight, ExpressionTable& e) {
+  std::vector<Eigen::VectorXd> own_x, own_y;
+  for (const auto& [subject, shapes] : expressed_by_subject) {
+    const auto n = neutral.by_subject->find(subject);
+    if (n == neutral.by_subject->end()) continue;
+    const Shape own = mean_of(n->second);
+    Eigen::VectorXd tx, ty;
+    displacement(own, mean_of(shapes), unit_sizes(table.scheme, table.units, own), tx, ty);
+    own_x.push_back(tx);
+    own_y.push_back(ty);
+  }
+  if (own_x.size() < 2) return;
+  const double n = double(own_x.size());
+  auto mean = [&](const std::vector<Eigen::VectorXd>& v) {
+    Eigen::VectorXd m = Eigen::VectorXd::Zero(v.front().size());
+    for (const auto& x : v) m += x;
+    return Eigen::VectorXd(m / n);
+  };
+  auto shrink = [&](Eigen::VectorXd& t, const std::vector<Eigen::VectorXd>& own) {
+    const Eigen::VectorXd s = spread(own, mean(own));
+    for (int k = 0; k < t.size(); ++k) {
+      const double t2 = t[k] * t[k], noise = weight * s[k] * s[k] / n;
+      if (t2 + noise > 0) t[k] *= t2 / (t2 + noise);
+    }
+  };
+  shrink(e.tx, own_x);
+  shrink(e.ty, own_y);
+}
+
 // eq 7 for one expression, from the aligned shapes of its subjects.
 ExpressionTable learn_expression(const FapTable& table, const std::string& name,
                                  const BySubject& expressed_by_subject, const NeutralFrame& neutral,
@@ -127,6 +158,8 @@ ExpressionTable learn_expression(const FapTable& table, const std::string& name,
   }
   e.spread_x = spread(per_x, e.tx);
   e.spread_y = spread(per_y, e.ty);
+  if (options.shrink > 0)
+    shrink_towards_zero(table, expressed_by_subject, neutral, options.shrink, e);
   return e;
 }
 
@@ -134,6 +167,7 @@ ExpressionTable learn_expression(const FapTable& table, const std::string& name,
 
 void LearnOptions::validate() const {
   check(min_subjects >= 1, "LearnOptions", "min_subjects", min_subjects, ">= 1");
+  check(shrink >= 0 && shrink <= 100, "LearnOptions", "shrink", shrink, "[0, 100]");
 }
 
 FapTable learn_fap_table(const shape::Scheme& scheme, const std::vector<LabelledShape>& set,

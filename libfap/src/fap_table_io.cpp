@@ -3,6 +3,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/core/yaml_file.hpp"
+#include "texture_io.hpp"
 
 namespace mien::fap {
 namespace {
@@ -44,6 +45,7 @@ void save_fap_table(const std::string& path, const FapTable& t) {
       fs << "}";
     }
     fs << "]";
+    if (!t.textures.empty()) detail::write_textures(fs, t.textures);
   });
 }
 
@@ -99,6 +101,10 @@ FapTable load_fap_table(const std::string& path) {
     }
     t.expressions.push_back(std::move(e));
   }
+  t.textures = detail::read_textures(in.root()["textures"], path);
+  for (const auto& e : t.textures.expressions)
+    if (!t.has(e.name))
+      throw FormatError(path + ": a texture for '" + e.name + "', which the table does not have");
   return t;
 }
 

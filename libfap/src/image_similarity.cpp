@@ -70,4 +70,19 @@ double masked_psnr(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
   return 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
+double masked_normalised_mad(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask) {
+  check(a, b, mask, "masked_normalised_mad");
+  const cv::Rect box = mask_box(mask, 0);
+  const cv::Mat m = mask(box);
+  auto normalised = [&](const cv::Mat& image) {
+    const cv::Mat g = grey_float(image(box));
+    cv::Scalar mean, sd;
+    cv::meanStdDev(g, mean, sd, m);
+    return cv::Mat((g - mean[0]) / std::max(sd[0], 1e-6));
+  };
+  cv::Mat diff;
+  cv::absdiff(normalised(a), normalised(b), diff);
+  return cv::mean(diff, m)[0];
+}
+
 }  // namespace mien::fap

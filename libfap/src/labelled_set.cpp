@@ -8,6 +8,7 @@
 #include "mien/core/digest.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
+#include "mien/core/parallel.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
 
@@ -91,6 +92,19 @@ std::vector<LoadedSample> load_expression_sets(const std::vector<std::string>& s
   for (size_t i = 0; i < out.size(); ++i)
     if (!given_landmarks(out[i], scheme)) to_fit.push_back(int(i));
   if (!to_fit.empty()) fit_landmarks(out, to_fit, scheme, model_path, threads, progress);
+  return out;
+}
+
+std::vector<TexturePhoto> texture_photos(const std::vector<LoadedSample>& samples, int threads) {
+  std::vector<const LoadedSample*> usable;
+  for (const auto& s : samples)
+    if (s.shape) usable.push_back(&s);
+  std::vector<TexturePhoto> out(usable.size());
+  parallel_for(int(usable.size()), resolve_threads(threads), [&](int i) {
+    const LoadedSample& s = *usable[i];
+    out[i] = {s.sample.subject, s.sample.expression, read_image(s.sample.image, cv::IMREAD_COLOR),
+              *s.shape};
+  });
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lip_contours.hpp"
+#include "mien/fap/texture.hpp"
 #include "mien/fap/warp.hpp"
 
 namespace mien::fap {
@@ -213,9 +214,16 @@ cv::Scalar fill_tone(bool cavity, const MouthRegion& m, const cv::Mat& photo,
                                         : cv::mean(warped(m.box), m.opening);
 }
 
-// Shades the stretched pixels with `tone`, darker with depth into the opening, feathered.
+// A learned interior (texture_apply.hpp) in the mouth's box, and the face luma it is scaled by.
+struct Interior {
+  FrameWarp colour;  // colour / face luma; empty when none was learned
+  double luma = 0;
+};
+
+// Shades the stretched pixels with the learned interior where there is one, else with `tone`,
+// darker with depth into the opening; feathered.
 void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, const cv::Scalar& tone,
-           bool cavity) {
+           bool cavity, const Interior& interior) {
   cv::Mat dist;  // depth inside the opening: 0 at the lips
   cv::distanceTransform(m.opening, dist, cv::DIST_L2, 3);
   double max_dist = 0;
@@ -232,6 +240,15 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
     const float* d = dist.ptr<float>(y);
     for (int x = 0; x < m.box.width; ++x) {
       if (a[x] <= 0.f) continue;
+      if (!interior.colour.image.empty() && interior.colour.covered.at<uchar>(y, x)) {
+        const cv::Vec3f& rel = interior.colour.image.at<cv::Vec3f>(y, x);
+        for (int c = 0; c < channels; ++c) {
+          uchar& v = px[x * channels + c];
+          const double learned = channels >= 3 ? rel[c] : (rel[0] + rel[1] + rel[2]) / 3;
+          v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * learned * interior.luma);
+        }
+        continue;
+      }
       const double depth = max_dist > 0 ? std::min(1.0, d[x] / max_dist) : 1.0;
       const double s =
           cavity ? kCavityShadeAtLips - kCavityShadeDrop * depth : 1.0 - kOpenShadeDrop * depth;
@@ -247,7 +264,7 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
 
 MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
                           const shape::Scheme& scheme, const shape::Shape& neutral,
-                          const shape::Shape& expressed) {
+                          const shape::Shape& expressed, const TextureRequest* texture) {
   MouthFill r;
   const shape::Contour* inner = contour_named(scheme, "inner_lips");
   const shape::Contour* outer = contour_named(scheme, "outer_lips");
@@ -260,7 +277,10 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (r.expression_area < kMinOpeningArea || r.expression_area <= r.neutral_area) return r;
   if (!find_region(warped, photo, neutral, expressed, outer, m)) return r;
   const cv::Scalar tone = outer ? lip_tone(neutral, *outer, m) : cv::Scalar();
-  const bool neutral_open = neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
+  // With a learned interior the whole opening is filled (unless the neutral shows teeth, below):
+  // what lies between slightly parted neutral lips is a dark seam, not an interior to stretch.
+  const bool learned = texture && texture->interior;
+  const bool neutral_open = !learned && neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
   r.cavity = !neutral_open;
   const cv::Mat stretched = stretched_pixels(mesh, expressed, m, neutral_open);
   r.shaded_pixels = cv::countNonZero(stretched);
@@ -274,7 +294,13 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
       return r;
     }
   }
-  shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity);
+  Interior interior;
+  if (learned) {
+    interior.colour = interior_in_photo(mesh, expressed, *texture, m.box);
+    interior.luma = face_luma(photo, neutral);
+    r.learned = true;
+  }
+  shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity, interior);
   r.applied = true;
   return r;
 }

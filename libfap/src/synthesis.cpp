@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mien/core/error.hpp"
+#include "mien/fap/texture_apply.hpp"
 #include "mien/fap/warp.hpp"
 
 namespace mien::fap {
@@ -54,13 +55,14 @@ Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const sha
 
 Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& scheme,
                                 const shape::Shape& neutral, const shape::Shape& target,
-                                const SynthesisOptions& options) {
+                                const SynthesisOptions& options, const TextureRequest* texture) {
   Synthesis s = plan_expression(photo.size(), scheme, neutral, target, options);
   WarpResult w = warp_piecewise_affine(photo, s.mesh, moved_vertices(s.mesh, s.shape));
   s.moved_triangles = w.moved_triangles;
   s.image = std::move(w.image);
+  if (texture) s.ratio_pixels = apply_ratio_image(s.image, s.mesh, s.shape, *texture);
   if (options.fill_mouth)
-    s.mouth = fill_open_mouth(s.image, photo, s.mesh, scheme, s.neutral, s.shape);
+    s.mouth = fill_open_mouth(s.image, photo, s.mesh, scheme, s.neutral, s.shape, texture);
   return s;
 }
 

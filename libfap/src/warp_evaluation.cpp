@@ -1,5 +1,7 @@
 #include "mien/fap/warp_evaluation.hpp"
 
+#include <map>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tuple>
@@ -11,17 +13,75 @@
 
 namespace mien::fap {
 
+namespace {
+
+// The eye centres and the nose tip (the last point of the "nose_bridge" contour), as a shape.
+shape::Shape eyes_and_nose(const shape::Scheme& scheme, const shape::Shape& s) {
+  shape::Points p(3, 2);
+  for (int k = 0; k < 2; ++k) {
+    Eigen::RowVector2d c(0, 0);
+    for (int i : scheme.eyes.at(k)) c += s.points().row(i);
+    p.row(k) = c / double(scheme.eyes.at(k).size());
+  }
+  int tip = scheme.rigid_points.back();
+  for (const auto& c : scheme.contours)
+    if (c.name == "nose_bridge" && !c.points.empty()) tip = c.points.back();
+  p.row(2) = s.points().row(tip);
+  return shape::Shape(p);
+}
+
+// The lower face of `s`: the hull of the jaw points below the nose tip and of the nose base.
+cv::Mat lower_face_mask(const shape::Scheme& scheme, const shape::Shape& s, cv::Size size) {
+  const double tip_y = eyes_and_nose(scheme, s).y(2);
+  std::vector<cv::Point> pts, hull;
+  for (const auto& c : scheme.contours) {
+    if (c.name != "jaw" && c.name != "nose_base") continue;
+    for (int i : c.points)
+      if (c.name == "nose_base" || s.y(i) >= tip_y)
+        pts.emplace_back(int(std::lround(s.x(i))), int(std::lround(s.y(i))));
+  }
+  cv::Mat mask(size, CV_8U, cv::Scalar(0));
+  if (pts.size() < 3) return mask;
+  cv::convexHull(pts, hull);
+  cv::fillConvexPoly(mask, hull, cv::Scalar(255));
+  return mask;
+}
+
+cv::Mat warp_similar(const cv::Mat& image, const shape::Similarity& sim, cv::Size size) {
+  const cv::Matx23d m(sim.a, -sim.b, sim.tx, sim.b, sim.a, sim.ty);
+  cv::Mat out;
+  cv::warpAffine(image, out, m, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
+}
+
+void score_lower_face(const shape::Scheme& scheme, const cv::Mat& neutral,
+                      const cv::Mat& synthesised, const shape::Shape& ns, const cv::Mat& real,
+                      const shape::Shape& rs, ImageScore& s) {
+  const shape::Similarity sim =
+      shape::align_similarity(eyes_and_nose(scheme, rs), eyes_and_nose(scheme, ns));
+  const cv::Mat real_aligned = warp_similar(real, sim, neutral.size());
+  const cv::Mat mask = lower_face_mask(scheme, sim.apply(rs), neutral.size());
+  if (cv::countNonZero(mask) < 16) return;
+  s.lower_mad = masked_normalised_mad(synthesised, real_aligned, mask);
+  s.lower_mad_baseline = masked_normalised_mad(neutral, real_aligned, mask);
+  s.lower_ssim = masked_ssim(synthesised, real_aligned, mask);
+  s.lower_ssim_baseline = masked_ssim(neutral, real_aligned, mask);
+}
+
+}  // namespace
+
 ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c, const cv::Mat& neutral,
-                             const shape::Shape& ns, const cv::Mat& real, const shape::Shape& rs) {
+                             const shape::Shape& ns, const cv::Mat& real, const shape::Shape& rs,
+                             const SynthesisOptions& synthesis, const TextureRequest* texture) {
   ImageScore s;
-  const Synthesis syn = synthesise_expression(neutral, scheme, ns, c.synthesised);
+  const Synthesis syn =
+      synthesise_expression(neutral, scheme, ns, c.synthesised, synthesis, texture);
   s.folded = syn.folded;
   s.step = syn.step;
   s.limited = limited_points(syn);
-  const auto sim = rigid_alignment(scheme, rs, ns);
-  const cv::Matx23d m(sim.a, -sim.b, sim.tx, sim.b, sim.a, sim.ty);
-  cv::Mat real_aligned;
-  cv::warpAffine(real, real_aligned, m, neutral.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  s.ratio_applied = syn.ratio_pixels > 0;
+  s.interior_applied = syn.mouth.learned;
+  const cv::Mat real_aligned = warp_similar(real, rigid_alignment(scheme, rs, ns), neutral.size());
   std::vector<cv::Point> pts, hull;
   for (int i = 0; i < c.real_aligned.size(); ++i)
     pts.emplace_back(int(std::lround(c.real_aligned.x(i))), int(std::lround(c.real_aligned.y(i))));
@@ -32,12 +92,46 @@ ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c, con
   s.ssim_baseline = masked_ssim(neutral, real_aligned, mask);
   s.psnr = masked_psnr(syn.image, real_aligned, mask);
   s.psnr_baseline = masked_psnr(neutral, real_aligned, mask);
+  score_lower_face(scheme, neutral, syn.image, ns, real, rs, s);
   const cv::Rect box = cv::boundingRect(hull) & cv::Rect(0, 0, neutral.cols, neutral.rows);
   s.neutral = neutral(box).clone();
   s.synthesised = syn.image(box).clone();
   s.real = real_aligned(box).clone();
   return s;
 }
+
+namespace {
+
+// Leave-one-subject-out tables learn their textures here, from the photos of the other subjects:
+// one table per (subject, expression), shared by every mu.
+using TexturedTables = std::map<std::pair<std::string, std::string>, std::shared_ptr<FapTable>>;
+
+TexturedTables learn_held_out_textures(const std::vector<ScoredCase>& scored,
+                                       const std::vector<LabelledShape>& set,
+                                       const std::vector<cv::Mat>& photos,
+                                       const WarpEvaluationOptions& options) {
+  TexturedTables tables;
+  for (const auto& s : scored) {
+    const auto key = std::make_pair(s.c.subject, s.c.expression);
+    if (!tables.count(key)) tables[key] = std::make_shared<FapTable>(*s.c.table);
+  }
+  std::vector<TexturedTables::value_type*> list;
+  for (auto& t : tables) list.push_back(&t);
+  parallel_for(int(list.size()), resolve_threads(options.threads), [&](int i) {
+    std::vector<TexturePhoto> others;
+    for (size_t k = 0; k < set.size(); ++k) {
+      if (set[k].subject == list[i]->first.first || photos[k].empty()) continue;
+      if (set[k].expression != "neutral" && set[k].expression != list[i]->first.second) continue;
+      others.push_back({set[k].subject, set[k].expression, photos[k], set[k].shape});
+    }
+    TextureLearnOptions lo = options.texture_learning;
+    lo.threads = 1;
+    learn_textures(*list[i]->second, others, lo);
+  });
+  return tables;
+}
+
+}  // namespace
 
 std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
                                        const std::vector<LabelledShape>& set,
@@ -55,14 +149,36 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
         table ? table_cases(*table, set, lo) : leave_one_subject_out(scheme, set, lo);
     for (const auto& c : cases) scored.push_back({c, mu, ImageScore(), ""});
   }
+  // Every photo once; a photo that cannot be read fails only its cases.
+  std::vector<cv::Mat> photos(set.size());
+  std::vector<std::string> unreadable(set.size());
+  parallel_for(int(set.size()), resolve_threads(options.threads), [&](int i) {
+    try {
+      photos[i] = read_image(images[i], cv::IMREAD_COLOR);
+    } catch (const std::exception& e) {
+      unreadable[i] = e.what();
+    }
+  });
+  TexturedTables textured;
+  if (!table && options.texture != TextureMode::kNone)
+    textured = learn_held_out_textures(scored, set, photos, options);
+  SynthesisOptions synthesis;
+  synthesis.fill_mouth = options.texture != TextureMode::kNone;
   parallel_for_progress(
       int(scored.size()), resolve_threads(options.threads), "warping", progress, [&](int i, int) {
         ScoredCase& s = scored[i];
+        const int n = s.c.neutral_index, e = s.c.expressed_index;
+        if (!unreadable[n].empty() || !unreadable[e].empty()) {
+          s.error = unreadable[n].empty() ? unreadable[e] : unreadable[n];
+          return;
+        }
         try {
-          const int n = s.c.neutral_index, e = s.c.expressed_index;
-          s.image =
-              score_case_images(scheme, s.c, read_image(images[n], cv::IMREAD_COLOR), set[n].shape,
-                                read_image(images[e], cv::IMREAD_COLOR), set[e].shape);
+          const auto t = textured.find({s.c.subject, s.c.expression});
+          const FapTable& used = t != textured.end() ? *t->second : *s.c.table;
+          const TextureRequest texture =
+              texture_request(used, s.c.expression, s.mu, options.texture);
+          s.image = score_case_images(scheme, s.c, photos[n], set[n].shape, photos[e], set[e].shape,
+                                      synthesis, &texture);
         } catch (const std::exception& ex) {
           s.error = ex.what();
         }
@@ -86,12 +202,15 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.limited_cases += !s.image.limited.empty();
     m.ssim += s.image.ssim, m.ssim_baseline += s.image.ssim_baseline;
     m.psnr += s.image.psnr, m.psnr_baseline += s.image.psnr_baseline;
+    m.lower_mad += s.image.lower_mad, m.lower_mad_baseline += s.image.lower_mad_baseline;
+    m.lower_ssim += s.image.lower_ssim, m.lower_ssim_baseline += s.image.lower_ssim_baseline;
   }
   std::vector<WarpSummary> out;
   for (auto& [_, m] : sums) {
     for (const auto& r : regions) m.error[r] /= m.cases, m.baseline[r] /= m.cases;
     const double k = std::max(1, m.scored);
     m.ssim /= k, m.ssim_baseline /= k, m.psnr /= k, m.psnr_baseline /= k;
+    m.lower_mad /= k, m.lower_mad_baseline /= k, m.lower_ssim /= k, m.lower_ssim_baseline /= k;
     out.push_back(std::move(m));
   }
   return out;

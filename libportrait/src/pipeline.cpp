@@ -7,6 +7,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/core/parallel.hpp"
+#include "mien/fap/texture_apply.hpp"
 
 namespace mien::portrait {
 namespace {
@@ -53,9 +54,20 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
   const shape::Shape neutral = result.frames.front().shape;  // a copy: frames grows below
   for (const auto& e : options_.expressions) {
     const shape::Shape target = fap::apply_expression(table_, table_.find(e), neutral, options_.mu);
+    const fap::TextureRequest texture =
+        fap::texture_request(table_, e, options_.mu, options_.texture);
+    fap::SynthesisOptions synthesis = options_.synthesis;
+    if (options_.texture == fap::TextureMode::kNone) synthesis.fill_mouth = false;
     const auto s =
-        fap::synthesise_expression(photo, table_.scheme, neutral, target, options_.synthesis);
-    Frame f{e, s.image, cv::Mat(), s.shape, s.folded, fap::limited_points(s)};
+        fap::synthesise_expression(photo, table_.scheme, neutral, target, synthesis, &texture);
+    Frame f{e,
+            s.image,
+            cv::Mat(),
+            s.shape,
+            s.folded,
+            fap::limited_points(s),
+            s.ratio_pixels,
+            s.mouth.learned};
     if (!f.limited.empty()) {
       std::ostringstream w;
       w << "mesh: " << e << ": " << s.folded << " triangle(s) would fold over; " << f.limited.size()

@@ -134,7 +134,11 @@ void add_learn_options(po::options_description& desc, LearnOptionGroup& g,
       (prefix + "units: paper (each group's FAPU, Table 1), inter-ocular (ESO for all), "
                 "pixels (of the normalised face, eye corners 100 px apart)")
           .c_str())("min-subjects", defaulted(&g.learn.min_subjects),
-                    (prefix + "fewest subjects an expression needs").c_str());
+                    (prefix + "fewest subjects an expression needs").c_str())(
+      "shrink", defaulted(&g.learn.shrink),
+      (prefix + "shrink each point's mean move towards 0 where the subjects' own moves disagree: "
+                "T * T^2 / (T^2 + shrink * spread^2 / n); 0: the paper's plain mean")
+          .c_str());
 }
 
 const fap::LearnOptions& LearnOptionGroup::resolve() {

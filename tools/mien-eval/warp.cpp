@@ -1,4 +1,5 @@
 // mien-eval warp: how close synthesised expressions come to real ones (docs/cli.md).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -33,12 +34,15 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   std::ostringstream out;
   out << "mu_x,mu_y,subject,expression";
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r;
-  out << ",ssim,ssim_baseline,psnr,psnr_baseline,folded,step,error,limited\n";
+  out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_ssim,"
+         "lower_ssim_baseline,ratio_applied,interior_applied,folded,step,error,limited\n";
   for (const auto& s : scored) {
     out << s.mu.mu_x << "," << s.mu.mu_y << "," << s.c.subject << "," << s.c.expression;
     for (const auto& r : kRegions) out << "," << s.c.error.at(r) << "," << s.c.baseline.at(r);
     const ImageScore& i = s.image;
     out << "," << i.ssim << "," << i.ssim_baseline << "," << i.psnr << "," << i.psnr_baseline << ","
+        << i.lower_mad << "," << i.lower_mad_baseline << "," << i.lower_ssim << ","
+        << i.lower_ssim_baseline << "," << i.ratio_applied << "," << i.interior_applied << ","
         << i.folded << "," << i.step << ",\"" << s.error << "\",\"";
     for (size_t k = 0; k < i.limited.size(); ++k)
       out << (k ? " " : "") << i.limited[k].first << ":" << i.limited[k].second;
@@ -47,11 +51,16 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   return out.str();
 }
 
+double lower_mad_ratio(const WarpSummary& m) {
+  return m.lower_mad_baseline > 0 ? m.lower_mad / m.lower_mad_baseline : 0.0;
+}
+
 std::string summary_csv(const std::vector<WarpSummary>& summary) {
   std::ostringstream out;
   out << "expression,mu_x,mu_y,cases";
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r << ",ratio_" << r;
-  out << ",ssim,ssim_baseline,psnr,psnr_baseline,foldovers\n";
+  out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_mad_ratio,"
+         "lower_ssim,lower_ssim_baseline,foldovers\n";
   for (const auto& m : summary) {
     out << m.expression << "," << m.mu.mu_x << "," << m.mu.mu_y << "," << m.cases;
     for (const auto& r : kRegions) {
@@ -59,7 +68,8 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
       out << "," << e << "," << b << "," << (b > 0 ? e / b : 0);
     }
     out << "," << m.ssim << "," << m.ssim_baseline << "," << m.psnr << "," << m.psnr_baseline << ","
-        << m.foldovers << "\n";
+        << m.lower_mad << "," << m.lower_mad_baseline << "," << lower_mad_ratio(m) << ","
+        << m.lower_ssim << "," << m.lower_ssim_baseline << "," << m.foldovers << "\n";
   }
   return out.str();
 }
@@ -77,6 +87,11 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     row["ssim_baseline"] = m.ssim_baseline;
     row["psnr"] = m.psnr;
     row["psnr_baseline"] = m.psnr_baseline;
+    row["lower_mad"] = m.lower_mad;
+    row["lower_mad_baseline"] = m.lower_mad_baseline;
+    row["lower_mad_ratio"] = lower_mad_ratio(m);
+    row["lower_ssim"] = m.lower_ssim;
+    row["lower_ssim_baseline"] = m.lower_ssim_baseline;
     row["foldovers"] = m.foldovers;
     row["limited_cases"] = m.limited_cases;
     rows.push_back(row);
@@ -88,7 +103,7 @@ void print_summary(const std::vector<WarpSummary>& summary) {
   std::cout << std::left << std::setw(11) << "expression" << std::setw(11) << "mu x/y"
             << std::setw(6) << "cases" << std::setw(22) << "mouth err (baseline)" << std::setw(22)
             << "brows err (baseline)" << std::setw(22) << "all err (baseline)" << std::setw(18)
-            << "SSIM (baseline)"
+            << "SSIM (baseline)" << std::setw(24) << "lower face MAD (ratio)"
             << "folds\n";
   for (const auto& m : summary) {
     auto cell = [&](const std::string& r) {
@@ -99,10 +114,12 @@ void print_summary(const std::vector<WarpSummary>& summary) {
     std::ostringstream mu, ss;
     mu << m.mu.mu_x << "/" << m.mu.mu_y;
     ss << std::fixed << std::setprecision(3) << m.ssim << " (" << m.ssim_baseline << ")";
+    std::ostringstream mad;
+    mad << std::fixed << std::setprecision(3) << m.lower_mad << " (" << lower_mad_ratio(m) << ")";
     std::cout << std::left << std::setw(11) << m.expression << std::setw(11) << mu.str()
               << std::setw(6) << m.cases << std::setw(22) << cell("mouth") << std::setw(22)
               << cell("brows") << std::setw(22) << cell("all") << std::setw(18) << ss.str()
-              << m.foldovers << "\n";
+              << std::setw(24) << mad.str() << m.foldovers << "\n";
   }
 }
 
@@ -134,25 +151,34 @@ cv::Mat mu_plot(const std::vector<WarpSummary>& summary) {
   return cli::plot_curves(list, spec);
 }
 
-// Rows of (neutral | synthesised | real), each tile 200 px high, labelled.
-cv::Mat contact_sheet(const std::vector<const ScoredCase*>& rows) {
+cv::Mat tile(const cv::Mat& m, int h) {
+  cv::Mat t;
+  cv::resize(m, t, cv::Size(std::max(1, m.cols * h / std::max(1, m.rows)), h), 0, 0,
+             cv::INTER_AREA);
+  return t;
+}
+
+// One row per (subject, expression): neutral | synthesised at each mu | real, tiles 200 px high,
+// labelled.
+cv::Mat contact_sheet(const std::vector<std::vector<const ScoredCase*>>& rows) {
   const int h = 200, label_h = 24;
   std::vector<cv::Mat> lines;
-  for (const ScoredCase* s : rows) {
-    std::vector<cv::Mat> tiles;
-    for (const cv::Mat* m : {&s->image.neutral, &s->image.synthesised, &s->image.real}) {
-      cv::Mat t;
-      cv::resize(*m, t, cv::Size(std::max(1, m->cols * h / std::max(1, m->rows)), h), 0, 0,
-                 cv::INTER_AREA);
-      tiles.push_back(t);
+  for (const auto& cases : rows) {
+    const ScoredCase& first = *cases.front();
+    std::vector<cv::Mat> tiles{tile(first.image.neutral, h)};
+    std::ostringstream text;
+    text << first.c.subject << "  " << first.c.expression << ":  neutral";
+    for (const ScoredCase* s : cases) {
+      tiles.push_back(tile(s->image.synthesised, h));
+      text << " | mu " << s->mu.mu_x
+           << (s->mu.mu_y != s->mu.mu_x ? "/" + std::to_string(s->mu.mu_y) : "");
     }
+    tiles.push_back(tile(first.image.real, h));
+    text << " | real";
     cv::Mat row;
     cv::hconcat(tiles, row);
     cv::Mat labelled(row.rows + label_h, row.cols, CV_8UC3, cv::Scalar(255, 255, 255));
     row.copyTo(labelled(cv::Rect(0, label_h, row.cols, row.rows)));
-    std::ostringstream text;
-    text << s->c.subject << "  " << s->c.expression << "  mu " << s->mu.mu_x << "/" << s->mu.mu_y
-         << ":  neutral | synthesised | real";
     cv::putText(labelled, text.str(), {6, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1,
                 cv::LINE_AA);
     lines.push_back(labelled);
@@ -168,6 +194,27 @@ cv::Mat contact_sheet(const std::vector<const ScoredCase*>& rows) {
   return sheet;
 }
 
+// The first `n` (subject, expression) pairs scored at every mu, each with its cases in mu order.
+std::vector<std::vector<const ScoredCase*>> sheet_rows_of(const std::vector<ScoredCase>& scored,
+                                                          int n) {
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, std::vector<const ScoredCase*>> by_case;
+  for (const auto& s : scored) {
+    const auto key = std::make_pair(s.c.subject, s.c.expression);
+    if (!by_case.count(key)) order.push_back(key);
+    by_case[key].push_back(&s);
+  }
+  std::vector<std::vector<const ScoredCase*>> rows;
+  for (const auto& key : order) {
+    if (int(rows.size()) >= n) break;
+    const auto& cases = by_case[key];
+    if (std::all_of(cases.begin(), cases.end(),
+                    [](const ScoredCase* s) { return s->error.empty(); }))
+      rows.push_back(cases);
+  }
+  return rows;
+}
+
 // cases.csv, summary.csv, report.json (`report` plus the summary), mu.png with several mu, and
 // the contact sheet of the first `sheet_rows` scored cases.
 void write_outputs(const std::string& out, const std::vector<ScoredCase>& scored,
@@ -179,12 +226,23 @@ void write_outputs(const std::string& out, const std::vector<ScoredCase>& scored
   std::set<std::pair<double, double>> mus;
   for (const auto& m : summary) mus.insert({m.mu.mu_x, m.mu.mu_y});
   if (mus.size() > 1) cli::write_png(out + "/mu.png", mu_plot(summary));
-  std::vector<const ScoredCase*> rows;
-  for (const auto& s : scored)
-    if (s.error.empty() && int(rows.size()) < sheet_rows) rows.push_back(&s);
+  const auto rows = sheet_rows_of(scored, sheet_rows);
   if (!rows.empty()) cli::write_png(out + "/sheet.png", contact_sheet(rows));
   std::cout << "wrote " << out << "/{report.json,cases.csv,summary.csv"
             << (rows.empty() ? "" : ",sheet.png") << (mus.size() > 1 ? ",mu.png" : "") << "}\n";
+}
+
+// The samples with landmarks, as the evaluation takes them; the skipped ones named on stderr.
+void usable_samples(const std::vector<mien::fap::LoadedSample>& samples,
+                    std::vector<LabelledShape>& set, std::vector<std::string>& images) {
+  for (const auto& s : samples) {
+    if (!s.skipped.empty()) {
+      std::cerr << "mien-eval: skipped " << s.sample.image << ": " << s.skipped << "\n";
+      continue;
+    }
+    set.push_back({s.sample.subject, s.sample.expression, *s.shape});
+    images.push_back(s.sample.image);
+  }
 }
 
 }  // namespace
@@ -198,6 +256,7 @@ int eval_warp(int argc, char** argv) {
               scheme_name = mien::shape::kDefaultScheme, fap_path, out;
   bool learn = false;
   int sheet_rows = 4;
+  std::string texture = mien::fap::to_string(WarpEvaluationOptions().texture);
   cli::MuOptionGroup mu;
   cli::LearnOptionGroup learn_group;
   tool.options().add_options()(
@@ -209,8 +268,13 @@ int eval_warp(int argc, char** argv) {
       "fap", po::value(&fap_path), "evaluate this FAP table on every subject")(
       "learn", po::bool_switch(&learn),
       "leave one subject out: learn on the others, synthesise the held-out subject")(
-      "sheet-rows", cli::defaulted(&sheet_rows), "cases in the contact sheet")(
-      "out,o", po::value(&out), "output folder: report.json, cases.csv, summary.csv, sheet.png");
+      "sheet-rows", cli::defaulted(&sheet_rows),
+      "(subject, expression) rows in the contact sheet, one column per mu")(
+      "texture", cli::defaulted(&texture),
+      ("learned textures to apply: " + mien::enum_choices(mien::fap::kTextureModeNames) +
+       " (none: the paper's geometry-only warp; --learn learns them without the held-out subject)")
+          .c_str())("out,o", po::value(&out),
+                    "output folder: report.json, cases.csv, summary.csv, sheet.png");
   cli::add_mu_options(tool.options(), mu, true);
   cli::add_learn_options(tool.options(), learn_group, "--learn: ");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
@@ -222,6 +286,7 @@ int eval_warp(int argc, char** argv) {
     options.mu = mu.resolve(vm);
     options.loso.learn = learn_group.resolve();
     options.threads = tool.common().threads;
+    options.texture = mien::fap::texture_mode_from_string(texture);
     FapTable table;
     mien::shape::Scheme scheme;
     if (!fap_path.empty()) {
@@ -237,14 +302,7 @@ int eval_warp(int argc, char** argv) {
                              options.threads, std::ref(progress));
     std::vector<LabelledShape> set;
     std::vector<std::string> images;
-    for (const auto& s : samples) {
-      if (!s.skipped.empty()) {
-        std::cerr << "mien-eval: skipped " << s.sample.image << ": " << s.skipped << "\n";
-        continue;
-      }
-      set.push_back({s.sample.subject, s.sample.expression, *s.shape});
-      images.push_back(s.sample.image);
-    }
+    usable_samples(samples, set, images);
     const auto scored =
         evaluate_warps(scheme, set, images, learn ? nullptr : &table, options, std::ref(progress));
     const auto summary = summarise_warps(scored, kRegions);
@@ -253,6 +311,7 @@ int eval_warp(int argc, char** argv) {
     j["rule"] = learn ? learn_group.rule : to_string(table.rule);
     j["fapu"] = learn ? learn_group.fapu : to_string(table.fapu_mode);
     if (!fap_path.empty()) j["fap"] = fap_path;
+    j["texture"] = texture;
     j["sets"] = sets;
     print_summary(summary);
     write_outputs(out, scored, summary, j, sheet_rows);

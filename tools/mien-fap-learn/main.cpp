@@ -4,10 +4,12 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
+#include "../common/plot.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
@@ -145,6 +147,37 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
   }
 }
 
+// One row per learned texture: the ratio image (grey 128 = no change, +-0.35 in log to black and
+// white) and the mouth interior at a face luma of 150, each 2x.
+cv::Mat texture_sheet(const TextureModel& textures) {
+  std::vector<cv::Mat> rows;
+  for (const auto& t : textures.expressions) {
+    cv::Mat ratio, interior(textures.frame.size, CV_8UC3, cv::Scalar(255, 255, 255));
+    t.log_ratio.convertTo(ratio, CV_8U, 128 / 0.35, 128);
+    cv::cvtColor(ratio, ratio, cv::COLOR_GRAY2BGR);
+    if (!t.interior.empty()) t.interior.convertTo(interior(t.interior_box), CV_8UC3, 150);
+    cv::Mat row;
+    cv::hconcat(ratio, interior, row);
+    cv::resize(row, row, cv::Size(), 2, 2, cv::INTER_NEAREST);
+    cv::Mat labelled(row.rows + 24, row.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+    row.copyTo(labelled(cv::Rect(0, 24, row.cols, row.rows)));
+    cv::putText(labelled, t.name + ": ratio image | mouth interior", {6, 17},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+    rows.push_back(labelled);
+  }
+  cv::Mat sheet;
+  cv::vconcat(rows, sheet);
+  return sheet;
+}
+
+// What each expression's texture was learned from.
+void print_textures(const TextureModel& textures) {
+  for (const auto& t : textures.expressions)
+    std::cout << "texture " << t.name << ": ratio image from " << t.n_pairs << " photo pairs, "
+              << (t.interior.empty() ? "no mouth interior (" : "mouth interior from ") << t.n_open
+              << " open mouths" << (t.interior.empty() ? ", 3 needed)\n" : "\n");
+}
+
 void write_report(const std::string& path, const std::vector<LoadedSample>& samples) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& s : samples) {
@@ -166,9 +199,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
               scheme_name = mien::shape::kDefaultScheme, out, expressions, report_path, table1_path,
-              groups_path;
+              groups_path, texture_sheet_path;
   cli::LearnOptionGroup learn;
-  bool show_sources = false;
+  bool show_sources = false, no_textures = false;
   tool.options().add_options()("set", po::value(&sets)->composing(),
                                "a labelled expression set: a folder (JAFFE names, or one folder "
                                "per expression) or a CSV manifest (repeatable: the sets are "
@@ -185,7 +218,11 @@ int main(int argc, char** argv) {
       "report", po::value(&report_path), "also write per-image sources and skips as JSON")(
       "table1", po::value(&table1_path),
       "write the scheme's Table 1 as CSV (alone, without --set, it only does that)")(
-      "groups", po::value(&groups_path), "write the learned T per expression and group as CSV");
+      "groups", po::value(&groups_path), "write the learned T per expression and group as CSV")(
+      "no-textures", po::bool_switch(&no_textures),
+      "learn the landmark moves only, not the expressions' ratio images and mouth interiors")(
+      "texture-sheet", po::value(&texture_sheet_path),
+      "draw the learned ratio images and mouth interiors into this image (.png or .jpg)");
   cli::add_learn_options(tool.options(), learn);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (sets.empty() && !table1_path.empty() && out.empty()) {
@@ -202,8 +239,9 @@ int main(int argc, char** argv) {
     const LearnOptions& lo = learn.resolve();
     const SetLayout set_layout = set_layout_from_string(layout);
     const auto scheme = mien::shape::find_scheme(scheme_name);
-    check_outputs({out, report_path, groups_path, table1_path}, sets, set_layout, model_path,
-                  scheme_name);
+    if (!texture_sheet_path.empty()) cli::check_image_path(texture_sheet_path);
+    check_outputs({out, report_path, groups_path, table1_path, texture_sheet_path}, sets,
+                  set_layout, model_path, scheme_name);
     cli::Progress progress(tool.name(), tool.common().quiet);
     const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
                                               tool.common().threads, std::ref(progress));
@@ -211,15 +249,25 @@ int main(int argc, char** argv) {
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
+    if (!no_textures) {
+      TextureLearnOptions to;
+      to.threads = tool.common().threads;
+      learn_textures(table, texture_photos(samples, tool.common().threads), to);
+    }
     save_fap_table(out, table);
     std::cout << "neutral: " << table.n_neutral_images << " images of " << table.n_neutral_subjects
               << " subjects\n";
     print_table1(scheme);
     print_learned(table);
+    print_textures(table.textures);
     if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
     if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
     std::cout << "wrote " << out << "\n";
     if (!report_path.empty()) write_report(report_path, samples);
+    if (!texture_sheet_path.empty() && !table.textures.empty()) {
+      cli::write_image(texture_sheet_path, texture_sheet(table.textures));
+      std::cout << "wrote " << texture_sheet_path << "\n";
+    }
     return cli::kExitOk;
   });
 }

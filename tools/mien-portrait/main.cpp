@@ -86,14 +86,18 @@ void write_report(const std::string& dir, const std::string& input, const std::s
   j["landmarks"] = landmarks;
   j["mu_x"] = o.mu.mu_x;
   j["mu_y"] = o.mu.mu_y;
+  j["texture"] = mien::fap::to_string(o.texture);
   j["expressions"] = nlohmann::json::array();
   for (size_t i = 1; i < r.frames.size(); ++i) {
     const auto& f = r.frames[i];
     nlohmann::json limited = nlohmann::json::array();
     for (const auto& [point, fraction] : f.limited)
       limited.push_back({{"point", point}, {"fraction", fraction}});
-    j["expressions"].push_back(
-        {{"name", f.name}, {"folding_triangles", f.folded}, {"held_back_points", limited}});
+    j["expressions"].push_back({{"name", f.name},
+                                {"folding_triangles", f.folded},
+                                {"held_back_points", limited},
+                                {"ratio_image_pixels", f.ratio_pixels},
+                                {"learned_mouth_interior", f.learned_mouth}});
   }
   j["ms"] = {{"landmarks", r.landmarks_ms},
              {"expressions", r.expressions_ms},
@@ -226,7 +230,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs, pts;
   PipelineOptions defaults;
   std::string out, model_path = cli::default_asm_model(), fap_path = cli::default_fap_table(),
-                   expressions;
+                   expressions, texture = mien::fap::to_string(defaults.texture);
   for (const auto& e : defaults.expressions) expressions += (expressions.empty() ? "" : ",") + e;
   bool no_stylize = false;
   Figure figure;
@@ -240,8 +244,11 @@ int main(int argc, char** argv) {
       "expressions,e", cli::defaulted(&expressions),
       "comma-separated expressions to make (names as in the table: happy, sad, ...)")(
       "no-stylize", po::bool_switch(&no_stylize), "expression photos only, no portraits")(
-      "pts", po::value(&pts)->composing(),
-      "landmarks to use instead of fitting: one .pts per input, in order")(
+      "texture", cli::defaulted(&texture),
+      ("the table's learned textures to apply: " +
+       mien::enum_choices(mien::fap::kTextureModeNames) + " (none: the paper's geometry-only warp)")
+          .c_str())("pts", po::value(&pts)->composing(),
+                    "landmarks to use instead of fitting: one .pts per input, in order")(
       "figure", po::value(&figure.path),
       "also write the Figure 4 sheet of the one input here (.png or .jpg), e.g. for a paper")(
       "figure-width", cli::defaulted(&figure.width), "--figure: scaled to this width (0: as made)");
@@ -261,8 +268,9 @@ int main(int argc, char** argv) {
     if (figure.width < 0) throw cli::UsageError("--figure-width must be >= 0");
     if (no_stylize && !portrait.given(vm).empty())
       throw cli::UsageError("--no-stylize contradicts the portrait options given");
-    const PipelineOptions options =
+    PipelineOptions options =
         pipeline_options(mus.front(), !no_stylize, portrait, expressions, tool.common().threads);
+    options.texture = mien::fap::texture_mode_from_string(texture);
     mien::fap::FapTable table;
     mien::shape::AsmModel model;
     load_models(fap_path, model_path, pts.empty(), options, table, model);

@@ -251,8 +251,12 @@ TEST(FapTableFile, RoundTripAndBadFiles) {
   };
   EXPECT_THROW(load_fap_table(write("cut.yml", text.substr(0, text.size() / 2))), FormatError);
   std::string newer = text;
-  newer.replace(newer.find("format_version: 1"), 17, "format_version: 9");
+  newer.replace(newer.find("format_version: 2"), 17, "format_version: 9");
   EXPECT_THROW(load_fap_table(write("newer.yml", newer)), FormatError);
+  // Version 1 (before textures) still reads: a table without textures.
+  std::string older = text;
+  older.replace(older.find("format_version: 2"), 17, "format_version: 1");
+  EXPECT_TRUE(load_fap_table(write("older.yml", older)).textures.empty());
   std::string foreign = text;
   foreign.replace(foreign.find("mien.fap_table"), 14, "mien.asm_model");
   EXPECT_THROW(load_fap_table(write("foreign.yml", foreign)), FormatError);

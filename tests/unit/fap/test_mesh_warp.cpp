@@ -282,7 +282,8 @@ TEST(Warp, NoSeamsAlongTriangleEdgesAndConstantStaysConstant) {
   const auto to = moved_vertices(mesh, moved);
   cv::Mat ramp(400, 400, CV_8UC1);
   for (int y = 0; y < 400; ++y)
-    for (int x = 0; x < 400; ++x) ramp.at<uchar>(y, x) = cv::saturate_cast<uchar>(0.3 * x + 0.3 * y);
+    for (int x = 0; x < 400; ++x)
+      ramp.at<uchar>(y, x) = cv::saturate_cast<uchar>(0.3 * x + 0.3 * y);
   const cv::Mat out = warp_piecewise_affine(ramp, mesh, to).image;
   // Inside the face every triangle is the same translation: out(p) = ramp(p - d).
   std::vector<cv::Point> hull_pts, hull;
@@ -302,4 +303,24 @@ TEST(Warp, NoSeamsAlongTriangleEdgesAndConstantStaysConstant) {
   const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(37, 140, 201));
   const cv::Mat warped = warp_piecewise_affine(flat, mesh, to).image;
   EXPECT_EQ(cv::norm(warped, flat, cv::NORM_INF), 0.0);
+}
+
+// The rasterisation is watertight: on jittered faces, every pixel of the image (which the mesh
+// tiles) is covered by some triangle (a pixel on a shared edge that neither triangle took was a
+// dotted seam: it kept the neutral photo's colour while its neighbours moved).
+TEST(Warp, EveryPixelOfTheMeshIsCovered) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-6.0, 6.0);
+  int uncovered = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    shape::Shape face = test::face68(200.3, 199.7);
+    for (int i = 0; i < face.size(); ++i)
+      face.set(i, face.x(i) + jitter(rng), face.y(i) + jitter(rng));
+    const Mesh mesh = build_mesh(face, {400, 400}, MeshOptions{}, &face);
+    const cv::Mat ones(400, 400, CV_8U, cv::Scalar(1));
+    const FrameWarp w = warp_between_frames(ones, mesh.triangles, mesh.vertices, mesh.vertices,
+                                            cv::Rect(0, 0, 400, 400));
+    uncovered += 400 * 400 - cv::countNonZero(w.covered);
+  }
+  EXPECT_EQ(uncovered, 0);
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct LosoCase {
   // Mean point error / outer-eye-corner distance of the neutral, per region and "all": of the
   // synthesised shape, and of the neutral shape itself (the "no change" baseline).
   std::map<std::string, double> error, baseline;
+  // The table that made `synthesised` (in leave-one-subject-out: learned without the subject).
+  std::shared_ptr<const FapTable> table;
 };
 
 // One case per subject and expression (the subject's first neutral and first expressed image).

@@ -18,7 +18,12 @@ struct LabelledShape {
 struct LearnOptions {
   LearnRule rule = LearnRule::kMeanShape;
   FapuMode fapu = FapuMode::kPaper;
-  int min_subjects = 2;                  // an expression seen on fewer subjects is an error
+  int min_subjects = 2;  // an expression seen on fewer subjects is an error
+  // Shrink T towards 0 per point and axis by T^2 / (T^2 + shrink * s^2 / n), s the spread of the
+  // subjects' own (paired) moves over the n subjects with a neutral face: a move the subjects agree
+  // on stays, one they disagree on (a subtle expression, noisy landmarks) fades. 0: eq 7 as
+  // printed; 1: the squared-error-optimal factor if T were exact; larger: more caution.
+  double shrink = 0.0;
   std::vector<std::string> expressions;  // normalised names to learn; empty: all but neutral
   void validate() const;
 };

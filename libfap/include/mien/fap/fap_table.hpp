@@ -10,6 +10,7 @@
 #include "mien/core/enum_names.hpp"
 #include "mien/core/provenance.hpp"
 #include "mien/fap/fapu.hpp"
+#include "mien/fap/texture.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
@@ -41,6 +42,7 @@ struct FapTable {
   int n_neutral_images = 0, n_neutral_subjects = 0;
   std::vector<ExpressionTable> expressions;
   Provenance provenance;  // digest: of the labelled set (images, subjects, expressions, landmarks)
+  TextureModel textures;  // learned from the set's photos (texture_learn.hpp); may be empty
 
   std::vector<std::string> expression_names() const;
   bool has(const std::string& expression) const;

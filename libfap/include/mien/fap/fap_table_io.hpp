@@ -7,7 +7,7 @@
 
 namespace mien::fap {
 
-constexpr int kFapTableFormatVersion = 1;
+constexpr int kFapTableFormatVersion = 2;  // 2: adds the optional textures
 void save_fap_table(const std::string& path, const FapTable& table);
 // Throws IoError/FormatError naming the file and the key for a missing, foreign, newer, truncated
 // or inconsistent file.

@@ -13,4 +13,9 @@ double masked_ssim(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
 // PSNR in dB (peak 255) over the masked pixels and all channels; +inf for identical images.
 double masked_psnr(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
 
+// Mean absolute difference of the grey versions of `a` and `b` over the masked pixels, each first
+// normalised to zero mean and unit standard deviation there (so that exposure and contrast do not
+// count): 0 for identical images, about 1.13 for independent noise.
+double masked_normalised_mad(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask);
+
 }  // namespace mien::fap

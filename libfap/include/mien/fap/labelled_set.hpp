@@ -10,6 +10,7 @@
 #include "mien/core/parallel.hpp"
 #include "mien/fap/expression_set.hpp"
 #include "mien/fap/fap_learn.hpp"
+#include "mien/fap/texture_learn.hpp"
 #include "mien/shape/scheme.hpp"
 
 namespace mien::fap {
@@ -31,6 +32,10 @@ std::vector<LoadedSample> load_expression_sets(const std::vector<std::string>& s
 
 // The usable samples as the learner takes them.
 std::vector<LabelledShape> labelled_shapes(const std::vector<LoadedSample>& samples);
+
+// The usable samples' photos (read as 8-bit BGR; IoError naming an unreadable one) with their
+// landmarks, for learning textures.
+std::vector<TexturePhoto> texture_photos(const std::vector<LoadedSample>& samples, int threads);
 
 // A digest of the samples (image names, subjects, expressions, landmark sources) for the table's
 // provenance.

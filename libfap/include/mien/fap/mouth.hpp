@@ -1,16 +1,18 @@
 // The opened mouth. Warping a closed mouth open stretches the thin band of lip between the inner
 // lip contours over the whole opening. The pixels of the expression's opening whose texture comes
 // from outside the neutral opening are therefore shaded instead: with the neutral mouth's own
-// interior colour when it was open, else as an oral cavity (a dark tone of the lips, darkest in
-// the middle), with feathered edges. Pixels whose texture came from the neutral opening keep it,
-// and so does a neutral mouth that shows teeth (12% or more of its outer-lip area brighter than the
-// lips' tone) although its inner-lip points were placed together.
-// Thread-safety: pure functions and value types; safe from any number of threads.
+// interior colour when it was open, else with the mouth interior learned from the labelled set
+// (texture.hpp) scaled to the face's luma, or without one as an oral cavity (a dark tone of the
+// lips, darkest in the middle), with feathered edges. Pixels whose texture came from the neutral
+// opening keep it, and so does a neutral mouth that shows teeth (12% or more of its outer-lip area
+// brighter than the lips' tone) although its inner-lip points were placed together. Thread-safety:
+// pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
 
 #include "mien/fap/mesh.hpp"
+#include "mien/fap/texture_apply.hpp"
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
@@ -21,15 +23,16 @@ struct MouthFill {
   double neutral_area = 0.0, expression_area = 0.0;  // inner-lip polygon areas, px^2
   int shaded_pixels = 0;                             // pixels of the opening shaded
   double teeth_fraction = 0.0;  // of the neutral outer-lip area: >= 0.12 means an open mouth
-  bool cavity = false;          // shaded as a dark cavity (the neutral mouth was closed)
+  bool cavity = false;          // the neutral mouth was closed
+  bool learned = false;         // filled with the learned interior
 };
 
 // `warped` is `photo` warped by `mesh` to `expressed`. Uses the scheme's contours "inner_lips"
 // (and "outer_lips" for the lip colour); does nothing without them or when the opening did not
-// grow.
+// grow. `texture` (may be null) brings the learned interior.
 MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
                           const shape::Scheme& scheme, const shape::Shape& neutral,
-                          const shape::Shape& expressed);
+                          const shape::Shape& expressed, const TextureRequest* texture = nullptr);
 
 // A closed mouth's inner lip contours meet, and a fitted or annotated shape often has them cross
 // by a pixel or two (the upper inner lip below the lower one). Such crossings fold the lip

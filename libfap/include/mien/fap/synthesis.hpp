@@ -1,5 +1,6 @@
 // From a neutral photo and an expression shape to the expression photo: the mesh, the fold-over
-// guard, the piecewise-affine warp and the opened-mouth shading, in one call.
+// guard, the piecewise-affine warp, the expression's ratio image and the opened-mouth fill, in
+// one call.
 // Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
@@ -42,6 +43,7 @@ struct Synthesis {
   // Per landmark, the fraction of its requested move it made (< 1: held back by the fold limit).
   std::vector<double> fraction;
   int moved_triangles = 0;
+  int ratio_pixels = 0;  // pixels the ratio image changed
   MouthFill mouth;
 };
 
@@ -53,8 +55,10 @@ std::vector<std::pair<int, double>> limited_points(const Synthesis& s);
 Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const shape::Shape& neutral,
                           const shape::Shape& target, const SynthesisOptions& options = {});
 
+// `texture` (may be null: geometry only) is the expression's learned texture (texture_apply.hpp).
 Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& scheme,
                                 const shape::Shape& neutral, const shape::Shape& target,
-                                const SynthesisOptions& options = {});
+                                const SynthesisOptions& options = {},
+                                const TextureRequest* texture = nullptr);
 
 }  // namespace mien::fap

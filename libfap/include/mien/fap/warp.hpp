@@ -28,4 +28,18 @@ struct WarpResult {
 WarpResult warp_piecewise_affine(const cv::Mat& image, const Mesh& mesh,
                                  const std::vector<cv::Point2d>& to);
 
+// The same piecewise-affine resampling between two frames (a photo and the canonical texture
+// frame, either way): every pixel of `box` (destination coordinates) covered by a triangle at
+// `to` takes `source`'s value (any depth and channel count) at the same barycentric coordinates of
+// the triangle at `from`. Pixels no triangle covers are 0, and 0 in `covered`.
+struct FrameWarp {
+  cv::Mat image;    // box-sized, the source's type
+  cv::Mat covered;  // CV_8U: 255 where a triangle covers the pixel
+  cv::Rect box;
+};
+FrameWarp warp_between_frames(const cv::Mat& source,
+                              const std::vector<std::array<int, 3>>& triangles,
+                              const std::vector<cv::Point2d>& from,
+                              const std::vector<cv::Point2d>& to, cv::Rect box);
+
 }  // namespace mien::fap

@@ -12,21 +12,32 @@
 
 #include "mien/core/parallel.hpp"
 #include "mien/fap/evaluation.hpp"
+#include "mien/fap/synthesis.hpp"
+#include "mien/fap/texture_apply.hpp"
+#include "mien/fap/texture_learn.hpp"
 
 namespace mien::fap {
 
 struct ImageScore {
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;  // baseline: the neutral photo
-  int folded = 0;   // triangles the synthesised shape folds
+  // What a viewer sees of the lower face (below the nose tip, inside the jaw), both photos aligned
+  // by the eye centres and the nose tip: normalised mean absolute difference (image_similarity.hpp)
+  // and SSIM against the real expression photo, of the synthesised and of the neutral photo.
+  double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
+  bool ratio_applied = false, interior_applied = false;  // which learned textures acted
+  int folded = 0;                                        // triangles the synthesised shape folds
   double step = 1;  // the smallest fraction of a point's move the fold limit kept
   std::vector<std::pair<int, double>> limited;  // the points it held back, with their fraction
   cv::Mat neutral, synthesised, real;           // cut to the face, for contact sheets
 };
 
-// Scores one case from its two photos (8-bit BGR) and their landmarks.
+// Scores one case from its two photos (8-bit BGR) and their landmarks; `texture` (may be null) is
+// the expression's learned texture.
 ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c,
                              const cv::Mat& neutral_photo, const shape::Shape& neutral_shape,
-                             const cv::Mat& real_photo, const shape::Shape& real_shape);
+                             const cv::Mat& real_photo, const shape::Shape& real_shape,
+                             const SynthesisOptions& synthesis = {},
+                             const TextureRequest* texture = nullptr);
 
 struct ScoredCase {
   LosoCase c;
@@ -37,6 +48,10 @@ struct ScoredCase {
 
 struct WarpEvaluationOptions {
   LosoOptions loso;  // loso.apply is set per mu
+  // The learned textures applied (kNone: the paper's geometry alone, no mouth fill). Held out
+  // with the landmarks: in leave-one-subject-out they are learned without the subject's photos.
+  TextureMode texture = TextureMode::kAll;
+  TextureLearnOptions texture_learning;
   std::vector<ApplyOptions> mu = {ApplyOptions{}};
   int threads = 0;  // 0: all cores
 };
@@ -58,6 +73,7 @@ struct WarpSummary {
   int limited_cases = 0;  // cases in which the fold limit held points back
   std::map<std::string, double> error, baseline;
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;
+  double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
 };
 // Sorted by expression, then mu_x, then mu_y.
 std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,

@@ -23,6 +23,8 @@ struct PipelineOptions {
   std::vector<std::string> expressions = {"happy", "sad", "surprised"};  // normalised names
   fap::ApplyOptions mu;
   fap::SynthesisOptions synthesis;
+  // The table's learned textures to apply; kNone is the paper's geometry alone (no mouth fill).
+  fap::TextureMode texture = fap::TextureMode::kAll;
   bool stylize = true;  // false: expression photos only
   stylize::PortraitOptions portrait;
   shape::LocateOptions locate;
@@ -36,6 +38,8 @@ struct Frame {
   shape::Shape shape;
   int folded = 0;  // triangles the requested expression would have folded
   std::vector<std::pair<int, double>> limited;  // points the fold limit held back, fraction made
+  int ratio_pixels = 0;                         // pixels the expression's ratio image changed
+  bool learned_mouth = false;  // the opened mouth was filled with the learned interior
 };
 
 struct PipelineResult {

@@ -1,0 +1,69 @@
+// Expression textures: what an expression changes in the skin and the mouth beyond where the
+// landmarks go, learned per expression from the same labelled set as the FAP table, in a canonical
+// frame (the table's mean neutral shape moved by the expression, at a fixed scale):
+// - the expression ratio image (Liu, Shan, Zhang 2001, "Expressive expression mapping with ratio
+//   images"): the mean over subjects of log(expression / neutral) luma, both photos warped onto the
+//   canonical expression shape, so that smile lines, cheek shading and brow creases remain while
+//   the geometry cancels; applied multiplicatively after the warp;
+// - the mouth interior (teeth, dark cavity): the mean colour inside the inner lips of the subjects
+//   whose mouth is open, relative to each subject's face luma, so that it can be matched to a new
+//   face's tone and lighting.
+// Learning is in texture_learn.hpp, applying in texture_apply.hpp.
+// Thread-safety: plain data.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "mien/core/enum_names.hpp"
+#include "mien/shape/shape.hpp"
+
+namespace mien::fap {
+
+// Which of the learned textures a synthesis applies.
+enum class TextureMode {
+  kAll,    // the ratio image and the mouth interior
+  kRatio,  // the ratio image only (an opened mouth is shaded as a cavity)
+  kMouth,  // the mouth interior only
+  kNone,   // neither, and no mouth shading: the paper's geometry-only method
+};
+inline constexpr EnumNames<TextureMode, 4> kTextureModeNames{{{TextureMode::kAll, "all"},
+                                                              {TextureMode::kRatio, "ratio"},
+                                                              {TextureMode::kMouth, "mouth"},
+                                                              {TextureMode::kNone, "none"}}};
+MIEN_ENUM_FUNCTIONS(TextureMode, kTextureModeNames, texture_mode_from_string, "texture mode")
+
+// Texture pixel (u, v) shows the table frame's point (x0 + u / scale, y0 + v / scale).
+struct TextureFrame {
+  double x0 = 0, y0 = 0;
+  double scale = 1.0;  // texture pixels per frame unit (the frame has its eye corners 100 apart)
+  cv::Size size;
+  std::vector<cv::Point2d> to_pixels(const shape::Shape& frame_shape) const;
+};
+
+struct ExpressionTexture {
+  std::string name;
+  int n_pairs = 0;  // (neutral, expression) photo pairs averaged into the ratio image
+  int n_open = 0;   // of them with the mouth open: averaged into the interior
+  // frame.size, CV_32F: the mean log luma ratio, smoothed, 0 (no change) outside the face and
+  // inside the inner lips.
+  cv::Mat log_ratio;
+  // The interior in the box of the canonical inner lips: CV_32FC3 colour / face luma of the
+  // subject (face_luma); empty when no pair has an open mouth.
+  cv::Rect interior_box;
+  cv::Mat interior;
+};
+
+struct TextureModel {
+  TextureFrame frame;
+  std::vector<ExpressionTexture> expressions;
+  bool empty() const { return expressions.empty(); }
+  const ExpressionTexture* find(const std::string& name) const;  // null when absent
+};
+
+// The mean luma (8-bit units) of `photo` over the convex hull of `face`: what a mouth interior is
+// measured against. Throws InvalidArgument for an empty photo or a hull outside it.
+double face_luma(const cv::Mat& photo, const shape::Shape& face);
+
+}  // namespace mien::fap

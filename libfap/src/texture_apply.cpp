@@ -1,0 +1,89 @@
+// Applying expression textures (texture_apply.hpp).
+#include "mien/fap/texture_apply.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "mien/core/error.hpp"
+#include "mien/fap/texture_learn.hpp"
+
+namespace mien::fap {
+namespace {
+
+std::vector<std::array<int, 3>> landmark_triangles(const Mesh& mesh) {
+  std::vector<std::array<int, 3>> out;
+  for (const auto& t : mesh.triangles)
+    if (t[0] < mesh.n_landmarks && t[1] < mesh.n_landmarks && t[2] < mesh.n_landmarks)
+      out.push_back(t);
+  return out;
+}
+
+std::vector<cv::Point2d> points_of(const shape::Shape& s) {
+  std::vector<cv::Point2d> p;
+  for (int i = 0; i < s.size(); ++i) p.push_back(s.point(i));
+  return p;
+}
+
+void check_request(const Mesh& mesh, const shape::Shape& expressed, const TextureRequest& r) {
+  if (int(r.canonical.size()) != mesh.n_landmarks || expressed.size() != mesh.n_landmarks)
+    throw InvalidArgument("texture: the canonical and expression shapes do not fit the mesh");
+}
+
+}  // namespace
+
+TextureRequest texture_request(const FapTable& table, const std::string& expression,
+                               const ApplyOptions& mu, TextureMode mode) {
+  TextureRequest r;
+  const ExpressionTexture* t = table.textures.find(expression);
+  if (!t || mode == TextureMode::kNone) return r;
+  r.frame = &table.textures.frame;
+  r.texture = t;
+  r.canonical = r.frame->to_pixels(canonical_expression(table, table.find(expression)));
+  r.strength = 0.5 * (mu.mu_x + mu.mu_y);
+  r.ratio = (mode == TextureMode::kAll || mode == TextureMode::kRatio) && !t->log_ratio.empty();
+  r.interior = (mode == TextureMode::kAll || mode == TextureMode::kMouth) && !t->interior.empty();
+  return r;
+}
+
+int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& expressed,
+                      const TextureRequest& r) {
+  if (!r.texture || !r.ratio || r.strength == 0.0) return 0;
+  check_request(mesh, expressed, r);
+  if (warped.depth() != CV_8U) throw InvalidArgument("apply_ratio_image: the photo must be 8-bit");
+  const cv::Rect box = (cv::boundingRect(expressed.to_cv()) + cv::Size(2, 2)) &
+                       cv::Rect(0, 0, warped.cols, warped.rows);
+  if (box.area() == 0) return 0;
+  const FrameWarp w = warp_between_frames(r.texture->log_ratio, landmark_triangles(mesh),
+                                          r.canonical, points_of(expressed), box);
+  const int channels = warped.channels();
+  int changed = 0;
+  for (int y = 0; y < box.height; ++y) {
+    const float* l = w.image.ptr<float>(y);
+    uchar* px = warped.ptr<uchar>(y + box.y) + box.x * channels;
+    for (int x = 0; x < box.width; ++x) {
+      if (l[x] == 0.f) continue;
+      const double f = std::exp(r.strength * l[x]);
+      bool any = false;
+      for (int c = 0; c < channels; ++c) {
+        uchar& v = px[x * channels + c];
+        const uchar nv = cv::saturate_cast<uchar>(v * f);
+        any |= nv != v;
+        v = nv;
+      }
+      changed += any;
+    }
+  }
+  return changed;
+}
+
+FrameWarp interior_in_photo(const Mesh& mesh, const shape::Shape& expressed,
+                            const TextureRequest& r, cv::Rect box) {
+  if (!r.texture || !r.interior) return FrameWarp{};
+  check_request(mesh, expressed, r);
+  std::vector<cv::Point2d> from = r.canonical;
+  for (auto& p : from) p -= cv::Point2d(r.texture->interior_box.tl());
+  return warp_between_frames(r.texture->interior, landmark_triangles(mesh), from,
+                             points_of(expressed), box);
+}
+
+}  // namespace mien::fap

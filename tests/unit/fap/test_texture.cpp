@@ -1,0 +1,247 @@
+// Expression textures (texture.hpp): the ratio image and the mouth interior learned from photo
+// pairs with a known answer, applied to a new face, kept in the table file, and the asymmetry of
+// learned tables.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <regex>
+#include <sstream>
+
+#include "mien/core/error.hpp"
+#include "mien/fap/fap_learn.hpp"
+#include "mien/fap/fap_table_io.hpp"
+#include "mien/fap/synthesis.hpp"
+#include "mien/fap/texture_apply.hpp"
+#include "mien/fap/texture_learn.hpp"
+#include "synthetic.hpp"
+
+using namespace mien;
+using namespace mien::fap;
+
+namespace {
+
+const shape::Scheme& ibug68() {
+  static const shape::Scheme s = shape::find_scheme("ibug68");
+  return s;
+}
+
+// A smooth skin-like photo: no edges, so that resampling twice changes little.
+cv::Mat smooth_photo() {
+  cv::Mat m(400, 400, CV_8UC3);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x)
+      m.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(120 + x / 10), uchar(140 + y / 12), uchar(170));
+  return m;
+}
+
+shape::Shape closed_mouth(double cx, double cy) {
+  shape::Shape s = test::face68(cx, cy);
+  for (int i = 60; i < 68; ++i) s.set(i, s.x(i), cy + 40);
+  return s;
+}
+
+shape::Shape opened(const shape::Shape& n) {
+  shape::Shape s = n;
+  const double cy = n.y(62) - 40;
+  for (int i : {61, 62, 63}) s.set(i, n.x(i), cy + 35);
+  for (int i : {65, 66, 67}) s.set(i, n.x(i), cy + 49);
+  for (int i : {55, 56, 57, 58, 59}) s.set(i, n.x(i), n.y(i) + 9);
+  return s;
+}
+
+constexpr double kCheekFactor = 0.9;  // within the learned bounds (log -0.105)
+const cv::Point2d kCheek(-40, 15);  // relative to the face centre
+
+// Three subjects, each neutral and "happy": the expression photo is the neutral photo warped to
+// the opened mouth, its right cheek darkened by kCheekFactor and its mouth interior painted light
+// grey.
+struct SyntheticSet {
+  std::vector<LabelledShape> shapes;
+  std::vector<TexturePhoto> photos;
+};
+
+SyntheticSet synthetic_set() {
+  SyntheticSet set;
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const double centres[3][2] = {{200, 200}, {196, 204}, {205, 198}};
+  for (int k = 0; k < 3; ++k) {
+    const std::string subject = "s" + std::to_string(k);
+    const shape::Shape n = closed_mouth(centres[k][0], centres[k][1]);
+    const shape::Shape x = opened(n);
+    const cv::Mat neutral = smooth_photo();
+    cv::Mat expressed = synthesise_expression(neutral, ibug68(), n, x, plain).image;
+    const cv::Point cheek(int(centres[k][0] + kCheek.x), int(centres[k][1] + kCheek.y));
+    cv::Mat patch(expressed.size(), CV_8U, cv::Scalar(0));
+    cv::circle(patch, cheek, 12, cv::Scalar(255), cv::FILLED);
+    cv::Mat darker;
+    expressed.convertTo(darker, -1, kCheekFactor);
+    darker.copyTo(expressed, patch);
+    std::vector<cv::Point> inner;
+    for (int i = 60; i < 68; ++i) inner.emplace_back(int(x.x(i)), int(x.y(i)));
+    cv::fillConvexPoly(expressed, inner, cv::Scalar(210, 210, 210));
+    set.shapes.push_back({subject, "neutral", n});
+    set.shapes.push_back({subject, "happy", x});
+    set.photos.push_back({subject, "neutral", neutral, n});
+    set.photos.push_back({subject, "happy", expressed, x});
+  }
+  return set;
+}
+
+FapTable textured_table() {
+  const SyntheticSet set = synthetic_set();
+  LearnOptions lo;
+  lo.fapu = FapuMode::kPixels;
+  FapTable table = learn_fap_table(ibug68(), set.shapes, lo);
+  learn_textures(table, set.photos);
+  return table;
+}
+
+}  // namespace
+
+TEST(Texture, LearnsTheKnownRatioAndInterior) {
+  const FapTable table = textured_table();
+  ASSERT_EQ(table.textures.expressions.size(), 1u);
+  const ExpressionTexture& t = table.textures.expressions.front();
+  EXPECT_EQ(t.n_pairs, 3);
+  EXPECT_EQ(t.n_open, 3);
+  // The cheek, in texture pixels: the canonical shape's frame maps the face centre (midway
+  // between the outer eye corners, 25 px above the face's centre) to the origin.
+  const TextureFrame& f = table.textures.frame;
+  const double units = 100.0 / 88.0;  // frame units per photo pixel (eye corners 88 px apart)
+  const cv::Point cheek(int(std::lround((kCheek.x * units - f.x0) * f.scale)),
+                        int(std::lround(((kCheek.y + 25) * units - f.y0) * f.scale)));
+  EXPECT_NEAR(t.log_ratio.at<float>(cheek), std::log(kCheekFactor), 0.025);
+  // Elsewhere on the face the geometry cancels: no change.
+  const cv::Point other(int(std::lround((40 * units - f.x0) * f.scale)), cheek.y);
+  EXPECT_NEAR(t.log_ratio.at<float>(other), 0.0, 0.01);
+  // The interior: light grey over the subject's face luma.
+  ASSERT_FALSE(t.interior.empty());
+  const cv::Vec3f mid = t.interior.at<cv::Vec3f>(t.interior.rows / 2, t.interior.cols / 2);
+  const double luma = face_luma(smooth_photo(), closed_mouth(200, 200));
+  EXPECT_NEAR(mid[1] * luma, 210.0, 12.0);
+}
+
+TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
+  const FapTable table = textured_table();
+  const shape::Shape face = closed_mouth(210, 190);
+  const shape::Shape target = apply_expression(table, table.find("happy"), face);
+  const cv::Mat photo = smooth_photo();
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const Synthesis geometry = synthesise_expression(photo, ibug68(), face, target, plain);
+  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
+  const Synthesis shaded = synthesise_expression(photo, ibug68(), face, target, plain, &ratio);
+  EXPECT_GT(shaded.ratio_pixels, 100);
+  const cv::Point cheek(int(210 + kCheek.x), int(190 + kCheek.y));
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(
+        double(shaded.image.at<cv::Vec3b>(cheek)[c]) / geometry.image.at<cv::Vec3b>(cheek)[c],
+        kCheekFactor, 0.06);
+  }
+  // Far from the cheek nothing changes.
+  EXPECT_EQ(shaded.image.at<cv::Vec3b>(190, 260), geometry.image.at<cv::Vec3b>(190, 260));
+
+  // The mouth: the learned interior fills the new opening, and only it (plus its blend band).
+  const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
+  const Synthesis filled = synthesise_expression(photo, ibug68(), face, target, {}, &mouth);
+  EXPECT_TRUE(filled.mouth.learned);
+  const cv::Point centre(int(std::lround(target.x(66))),
+                         int(std::lround((target.y(62) + target.y(66)) / 2)));
+  EXPECT_NEAR(filled.image.at<cv::Vec3b>(centre)[1], 210.0, 15.0);
+  std::vector<cv::Point> inner;
+  for (int i = 60; i < 68; ++i)
+    inner.emplace_back(int(std::lround(filled.shape.x(i))), int(std::lround(filled.shape.y(i))));
+  cv::Mat allowed(photo.size(), CV_8U, cv::Scalar(0));
+  cv::fillConvexPoly(allowed, inner, cv::Scalar(255));
+  constexpr int kBlendBand = 4;  // px: the feathered edge of the fill
+  cv::dilate(allowed, allowed, cv::Mat(), cv::Point(-1, -1), kBlendBand);
+  cv::Mat diff;
+  cv::absdiff(filled.image, geometry.image, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  cv::Mat outside = (diff > 0) & ~allowed;
+  EXPECT_EQ(cv::countNonZero(outside), 0);
+  EXPECT_GT(cv::countNonZero(diff > 0), 50);
+}
+
+TEST(Texture, ARatioOfOnesChangesNothing) {
+  FapTable table = textured_table();
+  table.textures.expressions.front().log_ratio.setTo(0);
+  const shape::Shape face = closed_mouth(200, 200);
+  const shape::Shape target = apply_expression(table, table.find("happy"), face);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
+  const cv::Mat photo = smooth_photo();
+  const Synthesis a = synthesise_expression(photo, ibug68(), face, target, plain);
+  const Synthesis b = synthesise_expression(photo, ibug68(), face, target, plain, &ratio);
+  EXPECT_EQ(b.ratio_pixels, 0);
+  EXPECT_EQ(cv::norm(a.image, b.image, cv::NORM_INF), 0.0);
+  // And a constant photo stays constant through the whole synthesis without a mouth fill.
+  const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(90, 120, 200));
+  EXPECT_EQ(cv::norm(synthesise_expression(flat, ibug68(), face, target, plain, &ratio).image, flat,
+                     cv::NORM_INF),
+            0.0);
+}
+
+TEST(Texture, ModeNoneAsksForNothing) {
+  const FapTable table = textured_table();
+  EXPECT_EQ(texture_request(table, "happy", {}, TextureMode::kNone).texture, nullptr);
+  const TextureRequest all = texture_request(table, "happy", {2.0, 1.0}, TextureMode::kAll);
+  EXPECT_TRUE(all.ratio);
+  EXPECT_TRUE(all.interior);
+  EXPECT_DOUBLE_EQ(all.strength, 1.5);
+}
+
+TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
+  const FapTable table = textured_table();
+  const std::string dir = test::temp_dir("texture_io");
+  const std::string path = dir + "/table.yml";
+  save_fap_table(path, table);
+  const FapTable back = load_fap_table(path);
+  ASSERT_EQ(back.textures.expressions.size(), 1u);
+  const auto& a = table.textures.expressions.front();
+  const auto& b = back.textures.expressions.front();
+  EXPECT_EQ(back.textures.frame.size, table.textures.frame.size);
+  EXPECT_LE(cv::norm(a.log_ratio, b.log_ratio, cv::NORM_INF), 1.0 / 4096 + 1e-6);
+  EXPECT_LE(cv::norm(a.interior, b.interior, cv::NORM_INF), 1.0 / 64 + 1e-6);
+  EXPECT_EQ(a.interior_box, b.interior_box);
+
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string hostile =
+      std::regex_replace(text.str(), std::regex("\n   width: [0-9]+"), "\n   width: 99999999");
+  ASSERT_NE(hostile, text.str());
+  std::ofstream(dir + "/hostile.yml") << hostile;
+  try {
+    load_fap_table(dir + "/hostile.yml");
+    FAIL() << "a texture of 99999999 columns was accepted";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  }
+}
+
+// A one-sided expression keeps its side: the learned table moves the left eye's lids and leaves
+// the right eye's where they were (no left/right averaging).
+TEST(Texture, AsymmetricExpressionsStayAsymmetric) {
+  std::vector<LabelledShape> set;
+  for (int k = 0; k < 4; ++k) {
+    const shape::Shape n = test::face68(200 + 3 * k, 200 - 2 * k);
+    shape::Shape wink = n;
+    for (int i : {43, 44}) wink.set(i, n.x(i), n.y(i) + 4);  // the left upper lid comes down
+    set.push_back({"s" + std::to_string(k), "neutral", n});
+    set.push_back({"s" + std::to_string(k), "wink", wink});
+  }
+  for (LearnRule rule : {LearnRule::kMeanShape, LearnRule::kPaired}) {
+    LearnOptions lo;
+    lo.rule = rule;
+    const FapTable t = learn_fap_table(ibug68(), set, lo);
+    const ExpressionTable& w = t.find("wink");
+    EXPECT_GT(w.ty[43], 0.1);
+    EXPECT_GT(w.ty[44], 0.1);
+    for (int i : {37, 38, 40, 41}) EXPECT_NEAR(w.ty[i], 0.0, 1e-9) << i;
+  }
+}
