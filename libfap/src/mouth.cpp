@@ -56,21 +56,36 @@ cv::Scalar median_colour(const cv::Mat& image, const cv::Mat& mask) {
 constexpr double kLipColourDistance = 40.0;
 // Teeth are brighter than the lips: by more than this in luma (8-bit units).
 constexpr double kTeethLumaMargin = 35.0;
-// A neutral mouth with at least this fraction of teeth inside its outer lip contour is open.
-constexpr double kTeethFraction = 0.12;
+// Teeth are brighter than the face's mean luma by more than this, and their colour spread
+// (max - min channel) is at most this share of their brightest channel.
+constexpr double kTeethOverFace = 10.0;
+constexpr double kTeethMaxSaturation = 0.22;
+// A neutral mouth with at least this fraction of teeth in the band between its lips (a share of
+// the mouth's height either side of the inner-lip contour) is open.
+constexpr double kTeethFraction = 0.2;
+constexpr double kTeethBand = 0.15;
 
 double luma(const cv::Scalar& c, int channels) {
   return channels == 3 ? 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] : c[0];
 }
 
-// Brighter than the lip tone by kTeethLumaMargin at `q`.
-bool looks_like_teeth(const cv::Mat& image, cv::Point2f q, const cv::Scalar& lip_tone) {
+// Teeth at `q`: brighter than the lip tone by kTeethLumaMargin and than the face by
+// kTeethOverFace, and (in a colour photo) nearly grey. Without the last two, the highlight on the
+// lips of a closed mouth passed for teeth, on dark skin most of all (then the opened mouth kept the
+// stretched lips).
+bool looks_like_teeth(const cv::Mat& image, cv::Point2f q, const cv::Scalar& lip_tone,
+                      double face) {
   const int x = std::clamp(int(std::lround(q.x)), 0, image.cols - 1);
   const int y = std::clamp(int(std::lround(q.y)), 0, image.rows - 1);
   const uchar* px = image.ptr<uchar>(y) + x * image.channels();
   cv::Scalar c;
   for (int k = 0; k < image.channels(); ++k) c[k] = px[k];
-  return luma(c, image.channels()) > luma(lip_tone, image.channels()) + kTeethLumaMargin;
+  const double l = luma(c, image.channels());
+  if (l <= luma(lip_tone, image.channels()) + kTeethLumaMargin || l <= face + kTeethOverFace)
+    return false;
+  if (image.channels() < 3) return true;
+  const double hi = std::max({c[0], c[1], c[2]}), lo = std::min({c[0], c[1], c[2]});
+  return hi - lo <= kTeethMaxSaturation * hi;
 }
 
 bool inside_triangle(const cv::Point2d& p, const cv::Point2d& a, const cv::Point2d& b,
@@ -184,17 +199,25 @@ cv::Mat stretched_pixels(const Mesh& mesh, const shape::Shape& expressed, const 
   return stretched;
 }
 
-// The share of the neutral outer-lip area that looks like teeth. The decision is for the whole
-// mouth: made per pixel it leaves holes.
-double teeth_fraction(const MouthRegion& m, const cv::Scalar& tone) {
-  cv::Mat lips_area(m.nbox.size(), CV_8U, cv::Scalar(0));
+// The share of the band where teeth show between the neutral lips that looks like teeth: the
+// inner-lip polygon and kTeethBand of the mouth's height either side of its contour, inside the
+// outer lips. The highlight in the middle of a lower lip lies outside the band. The decision is
+// for the whole mouth: made per pixel it leaves holes.
+double teeth_fraction(const MouthRegion& m, const cv::Scalar& tone, double face) {
+  cv::Mat lips_area(m.nbox.size(), CV_8U, cv::Scalar(0)), band = lips_area.clone();
   cv::fillPoly(lips_area, fixed(m.neutral_lips, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  const auto inner = fixed(m.neutral_poly, m.noff);
+  cv::fillPoly(band, inner, cv::Scalar(255), cv::LINE_8, 4);
+  const double height = cv::boundingRect(m.neutral_lips).height;
+  const int thickness = std::max(1, int(std::lround(2 * kTeethBand * height)));
+  cv::polylines(band, inner, true, cv::Scalar(255), thickness, cv::LINE_8, 4);
+  band &= lips_area;
   int area = 0, teeth = 0;
   for (int y = 0; y < m.nbox.height; ++y)
     for (int x = 0; x < m.nbox.width; ++x) {
-      if (!lips_area.at<uchar>(y, x)) continue;
+      if (!band.at<uchar>(y, x)) continue;
       ++area;
-      if (looks_like_teeth(m.neutral_mouth, cv::Point2f(float(x), float(y)), tone)) ++teeth;
+      if (looks_like_teeth(m.neutral_mouth, cv::Point2f(float(x), float(y)), tone, face)) ++teeth;
     }
   return area > 0 ? double(teeth) / area : 0.0;
 }
@@ -277,8 +300,8 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (r.expression_area < kMinOpeningArea || r.expression_area <= r.neutral_area) return r;
   if (!find_region(warped, photo, neutral, expressed, outer, m)) return r;
   const cv::Scalar tone = outer ? lip_tone(neutral, *outer, m) : cv::Scalar();
-  // With a learned interior the whole opening is filled (unless the neutral shows teeth, below):
-  // what lies between slightly parted neutral lips is a dark seam, not an interior to stretch.
+  // With a learned interior the whole opening is filled: what lies between slightly parted
+  // neutral lips is a dark seam, not an interior to stretch.
   const bool learned = texture && texture->interior;
   const bool neutral_open = !learned && neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
   r.cavity = !neutral_open;
@@ -287,9 +310,12 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (r.shaded_pixels == 0) return r;
   // A neutral mouth that shows teeth although its inner-lip points were placed together (the
   // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture.
+  // With a learned interior the opening is always filled: the test cannot tell teeth from the
+  // light lower lip of some closed mouths (dark skin, a beard), and learned teeth stretched to the
+  // new opening look better than the neutral's teeth stretched.
   if (outer) {
-    r.teeth_fraction = teeth_fraction(m, tone);
-    if (r.teeth_fraction >= kTeethFraction) {
+    r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
+    if (!learned && r.teeth_fraction >= kTeethFraction) {
       r.shaded_pixels = 0;
       return r;
     }

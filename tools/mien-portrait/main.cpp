@@ -97,7 +97,11 @@ void write_report(const std::string& dir, const std::string& input, const std::s
                                 {"folding_triangles", f.folded},
                                 {"held_back_points", limited},
                                 {"ratio_image_pixels", f.ratio_pixels},
-                                {"learned_mouth_interior", f.learned_mouth}});
+                                {"mouth",
+                                 {{"filled", f.mouth.applied},
+                                  {"learned_interior", f.mouth.learned},
+                                  {"shaded_pixels", f.mouth.shaded_pixels},
+                                  {"neutral_teeth_fraction", f.mouth.teeth_fraction}}}});
   }
   j["ms"] = {{"landmarks", r.landmarks_ms},
              {"expressions", r.expressions_ms},

@@ -39,7 +39,7 @@ struct Frame {
   int folded = 0;  // triangles the requested expression would have folded
   std::vector<std::pair<int, double>> limited;  // points the fold limit held back, fraction made
   int ratio_pixels = 0;                         // pixels the expression's ratio image changed
-  bool learned_mouth = false;  // the opened mouth was filled with the learned interior
+  fap::MouthFill mouth;                         // what the opened-mouth fill did
 };
 
 struct PipelineResult {
