@@ -237,4 +237,12 @@ std::vector<double> local_move_fractions(const Mesh& mesh, const std::vector<cv:
   return fraction;
 }
 
+std::vector<std::array<int, 3>> landmark_triangles(const Mesh& mesh) {
+  std::vector<std::array<int, 3>> out;
+  for (const auto& t : mesh.triangles)
+    if (t[0] < mesh.n_landmarks && t[1] < mesh.n_landmarks && t[2] < mesh.n_landmarks)
+      out.push_back(t);
+  return out;
+}
+
 }  // namespace mien::fap

@@ -10,14 +10,6 @@
 namespace mien::fap {
 namespace {
 
-std::vector<std::array<int, 3>> landmark_triangles(const Mesh& mesh) {
-  std::vector<std::array<int, 3>> out;
-  for (const auto& t : mesh.triangles)
-    if (t[0] < mesh.n_landmarks && t[1] < mesh.n_landmarks && t[2] < mesh.n_landmarks)
-      out.push_back(t);
-  return out;
-}
-
 std::vector<cv::Point2d> points_of(const shape::Shape& s) {
   std::vector<cv::Point2d> p;
   for (int i = 0; i < s.size(); ++i) p.push_back(s.point(i));

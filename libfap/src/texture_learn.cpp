@@ -36,17 +36,12 @@ constexpr double kFeather = 8.0;
 constexpr double kLipFeather = 3.0;
 
 // The triangles of a Delaunay mesh of `points` (texture pixels) whose vertices are all landmarks.
-std::vector<std::array<int, 3>> landmark_triangles(const std::vector<cv::Point2d>& points,
-                                                   cv::Size size) {
+std::vector<std::array<int, 3>> canvas_triangles(const std::vector<cv::Point2d>& points,
+                                                 cv::Size size) {
   shape::Points p(int(points.size()), 2);
   for (size_t i = 0; i < points.size(); ++i) p(int(i), 0) = points[i].x, p(int(i), 1) = points[i].y;
   const shape::Shape s(p);
-  const Mesh mesh = build_mesh(s, size, MeshOptions{}, &s);
-  std::vector<std::array<int, 3>> out;
-  for (const auto& t : mesh.triangles)
-    if (t[0] < mesh.n_landmarks && t[1] < mesh.n_landmarks && t[2] < mesh.n_landmarks)
-      out.push_back(t);
-  return out;
+  return landmark_triangles(build_mesh(s, size, MeshOptions{}, &s));
 }
 
 // The photo cut to the face and smoothed against aliasing when the texture frame is much smaller
@@ -123,7 +118,7 @@ Canvas make_canvas(const FapTable& table, const ExpressionTable& e, const Textur
   Canvas c;
   const shape::Shape canonical = canonical_expression(table, e);
   c.points = frame.to_pixels(canonical);
-  c.triangles = landmark_triangles(c.points, frame.size);
+  c.triangles = canvas_triangles(c.points, frame.size);
   std::vector<cv::Point> pts, hull;
   for (const auto& p : c.points) pts.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
   cv::convexHull(pts, hull);

@@ -106,7 +106,11 @@ PipelineResult Pipeline::run(const cv::Mat& photo, const std::optional<shape::Sh
   } else {
     neutral = find_landmarks(photo, result);
   }
-  result.frames.push_back({"neutral", photo, cv::Mat(), neutral, 0, {}});
+  Frame neutral_frame;
+  neutral_frame.name = "neutral";
+  neutral_frame.photo = photo;
+  neutral_frame.shape = neutral;
+  result.frames.push_back(std::move(neutral_frame));
   result.landmarks_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
   try {

@@ -56,6 +56,9 @@ double largest_unfolded_step(const Mesh& mesh, const std::vector<cv::Point2d>& t
 std::vector<double> local_move_fractions(const Mesh& mesh, const std::vector<cv::Point2d>& to,
                                          const std::vector<char>* ignore = nullptr);
 
+// The triangles whose three vertices are all landmarks (not border anchors): the face itself.
+std::vector<std::array<int, 3>> landmark_triangles(const Mesh& mesh);
+
 // Flags the triangles whose three vertices all belong to `points` (e.g. the inner lips).
 std::vector<char> triangles_within(const Mesh& mesh, const std::vector<int>& points);
 
