@@ -55,12 +55,17 @@ int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& exp
     for (int x = 0; x < box.width; ++x) {
       if (l[x] == 0.f) continue;
       const double f = std::exp(r.strength * l[x]);
+      uchar* p = px + x * channels;
+      // The ratio is of luma: the luma is scaled and the colour differences kept (the same offset
+      // on every channel), so that shading keeps the skin's colour. Scaling every channel alike
+      // turned shaded skin grey-green.
+      const double luma = channels >= 3 ? 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2] : double(p[0]);
+      const double offset = (f - 1.0) * luma;
       bool any = false;
       for (int c = 0; c < channels; ++c) {
-        uchar& v = px[x * channels + c];
-        const uchar nv = cv::saturate_cast<uchar>(v * f);
-        any |= nv != v;
-        v = nv;
+        const uchar nv = cv::saturate_cast<uchar>(p[c] + offset);
+        any |= nv != p[c];
+        p[c] = nv;
       }
       changed += any;
     }

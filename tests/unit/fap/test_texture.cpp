@@ -52,7 +52,7 @@ shape::Shape opened(const shape::Shape& n) {
 }
 
 constexpr double kCheekFactor = 0.9;  // within the learned bounds (log -0.105)
-const cv::Point2d kCheek(-40, 15);  // relative to the face centre
+const cv::Point2d kCheek(-40, 15);    // relative to the face centre
 
 // Three subjects, each neutral and "happy": the expression photo is the neutral photo warped to
 // the opened mouth, its right cheek darkened by kCheekFactor and its mouth interior painted light
@@ -136,11 +136,11 @@ TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
   const Synthesis shaded = synthesise_expression(photo, ibug68(), face, target, plain, &ratio);
   EXPECT_GT(shaded.ratio_pixels, 100);
   const cv::Point cheek(int(210 + kCheek.x), int(190 + kCheek.y));
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(
-        double(shaded.image.at<cv::Vec3b>(cheek)[c]) / geometry.image.at<cv::Vec3b>(cheek)[c],
-        kCheekFactor, 0.06);
-  }
+  // The luma is scaled by the ratio; the colour differences stay.
+  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
+  const cv::Vec3b a = shaded.image.at<cv::Vec3b>(cheek), b = geometry.image.at<cv::Vec3b>(cheek);
+  EXPECT_NEAR(luma(a) / luma(b), kCheekFactor, 0.02);
+  EXPECT_NEAR(int(a[2]) - int(a[0]), int(b[2]) - int(b[0]), 1);
   // Far from the cheek nothing changes.
   EXPECT_EQ(shaded.image.at<cv::Vec3b>(190, 260), geometry.image.at<cv::Vec3b>(190, 260));
 

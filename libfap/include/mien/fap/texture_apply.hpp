@@ -29,9 +29,10 @@ struct TextureRequest {
 TextureRequest texture_request(const FapTable& table, const std::string& expression,
                                const ApplyOptions& mu, TextureMode mode);
 
-// Multiplies `warped` (8-bit) inside the face by exp(strength * log ratio), the ratio image warped
-// from the canonical shape onto `expressed` through the mesh's landmark triangles. Pixels where
-// the ratio is 1 stay bit for bit. Returns the number of pixels changed.
+// Multiplies the luma of `warped` (8-bit) inside the face by exp(strength * log ratio), the ratio
+// image warped from the canonical shape onto `expressed` through the mesh's landmark triangles;
+// the colour differences stay (every channel moves by the luma's change). Pixels where the ratio
+// is 1 stay bit for bit. Returns the number of pixels changed.
 int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& expressed,
                       const TextureRequest& request);
 
