@@ -16,3 +16,7 @@ else
 fi
 cd "$build"
 ctest --output-on-failure -j "$(nproc)" --timeout 600
+# The readers' libFuzzer harnesses (tests/fuzz): each seed corpus replayed and each reader fuzzed
+# for a few seconds, when clang is present (scripts/fuzz.sh for longer runs).
+cd "$root"
+MIEN_FUZZ_RUNS=${MIEN_FUZZ_RUNS:-3000} "$root/scripts/fuzz.sh"

@@ -111,7 +111,8 @@ void save_model(const std::string& path, const AsmModel& model) {
   });
 }
 
-AsmModel load_model(const std::string& path) {
+// The model file as written by save_model (load_model turns foreign errors into FormatError).
+static AsmModel read_model_file(const std::string& path) {
   cv::FileStorage in;
   open_versioned(in, path, "model", kFormat, kAsmModelFormatVersion);
   const Reader r(in.root(), path);
@@ -175,6 +176,10 @@ AsmModel load_model(const std::string& path) {
   m.detector_box = read_mapping(r, "detector_box", n);
   m.points_box = read_mapping(r, "points_box", n);
   return m;
+}
+
+AsmModel load_model(const std::string& path) {
+  return read_with_file_errors(path, "model", [&] { return read_model_file(path); });
 }
 
 }  // namespace mien::shape

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "mien/core/error.hpp"
+#include "mien/core/yaml_file.hpp"
 #include "mien/core/yaml_syntax.hpp"
 
 namespace fs = std::filesystem;
@@ -189,28 +190,30 @@ void write_scheme(cv::FileStorage& fs, const Scheme& s) {
 }
 
 Scheme load_scheme(const std::string& path) {
-  if (!fs::exists(path)) throw IoError(path + ": cannot open: no such file");
-  check_yaml_syntax(path);  // before OpenCV's parser, which can loop on hostile input
-  cv::FileStorage in;
-  try {
-    in.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-    throw FormatError(path + ": not a readable YAML file");
-  }
-  if (!in.isOpened()) throw FormatError(path + ": not a readable YAML file");
-  const cv::FileNode root = in.root();
-  const std::string format = str(root, "format", path, true);
-  if (format != "mien.scheme") {
-    throw FormatError(path + ": format is '" + format + "', expected 'mien.scheme'");
-  }
-  if (!root["format_version"].isInt()) throw FormatError(path + ": missing key 'format_version'");
-  const int version = static_cast<int>(root["format_version"]);
-  if (version > kSchemeFormatVersion) {
-    throw FormatError(path + ": format_version " + std::to_string(version) +
-                      " is newer than this build reads (" + std::to_string(kSchemeFormatVersion) +
-                      ")");
-  }
-  return read_scheme(root["scheme"], path);
+  return read_with_file_errors(path, "scheme file", [&]() -> Scheme {
+    if (!fs::exists(path)) throw IoError(path + ": cannot open: no such file");
+    check_yaml_syntax(path);  // before OpenCV's parser, which can loop on hostile input
+    cv::FileStorage in;
+    try {
+      in.open(path, cv::FileStorage::READ);
+    } catch (const cv::Exception&) {
+      throw FormatError(path + ": not a readable YAML file");
+    }
+    if (!in.isOpened()) throw FormatError(path + ": not a readable YAML file");
+    const cv::FileNode root = in.root();
+    const std::string format = str(root, "format", path, true);
+    if (format != "mien.scheme") {
+      throw FormatError(path + ": format is '" + format + "', expected 'mien.scheme'");
+    }
+    if (!root["format_version"].isInt()) throw FormatError(path + ": missing key 'format_version'");
+    const int version = static_cast<int>(root["format_version"]);
+    if (version > kSchemeFormatVersion) {
+      throw FormatError(path + ": format_version " + std::to_string(version) +
+                        " is newer than this build reads (" + std::to_string(kSchemeFormatVersion) +
+                        ")");
+    }
+    return read_scheme(root["scheme"], path);
+  });
 }
 
 std::string shipped_scheme_dir() {

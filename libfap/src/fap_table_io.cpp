@@ -49,7 +49,9 @@ void save_fap_table(const std::string& path, const FapTable& t) {
   });
 }
 
-FapTable load_fap_table(const std::string& path) {
+// The table file as written by save_fap_table (load_fap_table turns foreign errors into
+// FormatError).
+static FapTable read_table_file(const std::string& path) {
   cv::FileStorage in;
   open_versioned(in, path, "FAP table", kFormat, kFapTableFormatVersion);
   const YamlReader r(in.root(), path);
@@ -106,6 +108,10 @@ FapTable load_fap_table(const std::string& path) {
     if (!t.has(e.name))
       throw FormatError(path + ": a texture for '" + e.name + "', which the table does not have");
   return t;
+}
+
+FapTable load_fap_table(const std::string& path) {
+  return read_with_file_errors(path, "FAP table", [&] { return read_table_file(path); });
 }
 
 }  // namespace mien::fap

@@ -6,9 +6,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <new>
 #include <opencv2/core.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "mien/core/error.hpp"
 
 namespace mien {
 
@@ -26,6 +30,24 @@ void write_matrix(cv::FileStorage& fs, const std::string& key, const Eigen::Matr
 // FormatError naming the file. Returns the version read.
 int open_versioned(cv::FileStorage& in, const std::string& path, const std::string& what,
                    const std::string& format, int max_version);
+
+// Runs `read` (the reading of one file) and turns what OpenCV's FileNode throws on a malformed
+// tree (cv::Exception: a key looked up in a list or a scalar, a matrix of the wrong shape) and
+// what a declared size can make the library throw (std::length_error, std::bad_alloc) into a
+// FormatError naming the file, so that no foreign text escapes a loader.
+template <class Read>
+auto read_with_file_errors(const std::string& path, const std::string& what, Read read)
+    -> decltype(read()) {
+  try {
+    return read();
+  } catch (const cv::Exception& e) {
+    throw FormatError(path + ": not a valid " + what + " (" + e.err + ")");
+  } catch (const std::length_error&) {
+    throw FormatError(path + ": not a valid " + what + " (a size beyond what it can hold)");
+  } catch (const std::bad_alloc&) {
+    throw FormatError(path + ": not a valid " + what + " (a size beyond the memory)");
+  }
+}
 
 // Key access on a FileNode; dotted keys ("a.b.c") descend. Errors name the file and the key.
 class YamlReader {

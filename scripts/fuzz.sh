@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of tests/fuzz with clang (ASan, UBSan) into build-fuzz/ (or
+# $MIEN_FUZZ_BUILD_DIR), replays each seed corpus, then fuzzes each reader for SECONDS (default 10).
+# Findings (crash-*, leak-*, timeout-*, oom-* files) are left in build-fuzz/findings/<reader>/; the
+# script exits 1 if there is one. Without clang it says so and exits 0. With MIEN_FUZZ_RUNS=N each
+# reader runs N inputs from a fixed seed instead of SECONDS (what scripts/test.sh does, so that
+# the suite's outcome does not depend on the machine's speed).
+# usage: scripts/fuzz.sh [SECONDS] [READER...]   (readers: pts list imglab manifest scheme model fap_table)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-10}
+shift || true
+readers=("$@")
+[ ${#readers[@]} -eq 0 ] && readers=(pts list imglab manifest scheme model fap_table)
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz: clang++ is not installed: the harnesses are not built (apt-get install clang)" >&2
+  exit 0
+fi
+build=${MIEN_FUZZ_BUILD_DIR:-$root/build-fuzz}
+CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIEN_FUZZ=ON \
+  -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_TOOLS=OFF -DMIEN_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${readers[@]}") >/dev/null
+found=0
+for r in "${readers[@]}"; do
+  corpus=$build/corpus/$r findings=$build/findings/$r
+  mkdir -p "$corpus" "$findings"
+  cp -n "$root/tests/fuzz/seeds/$r/"* "$corpus/" 2>/dev/null || true
+  [ "$r" = scheme ] && cp -n "$root"/models/schemes/*.yml "$corpus/"
+  # Replay: every seed and every input kept from earlier runs must pass.
+  if ! "$build/tests/fuzz/fuzz_$r" -runs=0 "$corpus" >"$findings/replay.log" 2>&1; then
+    echo "fuzz: $r: the corpus replay failed (see $findings/replay.log)" >&2
+    found=1
+    continue
+  fi
+  budget=(-max_total_time="$seconds")
+  [ -n "${MIEN_FUZZ_RUNS:-}" ] && budget=(-runs="$MIEN_FUZZ_RUNS" -seed=1)
+  if ! (cd "$findings" && "$build/tests/fuzz/fuzz_$r" "${budget[@]}" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 "$corpus" >"$findings/run.log" 2>&1); then
+    echo "fuzz: $r: a finding (see $findings/run.log and the crash-* file there)" >&2
+    found=1
+    continue
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$findings/run.log" | grep -o '[0-9]*$')
+  time=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$findings/run.log" | grep -o '[0-9]*$')
+  echo "fuzz: $r: $runs inputs ($time per second), no finding" >&2
+done
+exit $found

@@ -1,0 +1,8 @@
+// libFuzzer harness: the dlib imglab XML reader.
+#include "fuzz_file.hpp"
+#include "mien/shape/landmark_io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  return mien::fuzz::read_file(data, size, ".xml",
+                               [](const std::string& p) { mien::shape::read_imglab(p); });
+}
