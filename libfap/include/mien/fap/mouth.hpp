@@ -1,12 +1,13 @@
 // The opened mouth. Warping a closed mouth open stretches the thin band of lip between the inner
-// lip contours over the whole opening. The pixels of the expression's opening whose texture comes
-// from outside the neutral opening are therefore shaded instead: with the neutral mouth's own
-// interior colour when it was open, else with the mouth interior learned from the labelled set
-// (texture.hpp) scaled to the face's luma, or without one as an oral cavity (a dark tone of the
-// lips, darkest in the middle), with feathered edges. Pixels whose texture came from the neutral
-// opening keep it, and so does a neutral mouth that shows teeth (12% or more of its outer-lip area
-// brighter than the lips' tone) although its inner-lip points were placed together. Thread-safety:
-// pure functions and value types; safe from any number of threads.
+// lip contours over the whole opening. With a mouth interior learned from the labelled set
+// (texture.hpp) the whole new opening is filled with it, scaled to the face's luma, with feathered
+// edges. Without one, the pixels of the opening whose texture comes from outside the neutral
+// opening are shaded: with the neutral mouth's own interior colour when it was open, else as an
+// oral cavity (a dark tone of the lips, darkest in the middle); pixels whose texture came from the
+// neutral opening keep it, and so does a neutral mouth that shows teeth (20% or more of the band
+// between its lips brighter than the lips and the face, and nearly grey) although its inner-lip
+// points were placed together. Thread-safety: pure functions and value types; safe from any
+// number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
