@@ -4,10 +4,13 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "grey_float.hpp"
 #include "mien/core/error.hpp"
 
 namespace mien::fap {
 namespace {
+
+using detail::grey_float;
 
 void check(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask, const char* fn) {
   if (a.empty() || a.size() != b.size() || a.type() != b.type() || mask.size() != a.size() ||
@@ -15,14 +18,6 @@ void check(const cv::Mat& a, const cv::Mat& b, const cv::Mat& mask, const char* 
     throw InvalidArgument(std::string(fn) + ": images and mask must be 8-bit and of one size");
   }
   if (cv::countNonZero(mask) == 0) throw InvalidArgument(std::string(fn) + ": the mask is empty");
-}
-
-cv::Mat grey_float(const cv::Mat& m) {
-  cv::Mat g = m;
-  if (m.channels() == 3) cv::cvtColor(m, g, cv::COLOR_BGR2GRAY);
-  cv::Mat f;
-  g.convertTo(f, CV_32F);
-  return f;
 }
 
 // The mask's bounding box grown by `margin`, inside the image: all work happens there.

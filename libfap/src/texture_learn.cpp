@@ -6,6 +6,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "grey_float.hpp"
 #include "lip_contours.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/parallel.hpp"
@@ -15,6 +16,8 @@
 
 namespace mien::fap {
 namespace {
+
+using detail::grey_float;
 
 using detail::contour_named;
 using detail::polygon;
@@ -70,17 +73,6 @@ FacePatch face_patch(const shape::Scheme& scheme, const TexturePhoto& p, double 
   }
   for (int i = 0; i < p.shape.size(); ++i)
     f.points.push_back(p.shape.point(i) - cv::Point2d(box.tl()));
-  return f;
-}
-
-cv::Mat grey_float(const cv::Mat& image) {
-  cv::Mat g, f;
-  if (image.channels() >= 3) {
-    cv::cvtColor(image, g, cv::COLOR_BGR2GRAY);
-  } else {
-    g = image;
-  }
-  g.convertTo(f, CV_32F);
   return f;
 }
 
