@@ -13,7 +13,9 @@ function(mien_unit_tests name folder)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-mien_unit_tests(mien_core_tests core mien::core)
+# zlib: the image tests make PNG files by hand (checksums, compressed image data).
+find_package(ZLIB REQUIRED)
+mien_unit_tests(mien_core_tests core mien::core ZLIB::ZLIB)
 mien_unit_tests(mien_asm_tests asm mien::asm)
 mien_unit_tests(mien_fap_tests fap mien::fap)
 mien_unit_tests(mien_stylize_tests stylize mien::stylize)

@@ -10,20 +10,12 @@
 #include <random>
 
 #include "mien/core/error.hpp"
+#include "mien/core/temp_cleanup.hpp"
 
 namespace fs = std::filesystem;
 
 namespace mien {
 namespace {
-
-// The program's name for temporary files, so that one left by a killed run says whose it is.
-std::string program_name() {
-#ifdef __GLIBC__
-  return program_invocation_short_name;
-#else
-  return "mien";
-#endif
-}
 
 // fsync of a file or folder by path; a failure to sync is a failure to write.
 void sync_path(const fs::path& p, int flags, const std::string& what) {
@@ -51,6 +43,7 @@ void write_atomically(const std::string& path,
   const fs::path tmp =
       dir / ("." + target.filename().string() + "." + program_name() + "." +
              std::to_string(getpid()) + "_" + std::to_string(rd() % 1000000) + ".tmp");
+  const TemporaryPath removed_on_signal(tmp.string(), TemporaryPath::Kind::kFile);
   try {
     write(tmp.string());
     if (!fs::exists(tmp, ec)) throw IoError(path + ": cannot write: nothing was written");

@@ -38,10 +38,11 @@ open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack(
 PY
 check "fit batch with bad items" 3 "$work/missing.png: cannot read image: no such file" -- \
   "$tools/mien-asm-fit" --model "$model" --out "$work/batch" "$sample" "$work/missing.png" "$work/text.jpg" "$work/cut.png" "$work/cutjpeg.jpg" "$work/blank.png"
-for needle in "$work/text.jpg: not a readable image" "$work/cut.png: not a readable image" "$work/cutjpeg.jpg: truncated JPEG" "$work/blank.png: no face found" "fitted 1 of 6"; do
+for needle in "$work/text.jpg: not a readable image" "$work/cut.png: corrupt PNG: truncated" "$work/cutjpeg.jpg: truncated JPEG" "$work/blank.png: no face found" "fitted 1 of 6"; do
   grep -qF -- "$needle" "$work/out.txt" "$work/err.txt" && passes=$((passes + 1)) || { echo "FAIL batch lacks '$needle'"; failures=$((failures + 1)); }
 done
 expect_file "$work/batch/astronaut.pts"
+grep -q "libpng" "$work/err.txt" && fail "libpng spoke beside the tool: $(grep libpng "$work/err.txt")" || ok
 
 # Bad models.
 check "missing model" 1 "$work/nope.yml: cannot open model: no such file" -- "$tools/mien-asm-fit" --model "$work/nope.yml" --out "$work/o" "$sample"

@@ -12,6 +12,7 @@
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/image_io.hpp"
 #include "mien/core/memory_policy.hpp"
 
 namespace fs = std::filesystem;
@@ -23,6 +24,9 @@ void add_common_options(po::options_description& desc, CommonOptions& common) {
       "quiet,q", po::bool_switch(&common.quiet), "no progress output on stderr")(
       "threads", po::value<int>(&common.threads)->default_value(0),
       "worker threads (0: all cores)")(
+      "max-pixels", po::value<long long>(&common.max_pixels)->default_value(0),
+      "refuse images larger than this many pixels, checked from the file's header (0: "
+      "$MIEN_MAX_PIXELS, else 100000000)")(
       "config", po::value<std::string>(&common.config),
       "read further options from this file (key = value lines; the command line wins)");
 }
@@ -84,6 +88,10 @@ int Tool::run(int argc, char** argv, const std::function<int(const po::variables
           return kExitOk;
         if (common_.threads < 0)
           throw UsageError("--threads " + std::to_string(common_.threads) + ": must be >= 0");
+        if (common_.max_pixels < 0)
+          throw UsageError("--max-pixels " + std::to_string(common_.max_pixels) + ": must be >= 0");
+        if (common_.max_pixels > 0) mien::set_default_max_image_pixels(common_.max_pixels);
+        mien::default_max_image_pixels();  // a bad $MIEN_MAX_PIXELS is refused before the work
         return body(vm);
       },
       &desc_, usage_);
@@ -145,6 +153,16 @@ void InputFiles::check(const std::string& output) const {
   if (it != by_inode_.end())
     throw UsageError("output " + output + " is the input " + it->second +
                      ": refusing to overwrite it");
+}
+
+void check_unique_stems(const std::vector<std::string>& inputs) {
+  std::map<std::string, std::string> by_stem;
+  for (const auto& input : inputs) {
+    const auto [it, fresh] = by_stem.emplace(fs::path(input).stem().string(), input);
+    if (!fresh)
+      throw UsageError("inputs " + it->second + " and " + input + " share the stem '" + it->first +
+                       "': their outputs would be one");
+  }
 }
 
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs) {

@@ -26,11 +26,12 @@ class UsageError : public std::runtime_error {
 
 struct CommonOptions {
   int threads = 0;
+  long long max_pixels = 0;  // 0: mien::default_max_image_pixels()
   bool quiet = false;
   std::string config;
 };
 
-// Adds --help, --quiet, --threads, --config to `desc`.
+// Adds --help, --quiet, --threads, --max-pixels, --config to `desc`.
 void add_common_options(po::options_description& desc, CommonOptions& common);
 
 // Parses argv (and the --config file, whose values come after the command line's), handles
@@ -97,6 +98,10 @@ class InputFiles {
  private:
   std::map<std::pair<unsigned long long, unsigned long long>, std::string> by_inode_;
 };
+
+// Throws UsageError naming both when two of `inputs` have one file stem (their outputs, named by
+// the stem, would be one file or folder).
+void check_unique_stems(const std::vector<std::string>& inputs);
 
 // Throws UsageError if `output` is the same file as any of `inputs`.
 void check_not_input(const std::string& output, const std::vector<std::string>& inputs);

@@ -69,18 +69,15 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const LocateOption
 // predictions would be one file).
 void check_outputs(const std::string& out, const std::string& report,
                    const std::vector<ListEntry>& entries, const std::string& model_path) {
-  std::vector<std::string> inputs = {model_path};
-  std::map<std::string, std::string> by_stem;
+  std::vector<std::string> inputs = {model_path}, images;
   for (const auto& e : entries) {
     const std::string beside = fs::path(e.image).replace_extension(".pts").string();
     inputs.insert(inputs.end(), {e.image, e.landmarks, beside});
-    const auto [it, fresh] = by_stem.emplace(file_stem(e.image), e.image);
-    if (!fresh)
-      throw cli::UsageError("inputs " + it->second + " and " + e.image + " share the stem '" +
-                            it->first + "': their predictions would be one file");
+    images.push_back(e.image);
   }
+  cli::check_unique_stems(images);
   const cli::InputFiles files(inputs);
-  for (const auto& [stem, image] : by_stem) files.check(out + "/" + stem + ".pts");
+  for (const auto& image : images) files.check(out + "/" + file_stem(image) + ".pts");
   if (!report.empty()) files.check(report);
 }
 

@@ -27,8 +27,10 @@
 #include "mien/portrait/pipeline.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/stylize/portrait_filter.hpp"
+#include "outputs.hpp"
 
 namespace cli = mien::cli;
+namespace portrait_tool = mien::portrait_tool;
 using mien::portrait::Pipeline;
 using mien::portrait::PipelineOptions;
 using mien::portrait::PipelineResult;
@@ -39,76 +41,11 @@ using mien::shape::Shape;
 
 namespace {
 
-// Writes the photo's outputs into `dir`: <name>.pts, <name>.png, <name>_portrait.png per frame and
-// the Figure 4 sheet. PNG encoding is the slowest part: spread over the threads.
-double write_outputs(const std::string& dir, const PipelineResult& r, bool stylize, int threads) {
-  const auto t0 = std::chrono::steady_clock::now();
-  // The sheet first: what can fail before a file is written fails before any is.
-  cv::Mat sheet;
-  try {
-    sheet = cli::figure4_sheet(r);
-  } catch (const std::exception& e) {
-    throw StageError("sheet", e.what());
-  }
-  cli::ensure_output_dir(dir);
-  std::vector<std::pair<std::string, cv::Mat>> pngs;
-  for (const auto& f : r.frames) {
-    mien::shape::write_pts(dir + "/" + f.name + ".pts", f.shape);
-    pngs.push_back({dir + "/" + f.name + ".png", f.photo});
-    if (stylize) pngs.push_back({dir + "/" + f.name + "_portrait.png", f.portrait});
-  }
-  pngs.push_back({dir + "/sheet.png", sheet});
-  std::vector<std::string> write_errors(pngs.size());
-  mien::parallel_for(int(pngs.size()), threads, [&](int i) {
-    try {
-      cli::write_png(pngs[i].first, pngs[i].second);
-    } catch (const std::exception& e) {
-      write_errors[i] = e.what();
-    }
-  });
-  for (const auto& e : write_errors)
-    if (!e.empty()) throw mien::IoError(e);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Where --figure writes the sheet of the (single) input, and how wide.
 struct Figure {
   std::string path;
   int width = 0;
 };
-
-// report.json: where the landmarks came from, mu, and per expression what the fold limit did
-// (which points it held back, and to what fraction of their move), and the stages' times.
-void write_report(const std::string& dir, const std::string& input, const std::string& landmarks,
-                  const PipelineResult& r, const PipelineOptions& o, double writing_ms) {
-  nlohmann::json j;
-  j["input"] = input;
-  j["landmarks"] = landmarks;
-  j["mu_x"] = o.mu.mu_x;
-  j["mu_y"] = o.mu.mu_y;
-  j["texture"] = mien::fap::to_string(o.texture);
-  j["expressions"] = nlohmann::json::array();
-  for (size_t i = 1; i < r.frames.size(); ++i) {
-    const auto& f = r.frames[i];
-    nlohmann::json limited = nlohmann::json::array();
-    for (const auto& [point, fraction] : f.limited)
-      limited.push_back({{"point", point}, {"fraction", fraction}});
-    j["expressions"].push_back({{"name", f.name},
-                                {"folding_triangles", f.folded},
-                                {"held_back_points", limited},
-                                {"ratio_image_pixels", f.ratio_pixels},
-                                {"mouth",
-                                 {{"filled", f.mouth.applied},
-                                  {"learned_interior", f.mouth.learned},
-                                  {"shaded_pixels", f.mouth.shaded_pixels},
-                                  {"neutral_teeth_fraction", f.mouth.teeth_fraction}}}});
-  }
-  j["ms"] = {{"landmarks", r.landmarks_ms},
-             {"expressions", r.expressions_ms},
-             {"portraits", r.portraits_ms},
-             {"writing", writing_ms}};
-  mien::write_text_atomically(dir + "/report.json", j.dump(2) + "\n");
-}
 
 // One input: read, run, write, report. Throws StageError or IoError.
 void process(const std::string& tool, const std::string& input, const std::string& pts,
@@ -130,12 +67,12 @@ void process(const std::string& tool, const std::string& input, const std::strin
   }
   const PipelineResult r = pipeline.run(photo, landmarks);
   const PipelineOptions& o = pipeline.options();
-  const double writing_ms = write_outputs(dir, r, o.stylize, o.threads);
-  write_report(dir, input, pts.empty() ? r.landmarks : "from " + pts, r, o, writing_ms);
-  if (!figure.path.empty())
-    cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   for (const auto& w : r.warnings) std::cerr << tool << ": " << input << ": " << w << "\n";
   if (!r.solver_failures.empty()) throw StageError("stylize", r.solver_failures.front());
+  const std::string source = pts.empty() ? r.landmarks : "from " + pts;
+  const double writing_ms = portrait_tool::write_input_folder(dir, {input, source}, r, o);
+  if (!figure.path.empty())
+    cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   if (quiet) return;
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -146,20 +83,17 @@ void process(const std::string& tool, const std::string& input, const std::strin
             << r.portraits_ms << ", writing " << writing_ms << ") -> " << dir << "/\n";
 }
 
-// No output may land on any input: checked for the whole batch before any work.
+// No output may land on any input, two inputs may not share a folder, and a folder an earlier
+// run wrote is replaced only if it holds nothing else: checked for the whole batch before any work.
 void check_outputs(const std::string& out, const std::vector<std::string>& inputs,
-                   const std::vector<std::string>& all_inputs,
-                   const std::vector<std::string>& expressions) {
-  std::vector<std::string> names = {"neutral"};
-  names.insert(names.end(), expressions.begin(), expressions.end());
+                   const std::vector<std::string>& all_inputs, const PipelineOptions& options) {
+  const auto names = portrait_tool::output_names(options.expressions, options.stylize);
   const cli::InputFiles files(all_inputs);
+  cli::check_unique_stems(inputs);
   for (const auto& input : inputs) {
     const std::string dir = out + "/" + mien::shape::file_stem(input);
-    files.check(dir + "/sheet.png");
-    files.check(dir + "/report.json");
-    for (const auto& n : names)
-      for (const char* suffix : {".png", ".pts", "_portrait.png"})
-        files.check(dir + "/" + n + suffix);
+    for (const auto& n : names) files.check(dir + "/" + n);
+    portrait_tool::check_replaceable(dir, names);
   }
 }
 
@@ -283,7 +217,7 @@ int main(int argc, char** argv) {
     all_inputs.insert(all_inputs.end(), pts.begin(), pts.end());
     all_inputs.push_back(fap_path);
     all_inputs.push_back(model_path);
-    check_outputs(out, inputs, all_inputs, options.expressions);
+    check_outputs(out, inputs, all_inputs, options);
     if (!figure.path.empty()) {
       cli::check_image_path(figure.path);
       cli::check_not_input(figure.path, all_inputs);
