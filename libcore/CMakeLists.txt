@@ -6,6 +6,7 @@ add_library(mien_core
   src/error.cpp
   src/image_header.cpp
   src/image_io.cpp
+  src/jpeg_check.cpp
   src/parallel.cpp
   src/png_check.cpp
   src/provenance.cpp

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
+#include "jpeg_check.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_header.hpp"
 #include "png_check.hpp"
@@ -73,12 +74,9 @@ cv::Mat read_image(const std::string& path, int flags, std::int64_t max_pixels) 
   if (bytes.empty()) throw FormatError(path + ": not an image: the file is empty");
   const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
   if (jpeg) {
-    // libjpeg decodes a cut-off file into a partly grey picture with only a warning.
-    size_t end = bytes.size();
-    while (end > 2 && bytes[end - 1] == 0x00) --end;
-    if (end < 4 || bytes[end - 2] != 0xFF || bytes[end - 1] != 0xD9) {
-      throw FormatError(path + ": truncated JPEG (no end-of-image marker)");
-    }
+    // libjpeg decodes a cut-off or damaged file with only a warning on stderr.
+    if (const auto problem = detail::jpeg_problem(bytes.data(), bytes.size()))
+      throw FormatError(path + ": " + *problem);
   }
   const auto declared = image_size_from_header(bytes.data(), bytes.size());
   if (declared) check_pixels(path, declared->width, declared->height, max_pixels);

@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/memory_policy.hpp"
+#include "mien/core/temp_cleanup.hpp"
 
 namespace fs = std::filesystem;
 
@@ -92,6 +94,10 @@ int Tool::run(int argc, char** argv, const std::function<int(const po::variables
           throw UsageError("--max-pixels " + std::to_string(common_.max_pixels) + ": must be >= 0");
         if (common_.max_pixels > 0) mien::set_default_max_image_pixels(common_.max_pixels);
         mien::default_max_image_pixels();  // a bad $MIEN_MAX_PIXELS is refused before the work
+        mien::remove_temporaries_on_signal();
+        // OpenCV's log lines ("imdecode_(''): can't read header", OpenJPEG's errors) would stand
+        // beside the tool's own line naming the file; its failures reach the tool anyway.
+        cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
         return body(vm);
       },
       &desc_, usage_);
