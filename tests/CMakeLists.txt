@@ -35,6 +35,10 @@ add_test(NAME cli.fap_portrait_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cl
   $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.fap_portrait_tools PROPERTIES LABELS cli TIMEOUT 300)
 
+add_test(NAME cli.reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reliability.sh
+  $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.reliability PROPERTIES LABELS cli TIMEOUT 300)
+
 add_test(NAME cli.options_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_options_doc.sh
   $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.options_doc PROPERTIES LABELS cli TIMEOUT 120)

@@ -63,7 +63,7 @@ cp "$work/set/neutral/a."* "$work/one/neutral/" && cp "$work/set/smiling/a."* "$
 check "expression with one subject" 2 "'happy' has 1 usable subject" -- "$tools/mien-fap-learn" --set "$work/one" --out "$work/t3.yml"
 [ ! -e "$work/t3.yml" ] && ok || fail "a failed learn left $work/t3.yml"
 cp -r "$work/set" "$work/broken" && printf 'not an image' >"$work/broken/neutral/d.png"
-check "unreadable image is skipped" 0 "skipped $work/broken/neutral/d.png: $work/broken/neutral/d.png: not a readable image" -- \
+check "unreadable image is skipped (exit 3)" 3 "skipped $work/broken/neutral/d.png: $work/broken/neutral/d.png: not a readable image" -- \
   "$tools/mien-fap-learn" --set "$work/broken" --out "$work/t4.yml"
 check "learn refuses to overwrite an input" 2 "refusing to overwrite" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/set/neutral/a.pts"
 check "missing set" 1 "$work/nothing: cannot open expression set" -- "$tools/mien-fap-learn" --set "$work/nothing" --out "$work/t5.yml"

@@ -104,8 +104,8 @@ std::string groups_csv(const FapTable& t) {
 }
 
 // Where each image's landmarks came from: counts, skips on stderr, and (with --sources) a line
-// per image.
-void print_sources(const std::string& tool, const std::vector<LoadedSample>& samples,
+// per image. Returns the number skipped.
+int print_sources(const std::string& tool, const std::vector<LoadedSample>& samples,
                    const std::string& model_path, bool per_image) {
   int from_pts = 0, fitted = 0, skipped = 0;
   for (const auto& s : samples) {
@@ -123,6 +123,7 @@ void print_sources(const std::string& tool, const std::vector<LoadedSample>& sam
   }
   std::cout << "images: " << samples.size() << " (" << from_pts << " with .pts, " << fitted
             << " fitted with " << model_path << ", " << skipped << " skipped)\n";
+  return skipped;
 }
 
 // Before any work: no output (the table, --report, --groups, --table1) may land on an input: a
@@ -245,7 +246,7 @@ int main(int argc, char** argv) {
     cli::Progress progress(tool.name(), tool.common().quiet);
     const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
                                               tool.common().threads, std::ref(progress));
-    print_sources(tool.name(), samples, model_path, show_sources);
+    const int skipped = print_sources(tool.name(), samples, model_path, show_sources);
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
@@ -268,6 +269,7 @@ int main(int argc, char** argv) {
       cli::write_image(texture_sheet_path, texture_sheet(table.textures));
       std::cout << "wrote " << texture_sheet_path << "\n";
     }
-    return cli::kExitOk;
+    // The table is made from what could be used; a skipped image is still a failed item.
+    return skipped > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });
 }
