@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer harnesses of tests/fuzz with clang (ASan, UBSan) into build-fuzz/ (or
-# $MIEN_FUZZ_BUILD_DIR), replays each seed corpus, then fuzzes each reader for SECONDS (default 10).
-# Findings (crash-*, leak-*, timeout-*, oom-* files) are left in build-fuzz/findings/<reader>/; the
+# Builds the libFuzzer harnesses of tests/fuzz with clang (ASan, UBSan) in the sanitizer tree
+# build-asan/ (scripts/sanitize_build.sh), replays each seed corpus, then fuzzes each reader for
+# SECONDS (default 10).
+# Findings (crash-*, leak-*, timeout-*, oom-* files) are left in build-asan/findings/<reader>/; the
 # script exits 1 if there is one. Without clang it says so and exits 0. With MIEN_FUZZ_RUNS=N each
 # reader runs N inputs from a fixed seed instead of SECONDS (what scripts/test.sh does, so that
 # the suite's outcome does not depend on the machine's speed).
@@ -16,10 +17,8 @@ if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ is not installed: the harnesses are not built (apt-get install clang)" >&2
   exit 0
 fi
-build=${MIEN_FUZZ_BUILD_DIR:-$root/build-fuzz}
-CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMIEN_FUZZ=ON \
-  -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_TOOLS=OFF -DMIEN_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j "$(nproc)" --target $(printf 'fuzz_%s ' "${readers[@]}") >/dev/null
+build=${MIEN_SANITIZE_BUILD_DIR:-$root/build-asan}
+"$root/scripts/sanitize_build.sh" $(printf 'fuzz_%s ' "${readers[@]}")
 found=0
 for r in "${readers[@]}"; do
   corpus=$build/corpus/$r findings=$build/findings/$r

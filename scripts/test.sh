@@ -2,16 +2,15 @@
 # Installs what is missing, builds, and runs the whole ctest suite.
 # Set MIEN_DATA to ../shared/data (or another copy) to run the real-data tests too.
 # usage: scripts/test.sh [--sanitize]
-#   --sanitize: build into build-asan/ with AddressSanitizer and UBSan (MIEN_SANITIZE) and run the
-#   unit and cli labels there (the data tests are too slow under the sanitizers); no fuzzing.
+#   --sanitize: build build-asan/ with AddressSanitizer and UBSan (scripts/sanitize_build.sh: clang
+#   when present, which also builds the fuzz harnesses there) and run the unit and cli labels there
+#   (the data tests are too slow under the sanitizers).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ "${1:-}" = "--sanitize" ]; then
   "$root/scripts/setup.sh"
-  build=${MIEN_BUILD_DIR:-$root/build-asan}
-  MIEN_BUILD_DIR=$build "$root/scripts/build.sh" -DMIEN_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DMIEN_BUILD_BENCHMARKS=OFF
-  cd "$build"
+  "$root/scripts/sanitize_build.sh"
+  cd "${MIEN_SANITIZE_BUILD_DIR:-$root/build-asan}"
   # Leaks are reported by LeakSanitizer at exit; halt on the first UBSan report too.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     ctest --output-on-failure -j "$(nproc)" --timeout 900 -L 'unit|cli'

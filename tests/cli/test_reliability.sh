@@ -8,6 +8,18 @@ src=$2
 sample="$src/data/samples/astronaut.png"
 source "$(dirname "$0")/lib.sh"
 hidden_files() { find "$1" -name '.*' ! -name . | head -5; }
+# Runs a tool with its memory bounded to MB megabytes: by the address space (ulimit -v), or, in a
+# sanitizer build (whose shadow memory needs terabytes of address space), by ASan's largest
+# allocation. Either way an allocation of what a hostile file declares ends the run differently.
+with_memory() {  # with_memory MB command...
+  local mb=$1
+  shift
+  if grep -qa __asan_init "$1"; then
+    ASAN_OPTIONS="${ASAN_OPTIONS:-}:max_allocation_size_mb=$mb:allocator_may_return_null=0" "$@"
+  else
+    (ulimit -v $((mb * 1024)) && exec "$@")
+  fi
+}
 
 "$tools/mien-asm-fit" --out "$work/fit" "$sample" -q >/dev/null 2>&1
 base="$work/fit/astronaut.pts"
@@ -40,8 +52,8 @@ for index in 2147483647 1000000000; do
 <part name='$index' x='3' y='4'/></box></image></images></dataset>
 EOF
   cp "$sample" "$work/a.png"
-  check "imglab part index $index is refused" 1 "parts_$index.xml" -- bash -c \
-    "ulimit -v 4000000; exec \"$tools/mien-asm-train\" --data \"$work/parts_$index.xml\" --out \"$work/m_$index.yml\" -q"
+  check "imglab part index $index is refused" 1 "parts_$index.xml" -- with_memory 4000 \
+    "$tools/mien-asm-train" --data "$work/parts_$index.xml" --out "$work/m_$index.yml" -q
 done
 
 # --- Silent data loss.
@@ -77,6 +89,7 @@ timeout -s TERM 1.5 "$tools/mien-portrait" --out "$work/killed" --threads 1 -q "
 [ $? = 124 ] && ok || fail "the batch of six ended before the signal: the test says nothing"
 [ -z "$(hidden_files "$work/killed")" ] && ok || fail "a killed run left: $(hidden_files "$work/killed")"
 for d in "$work"/killed/*/; do
+  [ -d "$d" ] || continue  # none finished before the signal
   [ -s "$d/report.json" ] && [ -s "$d/sheet.png" ] || fail "a killed run left a partial folder $d"
 done
 
@@ -113,7 +126,7 @@ check "learn names an absurd .pts" 3 "$work/absurd/neutral/b.pts" -- \
   "$tools/mien-fap-learn" --set "$work/absurd" --out "$work/absurd.yml" --no-textures
 
 # --- Resources: a 1 KB PNG that declares 20000 x 20000 pixels is refused from its header, with
-# memory to spare (under a 1 GB address-space limit, decoding it would fail differently).
+# memory to spare (within 1 GB, decoding it would fail differently).
 python3 - "$work/huge.png" <<'PY'
 import sys, zlib, struct
 def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
@@ -121,7 +134,7 @@ w = h = 20000
 open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 2, 0, 0, 0)) + chunk(b'IDAT', zlib.compress((b'\x00' + b'\x80' * 3 * w) * 8)) + chunk(b'IEND', b''))
 PY
 check "stylize refuses 20000x20000 pixels from the header" 1 "20000x20000 pixels is more than the cap" -- \
-  bash -c "ulimit -v 1000000; exec \"$tools/mien-stylize\" \"$work/huge.png\" \"$work/huge_out.png\""
+  with_memory 1000 "$tools/mien-stylize" "$work/huge.png" "$work/huge_out.png"
 check "--max-pixels lowers the cap" 1 "512x512 pixels is more than the cap of 1000" -- \
   "$tools/mien-stylize" --max-pixels 1000 "$sample" "$work/cap.png"
 check "a bad MIEN_MAX_PIXELS is refused at once" 2 "MIEN_MAX_PIXELS=lots" -- \
@@ -129,8 +142,8 @@ check "a bad MIEN_MAX_PIXELS is refused at once" 2 "MIEN_MAX_PIXELS=lots" -- \
 # A model that declares a 100000 x 100000 matrix is refused before it is allocated.
 sed '0,/rows: [0-9]*/s//rows: 100000/; 0,/cols: [0-9]*/s//cols: 100000/' "$src/models/asm_helen68.yml" \
   >"$work/bigmatrix.yml"
-check "a model declaring a 40 GB matrix" 1 "$work/bigmatrix.yml" -- bash -c \
-  "ulimit -v 4000000; exec \"$tools/mien-asm-fit\" --model \"$work/bigmatrix.yml\" --out \"$work/o1\" \"$sample\""
+check "a model declaring a 40 GB matrix" 1 "$work/bigmatrix.yml" -- with_memory 4000 \
+  "$tools/mien-asm-fit" --model "$work/bigmatrix.yml" --out "$work/o1" "$sample"
 grep -q "OpenCV(" "$work/err.txt" && fail "a raw OpenCV text escaped: $(head -1 "$work/err.txt")" || ok
 
 # --- Smaller: libpng's own lines beside the tool's.

@@ -34,7 +34,11 @@ KnownModes make_known_modes(int n, int count, unsigned seed) {
   }
   k.modes = raw;
   for (int s = 0; s < count; ++s) {
-    Eigen::VectorXd x = k.mean + k.modes.col(0) * 0.03 * g(rng) + k.modes.col(1) * 0.01 * g(rng);
+    // Two statements: the order of two draws in one expression is unspecified (gcc and clang
+    // differ, and so did the shapes).
+    const double a = g(rng);
+    const double b = g(rng);
+    Eigen::VectorXd x = k.mean + k.modes.col(0) * 0.03 * b + k.modes.col(1) * 0.01 * a;
     for (int d = 0; d < x.size(); ++d) x(d) += 1e-4 * g(rng);
     k.shapes.push_back(Shape::from_vector(x));
   }

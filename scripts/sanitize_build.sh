@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Configures and builds the sanitizer tree build-asan/ (or $MIEN_SANITIZE_BUILD_DIR), which both
+# scripts/test.sh --sanitize (the unit and cli tests under AddressSanitizer and UBSan) and
+# scripts/fuzz.sh (the libFuzzer harnesses) use: with clang the libraries are compiled once, with
+# -fsanitize=fuzzer-no-link,address,undefined (MIEN_FUZZ), and the tests, tools and harnesses link
+# them. Without clang, gcc builds it with MIEN_SANITIZE and there are no harnesses.
+# usage: scripts/sanitize_build.sh [TARGET...]   (no target: everything)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${MIEN_SANITIZE_BUILD_DIR:-$root/build-asan}
+if command -v clang++ >/dev/null; then
+  compiler=clang++ cc=clang flags=(-DMIEN_FUZZ=ON)
+else
+  compiler=g++ cc=gcc flags=(-DMIEN_SANITIZE=ON)
+fi
+# A tree configured with the other compiler cannot be switched: it is made anew.
+if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\$" "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
+CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_TOOLS=ON -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
+if [ $# -gt 0 ]; then
+  cmake --build "$build" -j "$(nproc)" --target "$@" >/dev/null
+else
+  cmake --build "$build" -j "$(nproc)"
+fi
