@@ -34,7 +34,7 @@ void sync_folder(const std::string& folder, const std::string& what) {
 
 // Gives `from` the name `to`, an existing folder, in one step where the file system can swap two
 // names; `from` then holds the earlier folder. False where it cannot (the caller moves it aside).
-bool exchange(const std::string& from, const std::string& to) {
+bool exchange_names(const std::string& from, const std::string& to) {
 #ifdef RENAME_EXCHANGE
   if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) return true;
   if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
@@ -71,7 +71,7 @@ void StagedFolder::commit() {
   sync_folder(staging_, path_);
   std::error_code ec;
   if (fs::is_directory(path_, ec)) {
-    if (!exchange(staging_, path_)) {
+    if (!exchange_names(staging_, path_)) {
       const std::string aside = hidden_sibling(path_, ".old");
       fs::remove_all(aside, ec);
       fs::rename(path_, aside, ec);
