@@ -1,7 +1,8 @@
 add_library(mien_stylize
   src/gradient_domain.cpp
   src/long_edges.cpp
-  src/portrait_filter.cpp)
+  src/portrait_filter.cpp
+  src/portrait_metrics.cpp)
 add_library(mien::stylize ALIAS mien_stylize)
 target_include_directories(mien_stylize PUBLIC include)
 # The filter knows nothing of faces: it links the core and OpenCV only.

@@ -9,44 +9,20 @@
 namespace mien::stylize {
 namespace {
 
-// The [lo, hi] percentile values of `m` (CV_32F), from a 4096-bin histogram.
-std::pair<float, float> percentiles(const cv::Mat& m, double lo_q, double hi_q) {
-  double mn = 0, mx = 0;
-  cv::minMaxLoc(m, &mn, &mx);
-  if (mx - mn < 1e-12) return {float(mn), float(mx)};
-  const int bins = 4096;
-  std::vector<int> hist(bins, 0);
-  const double scale = (bins - 1) / (mx - mn);
-  for (int y = 0; y < m.rows; ++y) {
-    const float* p = m.ptr<float>(y);
-    for (int x = 0; x < m.cols; ++x) ++hist[int((p[x] - mn) * scale)];
-  }
-  const double total = double(m.total());
-  auto at = [&](double q) {
-    double acc = 0;
-    for (int b = 0; b < bins; ++b) {
-      acc += hist[b];
-      if (acc >= q * total) return float(mn + b / scale);
-    }
-    return float(mx);
-  };
-  return {at(lo_q), at(hi_q)};
-}
+constexpr float kHaloTolerance = 2.0f / 255;  // what the guard allows beyond the local range
 
-// Fits the channels into [0, limit] without clipping artefacts: if the solution overshoots, one
-// linear map (shared by the channels) brings the 0.05% / 99.95% percentiles inside; only the rest
-// is clipped.
-double fit_range(std::vector<cv::Mat>& channels, float limit) {
-  float lo = 0, hi = limit;
-  for (const auto& c : channels) {
-    const auto [a, b] = percentiles(c, 0.0005, 0.9995);
-    lo = std::min(lo, a);
-    hi = std::max(hi, b);
-  }
-  if (lo >= 0 && hi <= limit) return 1.0;
-  const double scale = limit / double(hi - lo);
-  for (auto& c : channels) c = (c - lo) * scale;
-  return scale;
+// Keeps each pixel within the range the input has around it (radius `radius` px, plus
+// `tolerance`): exaggerated edge gradients integrate to a step larger than the input's, which the
+// data term pays back in a band beside the edge, a light halo on the bright side and a dark one on
+// the other. Clamped, the band takes the value of its own side and the edge stays steep.
+void guard_local_range(cv::Mat& solved, const cv::Mat& input, int radius, float tolerance) {
+  const cv::Mat window =
+      cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
+  cv::Mat local_max, local_min;
+  cv::dilate(input, local_max, window, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  cv::erode(input, local_min, window, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  cv::min(solved, local_max + tolerance, solved);
+  cv::max(solved, local_min - tolerance, solved);
 }
 
 }  // namespace
@@ -58,10 +34,27 @@ void PortraitOptions::validate() const {
   check(c1 >= 0 && c1 <= 1e3, w, "c1", c1, "0..1000");
   check(c2 >= 1 && c2 <= 100, w, "c2", c2, "1..100");
   check(sigma >= 1e-6 && sigma <= 10, w, "sigma", sigma, "1e-06..10");
+  check(halo_radius >= 0 && halo_radius <= 64, w, "halo_radius", halo_radius, "0..64");
   if (c1 == 0 && solver.kind == SolverKind::kPcg)
     throw InvalidArgument("c1 = 0 leaves the PCG system singular; use c1 > 0 or the dct solver");
   edges.validate();
   solver.validate();
+}
+
+PortraitOptions portrait_style(PortraitStyle style) {
+  // Chosen by looking at the demo face and London faces at full size (docs/design-notes.md).
+  PortraitOptions o;
+  switch (style) {
+    case PortraitStyle::kSoft:
+      o.c1 = 0.05, o.c2 = 1.5, o.sigma = 0.012;
+      break;
+    case PortraitStyle::kPortrait:
+      break;
+    case PortraitStyle::kSketch:
+      o.c1 = 0.02, o.c2 = 3.0, o.sigma = 0.045, o.grey = true;
+      break;
+  }
+  return o;
 }
 
 Constraints portrait_constraints(const cv::Mat& u, const LongEdges& e, const PortraitOptions& o) {
@@ -116,10 +109,20 @@ PortraitResult stylize(const cv::Mat& image, const PortraitOptions& o) {
   for (size_t k = 0; k < solved; ++k) {
     out[k] = solve(portrait_constraints(channels[k], edges, o), o.solver, &r.solve);
   }
-  r.range_scale = fit_range(out, 1.0f);
-  for (size_t k = 0; k < solved; ++k) channels[k] = out[k];
+  for (size_t k = 0; k < solved; ++k) {
+    if (o.halo_radius > 0) guard_local_range(out[k], channels[k], o.halo_radius, kHaloTolerance);
+    channels[k] = out[k];  // within [0, 1] up to the tolerance: the 8-bit conversion clips
+  }
   cv::Mat merged;
-  if (colour && o.colour == ColourMode::kLuminance) {
+  if (colour && o.grey) {
+    // The filtered luma (luminance mode) or the filtered channels' luma, in every channel.
+    cv::Mat y = channels[0];
+    if (o.colour != ColourMode::kLuminance) {
+      cv::merge(channels, merged);
+      cv::cvtColor(merged, y, cv::COLOR_BGR2GRAY);
+    }
+    cv::merge(std::vector<cv::Mat>{y, y, y}, merged);
+  } else if (colour && o.colour == ColourMode::kLuminance) {
     cv::merge(channels, merged);
     cv::cvtColor(merged, merged, cv::COLOR_YCrCb2BGR);
   } else {

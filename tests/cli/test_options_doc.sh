@@ -11,5 +11,5 @@ if diff -u "$src/docs/options.md" "$work/options.md" >"$work/diff.txt"; then ok;
   fail "docs/options.md is out of date: run scripts/options_doc.sh > docs/options.md"
   head -40 "$work/diff.txt"
 fi
-grep -q -- '--c1 arg (=0.05)' "$work/options.md" && ok || fail "defaults are not printed as written"
+grep -q -- '--style arg (=portrait)' "$work/options.md" && ok || fail "defaults are not printed as written"
 finish

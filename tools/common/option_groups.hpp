@@ -4,6 +4,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -43,10 +44,13 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& group);
 
 // --c1, --c2, --sigma, --solver, --colour; with `all`, also --length-passes, --tolerance and
 // --max-iterations of the solver.
+// --style picks c1, c2, sigma (and grey) together; --c1, --c2, --sigma given override its values.
 struct PortraitOptionGroup {
   stylize::PortraitOptions portrait;
-  std::string solver = stylize::to_string(portrait.solver.kind),
+  std::string style = stylize::to_string(stylize::PortraitStyle::kPortrait),
+              solver = stylize::to_string(portrait.solver.kind),
               colour = stylize::to_string(portrait.colour);
+  std::optional<double> c1, c2, sigma;
   const stylize::PortraitOptions& resolve();
   // The names of the group's options given on the command line (for contradictions).
   std::vector<std::string> given(const po::variables_map& vm) const;

@@ -16,10 +16,11 @@ namespace po = boost::program_options;
 using namespace mien::stylize;
 
 int main(int argc, char** argv) {
-  cli::Tool tool("mien-stylize",
-                 "mien-stylize INPUT OUTPUT.png [--c1 C1] [--c2 C2] [--sigma S] [--solver " +
-                     mien::enum_choices(kSolverKindNames, "|") + "] [--colour " +
-                     mien::enum_choices(kColourModeNames, "|") + "]");
+  cli::Tool tool("mien-stylize", "mien-stylize INPUT OUTPUT.png [--style " +
+                                     mien::enum_choices(kPortraitStyleNames, "|") +
+                                     "] [--c1 C1] [--c2 C2] [--sigma S] [--solver " +
+                                     mien::enum_choices(kSolverKindNames, "|") + "] [--colour " +
+                                     mien::enum_choices(kColourModeNames, "|") + "]");
   cli::PortraitOptionGroup portrait;
   std::string input, output;
   tool.options().add_options()("input", po::value(&input), "the image to filter")(

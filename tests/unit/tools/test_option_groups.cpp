@@ -26,10 +26,28 @@ TEST(OptionGroups, DefaultsArePrintedAsWritten) {
   cli::add_portrait_options(desc, portrait, true);
   std::ostringstream help;
   help << desc;
-  EXPECT_NE(help.str().find("(=0.05)"), std::string::npos) << help.str();
-  EXPECT_NE(help.str().find("(=0.015)"), std::string::npos);
+  EXPECT_NE(help.str().find("(=portrait)"), std::string::npos) << help.str();
+  EXPECT_NE(help.str().find("soft (c1 0.05, c2 1.5, sigma 0.012)"), std::string::npos);
+  EXPECT_NE(help.str().find("(=1e-05)"), std::string::npos);
   EXPECT_EQ(help.str().find("0.050000"), std::string::npos);
   EXPECT_NE(help.str().find("(=auto)"), std::string::npos);
+}
+
+// A style gives c1, c2 and sigma together; each one given replaces the style's.
+TEST(OptionGroups, AStyleSetsTheFilterAndGivenValuesWin) {
+  po::options_description desc;
+  cli::PortraitOptionGroup portrait;
+  cli::add_portrait_options(desc, portrait, true);
+  parse(desc, {"--style", "sketch", "--c2", "1.25"});
+  const auto& o = portrait.resolve();
+  const auto sketch = mien::stylize::portrait_style(mien::stylize::PortraitStyle::kSketch);
+  EXPECT_EQ(o.c1, sketch.c1);
+  EXPECT_EQ(o.sigma, sketch.sigma);
+  EXPECT_TRUE(o.grey);
+  EXPECT_EQ(o.c2, 1.25);
+  cli::PortraitOptionGroup bad;
+  bad.style = "watercolour";
+  EXPECT_THROW(bad.resolve(), mien::InvalidArgument);
 }
 
 TEST(OptionGroups, FitAndPortraitGroupsFillTheLibraryOptions) {

@@ -23,24 +23,41 @@ inline constexpr EnumNames<ColourMode, 2> kColourModeNames{
     {{ColourMode::kLuminance, "luminance"}, {ColourMode::kPerChannel, "per-channel"}}};
 MIEN_ENUM_FUNCTIONS(ColourMode, kColourModeNames, colour_mode_from_string, "colour mode")
 
+// Named looks: the three eq 14 parameters chosen together (docs/styles.png shows each on the
+// demo face). soft: light smoothing, the photo still shows; portrait: flat skin and clean long
+// outlines, the paper's look and the default; sketch: the same more abstract, in grey.
+enum class PortraitStyle { kSoft, kPortrait, kSketch };
+inline constexpr EnumNames<PortraitStyle, 3> kPortraitStyleNames{
+    {{PortraitStyle::kSoft, "soft"},
+     {PortraitStyle::kPortrait, "portrait"},
+     {PortraitStyle::kSketch, "sketch"}}};
+MIEN_ENUM_FUNCTIONS(PortraitStyle, kPortraitStyleNames, portrait_style_from_string, "style")
+
 struct PortraitOptions {
-  double c1 = 0.05;      // data weight w^d, >= 0: how far the result may drift from the input
-  double c2 = 2.0;       // contrast exaggeration of long edges, >= 1
-  double sigma = 0.015;  // abstraction: edges with e' well below sigma lose their gradient
+  double c1 = 0.02;     // data weight w^d, >= 0: how far the result may drift from the input
+  double c2 = 2.5;      // contrast exaggeration of long edges, >= 1
+  double sigma = 0.03;  // abstraction: edges with e' well below sigma lose their gradient
+  bool grey = false;    // a grey portrait (the filtered luma alone)
+  // Halo guard: each solved pixel is kept within the input's range over (2 r + 1)^2 pixels around
+  // it (plus 2 grey levels), where eq 14's exaggerated steps would overshoot. 0: off, the raw
+  // eq 14 with its halos.
+  int halo_radius = 4;
   ColourMode colour = ColourMode::kLuminance;
   LongEdgeOptions edges;
   SolverOptions solver;
   void validate() const;
 };
 
+// The options of a style (the defaults of PortraitOptions are kPortrait's).
+PortraitOptions portrait_style(PortraitStyle style);
+
 // The constraints of eq 14 for one channel `u` (CV_32F) given the edges.
 Constraints portrait_constraints(const cv::Mat& u, const LongEdges& edges,
                                  const PortraitOptions& options);
 
 struct PortraitResult {
-  cv::Mat image;           // 8-bit, the input's channel count
-  SolveReport solve;       // of the last channel solved
-  double range_scale = 1;  // < 1 when the result was compressed to fit 8 bits
+  cv::Mat image;      // 8-bit, the input's channel count
+  SolveReport solve;  // of the last channel solved
 };
 
 // `image`: 8-bit grey or BGR.
