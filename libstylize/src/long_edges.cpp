@@ -6,6 +6,12 @@
 #include "mien/core/error.hpp"
 
 namespace mien::stylize {
+namespace {
+
+constexpr double kBrightnessBlur = 8.0;  // px: the local brightness of relative strength
+constexpr double kDarkest = 0.15;  // its floor: noise in black hair is not raised beyond 3.3x
+
+}  // namespace
 
 void LongEdgeOptions::validate() const {
   if (!(blur_sigma >= 0) || !(tensor_sigma > 0))
@@ -76,6 +82,12 @@ LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& o) 
   // pixel on a long edge keeps its strength, a short strong edge (an eye, a nostril) keeps part of
   // it, and short weak texture edges fade.
   cv::sqrt(e.magnitude.mul(s), e.strength);
+  if (o.relative) {
+    cv::Mat brightness;
+    cv::GaussianBlur(u, brightness, cv::Size(), kBrightnessBlur);
+    cv::max(brightness, kDarkest, brightness);
+    cv::divide(e.strength, brightness, e.strength, 0.5);
+  }
   return e;
 }
 

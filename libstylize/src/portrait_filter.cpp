@@ -35,6 +35,8 @@ void PortraitOptions::validate() const {
   check(c2 >= 1 && c2 <= 100, w, "c2", c2, "1..100");
   check(sigma >= 1e-6 && sigma <= 10, w, "sigma", sigma, "1e-06..10");
   check(halo_radius >= 0 && halo_radius <= 64, w, "halo_radius", halo_radius, "0..64");
+  check(reference_pixels >= 0 && reference_pixels <= 1e10, w, "reference_pixels", reference_pixels,
+        "0..1e10");
   if (c1 == 0 && solver.kind == SolverKind::kPcg)
     throw InvalidArgument("c1 = 0 leaves the PCG system singular; use c1 > 0 or the dct solver");
   edges.validate();
@@ -80,8 +82,11 @@ Constraints portrait_constraints(const cv::Mat& u, const LongEdges& e, const Por
   return c;
 }
 
-PortraitResult stylize(const cv::Mat& image, const PortraitOptions& o) {
-  o.validate();
+PortraitResult stylize(const cv::Mat& image, const PortraitOptions& options) {
+  options.validate();
+  PortraitOptions o = options;
+  if (o.reference_pixels > 0 && !image.empty())
+    o.c1 = std::min(1e3, o.c1 * o.reference_pixels / double(image.total()));
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
     throw InvalidArgument("stylize: the image must be 8-bit grey or BGR");
   PortraitResult r;

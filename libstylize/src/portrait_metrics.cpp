@@ -59,7 +59,9 @@ PortraitMetrics measure_portrait(const cv::Mat& input, const cv::Mat& output,
   PortraitMetrics m;
   m.tone_shift = std::abs(cv::mean(out, mask)[0] - cv::mean(in, mask)[0]);
 
-  const LongEdges edges = detect_long_edges(in / 255.0);
+  LongEdgeOptions absolute;  // the measure stays what it was, whatever the filter's default
+  absolute.relative = false;
+  const LongEdges edges = detect_long_edges(in / 255.0, absolute);
   const cv::Mat flat = mask & (edges.strength <= quantile(edges.strength, mask, 0.5));
   const cv::Mat strong = mask & (edges.strength >= quantile(edges.strength, mask, 0.9));
 

@@ -67,7 +67,9 @@ TEST(LongEdges, StrengthGrowsWithEdgeLength) {
   cv::Mat u(100, 100, CV_32F, cv::Scalar(0));
   u(cv::Rect(20, 5, 20, 90)).setTo(1.0);  // long edge at x = 20 (90 px)
   u(cv::Rect(70, 45, 20, 5)).setTo(1.0);  // short edge at x = 70 (5 px)
-  const LongEdges e = detect_long_edges(u);
+  LongEdgeOptions absolute;  // the short box sits on black, where relative strength is floored
+  absolute.relative = false;
+  const LongEdges e = detect_long_edges(u, absolute);
   // Across each edge at its middle row.
   double long_max = 0, short_max = 0;
   cv::minMaxLoc(e.strength(cv::Rect(15, 50, 10, 1)), nullptr, &long_max);
@@ -91,4 +93,93 @@ TEST(PortraitFilter, OptionsAreChecked) {
   o.sigma = 0;
   EXPECT_THROW(stylize(img, o), mien::InvalidArgument);
   EXPECT_THROW(stylize(cv::Mat(10, 10, CV_16UC1), {}), mien::InvalidArgument);
+}
+
+namespace {
+
+// A vertical step from 40 to 200 grey levels at x = 80, softened over a few pixels.
+cv::Mat soft_step() {
+  cv::Mat img(120, 160, CV_8UC1);
+  img.colRange(0, 80).setTo(40);
+  img.colRange(80, 160).setTo(200);
+  cv::GaussianBlur(img, img, cv::Size(), 2.0);
+  return img;
+}
+
+}  // namespace
+
+// Exaggerated edge gradients integrate to a step larger than the input's: without the guard the
+// result overshoots beside the edge (a halo); with it, nothing leaves the input's range by more
+// than the guard's 2 grey levels (and 1 of rounding).
+TEST(PortraitFilter, AStepEdgeGetsNoHalo) {
+  const cv::Mat img = soft_step();
+  PortraitOptions guard;
+  guard.reference_pixels = 0;  // c1 per pixel as given: the overshoot of a 1 MP picture
+  PortraitOptions raw = guard;
+  raw.halo_radius = 0;
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(stylize(img, raw).image, &lo, &hi);
+  EXPECT_GT(std::max(40 - lo, hi - 200), 4.0) << "the unguarded filter should overshoot";
+  const cv::Mat guarded = stylize(img, guard).image;
+  cv::minMaxLoc(guarded, &lo, &hi);
+  EXPECT_GE(lo, 40 - 3);
+  EXPECT_LE(hi, 200 + 3);
+  // The edge is kept steep: the contrast across it is the input's.
+  const double left = cv::mean(guarded(cv::Rect(60, 10, 10, 100)))[0];
+  const double right = cv::mean(guarded(cv::Rect(90, 10, 10, 100)))[0];
+  EXPECT_GT(right - left, 0.95 * (200 - 40));
+}
+
+// The tone is the input's: no range stretch moves the mean (it once moved a dark face's sheet by
+// 15 grey levels).
+TEST(PortraitFilter, TheToneIsKept) {
+  cv::Mat img = soft_step();
+  cv::Mat noise(img.size(), CV_8UC1);
+  cv::randu(noise, 0, 20);
+  img += noise;
+  for (PortraitStyle style : {PortraitStyle::kSoft, PortraitStyle::kPortrait, PortraitStyle::kSketch})
+    EXPECT_LE(std::abs(cv::mean(stylize(img, portrait_style(style)).image)[0] - cv::mean(img)[0]), 1.0)
+        << to_string(style);
+}
+
+// c1 holds at the reference size: a picture of a quarter of its pixels is filtered with 4 c1.
+TEST(PortraitFilter, TheDataWeightScalesWithThePictureSize) {
+  const cv::Mat img = soft_step();
+  PortraitOptions scaled;
+  scaled.reference_pixels = 4.0 * double(img.total());
+  PortraitOptions given = scaled;
+  given.reference_pixels = 0;
+  given.c1 = 4 * scaled.c1;
+  EXPECT_EQ(cv::norm(stylize(img, scaled).image, stylize(img, given).image, cv::NORM_INF), 0.0);
+}
+
+TEST(PortraitFilter, StylesDifferAndSketchIsGrey) {
+  cv::Mat colour;
+  cv::cvtColor(soft_step(), colour, cv::COLOR_GRAY2BGR);
+  colour.col(5).setTo(cv::Scalar(10, 60, 120));
+  const cv::Mat sketch = stylize(colour, portrait_style(PortraitStyle::kSketch)).image;
+  std::vector<cv::Mat> bgr;
+  cv::split(sketch, bgr);
+  EXPECT_EQ(cv::norm(bgr[0], bgr[1], cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(bgr[1], bgr[2], cv::NORM_INF), 0.0);
+  EXPECT_EQ(portrait_style(portrait_style_from_string("portrait")).c2, PortraitOptions{}.c2);
+  EXPECT_GT(cv::norm(stylize(colour, portrait_style(PortraitStyle::kSoft)).image,
+                     stylize(colour, portrait_style(PortraitStyle::kPortrait)).image, cv::NORM_INF),
+            2.0);
+}
+
+// Weber contrast: an edge from 0.2 to 0.4 counts as much as one from 0.4 to 0.8 (a dark face's
+// outlines are not flattened as texture); in absolute units it is half.
+TEST(LongEdges, RelativeStrengthSeesContrastRatios) {
+  auto peak = [](double a, double b, bool relative) {
+    cv::Mat u(64, 64, CV_32F, cv::Scalar(a));
+    u.colRange(32, 64).setTo(b);
+    LongEdgeOptions o;
+    o.relative = relative;
+    double most = 0;
+    cv::minMaxLoc(detect_long_edges(u, o).strength.row(32), nullptr, &most);
+    return most;
+  };
+  EXPECT_NEAR(peak(0.2, 0.4, true) / peak(0.4, 0.8, true), 1.0, 0.1);
+  EXPECT_NEAR(peak(0.2, 0.4, false) / peak(0.4, 0.8, false), 0.5, 0.03);
 }

@@ -12,6 +12,11 @@ struct LongEdgeOptions {
   double blur_sigma = 1.0;    // pre-smoothing of the luminance, px
   double tensor_sigma = 1.5;  // smoothing of the structure tensor (orientation), px
   int length_passes = 3;      // the tangent integration reaches about 2^passes px each way
+  // Weber contrast: e' divided by the local brightness (the luminance blurred over 8 px, at least
+  // 0.15) and times 0.5, so that an edge on dark skin counts as much as the same contrast on
+  // light skin (with absolute gradients a dark face's outlines fell below sigma and were
+  // flattened). false: e' in absolute luminance units, as eq 14 writes it.
+  bool relative = true;
   void validate() const;
 };
 

@@ -38,6 +38,10 @@ struct PortraitOptions {
   double c2 = 2.5;      // contrast exaggeration of long edges, >= 1
   double sigma = 0.03;  // abstraction: edges with e' well below sigma lose their gradient
   bool grey = false;    // a grey portrait (the filtered luma alone)
+  // c1 holds for a picture of this many pixels and is scaled by reference / pixels for another,
+  // so that the data term reaches as far across the picture (1 / sqrt(c1) px at the reference):
+  // a 320 x 243 face is not tied more loosely to its tone than a 1 MP one. 0: c1 as given.
+  double reference_pixels = 1e6;
   // Halo guard: each solved pixel is kept within the input's range over (2 r + 1)^2 pixels around
   // it (plus 2 grey levels), where eq 14's exaggerated steps would overshoot. 0: off, the raw
   // eq 14 with its halos.
