@@ -23,8 +23,8 @@ mien_unit_tests(mien_portrait_tests portrait mien::portrait)
 mien_unit_tests(mien_tools_tests tools mien_cli)
 
 add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
-  data/test_fap_data.cpp data/test_mu_data.cpp data/test_texture_data.cpp)
-target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap GTest::gtest_main)
+  data/test_fap_data.cpp data/test_mu_data.cpp data/test_texture_data.cpp data/test_portrait_data.cpp)
+target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap mien::stylize GTest::gtest_main)
 gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.asm_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_asm_tools.sh

@@ -9,7 +9,7 @@ namespace mien::stylize {
 namespace {
 
 constexpr double kBrightnessBlur = 8.0;  // px: the local brightness of relative strength
-constexpr double kDarkest = 0.15;  // its floor: noise in black hair is not raised beyond 3.3x
+constexpr double kDarkest = 0.15;        // its floor: noise in black hair is not raised beyond 3.3x
 
 }  // namespace
 

@@ -137,8 +137,10 @@ TEST(PortraitFilter, TheToneIsKept) {
   cv::Mat noise(img.size(), CV_8UC1);
   cv::randu(noise, 0, 20);
   img += noise;
-  for (PortraitStyle style : {PortraitStyle::kSoft, PortraitStyle::kPortrait, PortraitStyle::kSketch})
-    EXPECT_LE(std::abs(cv::mean(stylize(img, portrait_style(style)).image)[0] - cv::mean(img)[0]), 1.0)
+  for (PortraitStyle style :
+       {PortraitStyle::kSoft, PortraitStyle::kPortrait, PortraitStyle::kSketch})
+    EXPECT_LE(std::abs(cv::mean(stylize(img, portrait_style(style)).image)[0] - cv::mean(img)[0]),
+              1.0)
         << to_string(style);
 }
 
