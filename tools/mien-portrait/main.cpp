@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -15,7 +14,6 @@
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "../common/sheet.hpp"
-#include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
