@@ -45,6 +45,11 @@ done
 check "eval warp with two almost equal mu ends" 0 "" -- timeout 60 "$tools/mien-eval" warp \
   --set "$work/set" --learn --mu 1,1.0000000000000002 --out "$work/ew" -q
 
+# Valid YAML that OpenCV 4.6's parser still looped on, past the libyaml check (found by fuzzing).
+printf '%%YAML:1.0\n---%%YAML:1.0\n-\n--\n' >"$work/hang2.yml"
+check "a model with a document marker and a directive ends" 1 "'---' followed by text" -- \
+  timeout 20 "$tools/mien-asm-fit" --model "$work/hang2.yml" --out "$work/o_hang2" "$sample"
+
 # --- The dlib XML reader: part indices that overflowed an int or asked for 16 GB.
 for index in 2147483647 1000000000; do
   cat >"$work/parts_$index.xml" <<EOF

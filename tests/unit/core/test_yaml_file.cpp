@@ -89,4 +89,31 @@ TEST(YamlSyntax, HostileBytesAreRefusedBeforeOpenCvSeesThem) {
   EXPECT_NO_THROW(mien::check_yaml_syntax(write_sample(dir, 1)));
 }
 
+// Valid YAML that OpenCV 4.6 still loops on (found by fuzzing after the libyaml check): a document
+// marker followed by a directive. Lines OpenCV's own files never hold are refused.
+TEST(YamlSyntax, OnlyTheSubsetOpenCvParsesPasses) {
+  const std::string dir = mien::test::temp_dir("yaml_subset");
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"%YAML:1.0\n---%YAML:1.0\n-\n--\n", ":2: not valid here: '---' followed by text"},
+      {"%YAML:1.0\n%TAG ! tag:x,2026:\n---\na: 1\n",
+       ":2: not valid here: a directive after the first line"},
+      {"%YAML:1.0\n--- a\n", ":2: not valid here: '---' followed by text"}};
+  for (const auto& [text, message] : refused) {
+    const std::string path = dir + "/refused.yml";
+    std::ofstream(path) << text;
+    try {
+      mien::check_yaml_syntax(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const mien::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + message), std::string::npos) << e.what();
+    }
+  }
+  const std::string ok = dir + "/ok.yml";
+  std::ofstream(ok) << "%YAML:1.0\n--- # the document\na: 1\n...\n";
+  EXPECT_NO_THROW(mien::check_yaml_syntax(ok));
+  for (const char* scheme : {"ibug68", "ibug68-extended", "xm2vts68"})
+    EXPECT_NO_THROW(mien::check_yaml_syntax(std::string(MIEN_SOURCE_DIR) + "/models/schemes/" +
+                                            scheme + ".yml"));
+}
+
 }  // namespace
