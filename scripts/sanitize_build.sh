@@ -18,7 +18,8 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\
   rm -rf "$build"
 fi
 CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_TOOLS=ON -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
+  -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS=OFF -DMIEN_BUILD_TOOLS=ON \
+  -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
 if [ $# -gt 0 ]; then
   cmake --build "$build" -j "$(nproc)" --target "$@" >/dev/null
 else

@@ -22,10 +22,18 @@ mien_unit_tests(mien_stylize_tests stylize mien::stylize)
 mien_unit_tests(mien_portrait_tests portrait mien::portrait)
 mien_unit_tests(mien_tools_tests tools mien_cli)
 
-add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
-  data/test_fap_data.cpp data/test_mu_data.cpp data/test_texture_data.cpp data/test_portrait_data.cpp)
-target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap mien::stylize GTest::gtest_main)
-gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+# The real-data tests (label data; they skip without MIEN_DATA). The sanitizer tree leaves them
+# out (scripts/sanitize_build.sh): they are too slow under ASan, and not compiling them there
+# keeps CI short.
+option(MIEN_BUILD_DATA_TESTS "Build the real-data tests" ON)
+if(MIEN_BUILD_DATA_TESTS)
+  add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
+    data/test_fap_data.cpp data/test_mu_data.cpp data/test_texture_data.cpp
+    data/test_portrait_data.cpp)
+  target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap mien::stylize
+    GTest::gtest_main)
+  gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+endif()
 
 add_test(NAME cli.asm_tools COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_asm_tools.sh
   $<TARGET_FILE_DIR:mien-asm-fit> ${CMAKE_SOURCE_DIR})
@@ -45,4 +53,6 @@ set_tests_properties(cli.options_doc PROPERTIES LABELS cli TIMEOUT 120)
 
 add_test(NAME data.experiments COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/test_experiments.sh
   $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
-set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600)
+# The longest test (about 2 minutes) starts first, so that the others run beside it rather than
+# after it (a clean build has no timing history for ctest to order by).
+set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600 COST 10000)
