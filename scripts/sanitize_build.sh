@@ -4,6 +4,8 @@
 # scripts/fuzz.sh (the libFuzzer harnesses) use: with clang the libraries are compiled once, with
 # -fsanitize=fuzzer-no-link,address,undefined (MIEN_FUZZ), and the tests, tools and harnesses link
 # them. Without clang, gcc builds it with MIEN_SANITIZE and there are no harnesses.
+# The real-data tests are left out unless MIEN_SANITIZE_DATA_TESTS=ON (scripts/test.sh --sanitize
+# --all).
 # usage: scripts/sanitize_build.sh [TARGET...]   (no target: everything)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,7 +20,7 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\
   rm -rf "$build"
 fi
 CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS=OFF -DMIEN_BUILD_TOOLS=ON \
+  -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS="${MIEN_SANITIZE_DATA_TESTS:-OFF}" -DMIEN_BUILD_TOOLS=ON \
   -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
 if [ $# -gt 0 ]; then
   cmake --build "$build" -j "$(nproc)" --target "$@" >/dev/null
