@@ -25,7 +25,6 @@ class Bytes {
     for (int i = n - 1; i >= 0; --i) v = (v << 8) | data_[pos + i];
     return v;
   }
-  std::size_t size() const { return size_; }
 
  private:
   const unsigned char* data_;

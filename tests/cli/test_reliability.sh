@@ -31,7 +31,6 @@ map_pts() {  # map_pts OUT XEXPR YEXPR
 }
 
 # --- Hangs: plot axes so small that the tick loop never ended.
-printf 'image,nme\na,0\n' >/dev/null
 mkdir -p "$work/truth" "$work/pred"
 cp "$sample" "$work/truth/a.png" && cp "$base" "$work/truth/a.pts" && cp "$base" "$work/pred/a.pts"
 check "eval landmarks with a tiny CED axis ends" 0 "" -- timeout 30 "$tools/mien-eval" landmarks \

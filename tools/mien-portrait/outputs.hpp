@@ -20,7 +20,7 @@ std::vector<std::string> output_names(const std::vector<std::string>& expression
 // replaces the folder whole, and must not take a user's file with it.
 void check_replaceable(const std::string& dir, const std::vector<std::string>& names);
 
-// Where the landmarks came from and the stages' times, for report.json and the progress line.
+// The input and where its landmarks came from, for report.json.
 struct RunFacts {
   std::string input;
   std::string landmarks;
