@@ -5,7 +5,7 @@ option(MIEN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MIEN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" OFF)
 option(MIEN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(MIEN_BUILD_TOOLS "Build the command-line tools" ON)
-# The libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh builds them in build-fuzz/).
+# The libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh builds them in build-asan/).
 option(MIEN_FUZZ "Build the libraries for fuzzing and the harnesses of tests/fuzz" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -24,7 +24,7 @@ if(MIEN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MIEN_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

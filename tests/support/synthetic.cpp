@@ -53,6 +53,11 @@ std::string data_root() {
   return d ? d : "";
 }
 
+const shape::Scheme& ibug68() {
+  static const shape::Scheme s = shape::find_scheme("ibug68");
+  return s;
+}
+
 shape::Shape face68(double cx, double cy) {
   std::vector<std::pair<double, double>> p;
   for (int i = 0; i <= 16; ++i) {  // jaw: the lower half of an ellipse

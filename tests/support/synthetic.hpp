@@ -22,6 +22,8 @@ std::string temp_dir(const std::string& name);
 // A frontal 68-point face in the ibug68 order, drawn from simple curves: eye corners 88 px apart,
 // mouth 50 px wide, centred at (cx, cy), y down.
 shape::Shape face68(double cx = 200, double cy = 200);
+// The shipped ibug68 scheme, loaded once.
+const shape::Scheme& ibug68();
 // $MIEN_DATA, or "" when the data tests must skip.
 std::string data_root();
 

@@ -44,9 +44,10 @@ TrainResult train_patch_model(const StarSet& set) {
   return train(set.entries, mien::test::ring_scheme(kPoints), star_options(DescriptorKind::kPatch));
 }
 
-class AsmOnStars : public ::testing::TestWithParam<DescriptorKind> {};
-
 }  // namespace
+
+// Outside the anonymous namespace: gtest derives the test classes from it (-Wsubobject-linkage).
+class AsmOnStars : public ::testing::TestWithParam<DescriptorKind> {};
 
 TEST_P(AsmOnStars, SearchConvergesOnDrawnCorners) {
   const StarSet train_set = make_star_set("stars_train", 40, 1);

@@ -29,11 +29,6 @@ cv::Mat test_image(cv::Size size) {
   return m;
 }
 
-const shape::Scheme& ibug68() {
-  static const shape::Scheme s = shape::find_scheme("ibug68");
-  return s;
-}
-
 }  // namespace
 
 TEST(Mesh, CoversTheImageWithPositiveTriangles) {
@@ -142,7 +137,7 @@ TEST(Mesh, FoldOverIsCaughtAndLimited) {
       warp_piecewise_affine(cv::Mat(400, 400, CV_8UC3, cv::Scalar::all(9)), mesh, to);
   EXPECT_FALSE(w.folded.empty());
   // The synthesis shortens the move until nothing folds.
-  const Synthesis s = synthesise_expression(test_image({400, 400}), ibug68(), face, folded);
+  const Synthesis s = synthesise_expression(test_image({400, 400}), test::ibug68(), face, folded);
   EXPECT_GT(s.folded, 0);
   EXPECT_LT(s.step, 1.0);
   EXPECT_TRUE(folded_triangles(s.mesh, moved_vertices(s.mesh, s.shape)).empty());
@@ -162,8 +157,8 @@ TEST(Mouth, OpenedMouthIsShadedNotStretched) {
   for (int i : {55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 10);
   SynthesisOptions plain;
   plain.fill_mouth = false;
-  const Synthesis stretched = synthesise_expression(img, ibug68(), face, open, plain);
-  const Synthesis shaded = synthesise_expression(img, ibug68(), face, open);
+  const Synthesis stretched = synthesise_expression(img, test::ibug68(), face, open, plain);
+  const Synthesis shaded = synthesise_expression(img, test::ibug68(), face, open);
   EXPECT_TRUE(shaded.mouth.applied);
   EXPECT_TRUE(shaded.mouth.cavity);
   EXPECT_GT(shaded.mouth.shaded_pixels, 100);
@@ -200,13 +195,14 @@ TEST(ImageSimilarity, IdenticalNoisyAndMasked) {
 TEST(Mouth, CrossedInnerLipsAreMadeToMeet) {
   const shape::Shape face = test::face68();
   // Unchanged when the lips do not cross.
-  EXPECT_EQ((uncross_inner_lips(ibug68(), face).points() - face.points()).cwiseAbs().maxCoeff(),
-            0.0);
+  EXPECT_EQ(
+      (uncross_inner_lips(test::ibug68(), face).points() - face.points()).cwiseAbs().maxCoeff(),
+      0.0);
   // The upper inner lip 3 px below the lower one (as fitted closed mouths often are).
   shape::Shape crossed = face;
   for (int i : {61, 62, 63}) crossed.set(i, face.x(i), 243);
   for (int i : {65, 66, 67}) crossed.set(i, face.x(i), 240);
-  const shape::Shape fixed = uncross_inner_lips(ibug68(), crossed);
+  const shape::Shape fixed = uncross_inner_lips(test::ibug68(), crossed);
   for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) {
     EXPECT_LE(fixed.y(up), fixed.y(low) + 1e-9) << up;
     EXPECT_NEAR(fixed.y(up), 241.5, 0.6) << up;  // they meet in the middle
@@ -228,7 +224,7 @@ TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   shape::Shape open = face;
   for (int i : {61, 62, 63}) open.set(i, face.x(i), face.y(i) - 4);
   for (int i : {65, 66, 67}) open.set(i, face.x(i), face.y(i) + 10);
-  const Synthesis s = synthesise_expression(img, ibug68(), face, open);
+  const Synthesis s = synthesise_expression(img, test::ibug68(), face, open);
   EXPECT_FALSE(s.mouth.applied);
   EXPECT_GE(s.mouth.teeth_fraction, 0.12);
 }
@@ -240,7 +236,8 @@ TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
   target.set(30, face.x(30), face.y(30) + 120);
   target.set(48, face.x(48) - 4, face.y(48));
   target.set(54, face.x(54) + 4, face.y(54));
-  const Synthesis local = synthesise_expression(test_image({400, 400}), ibug68(), face, target);
+  const Synthesis local =
+      synthesise_expression(test_image({400, 400}), test::ibug68(), face, target);
   EXPECT_GT(local.folded, 0);
   EXPECT_LT(local.fraction[30], 1.0);
   EXPECT_EQ(local.fraction[48], 1.0);  // far from the fold: moved in full
@@ -254,7 +251,8 @@ TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
   // The first sessions' global rule shortens every point's move alike.
   SynthesisOptions global;
   global.fold_limit = FoldLimit::kGlobal;
-  const Synthesis g = synthesise_expression(test_image({400, 400}), ibug68(), face, target, global);
+  const Synthesis g =
+      synthesise_expression(test_image({400, 400}), test::ibug68(), face, target, global);
   EXPECT_LT(g.fraction[48], 1.0);
   EXPECT_DOUBLE_EQ(g.fraction[48], g.fraction[30]);
   // The rest of the face at full strength: the local limit keeps more of the move in all.

@@ -22,11 +22,6 @@ using namespace mien::fap;
 
 namespace {
 
-const shape::Scheme& ibug68() {
-  static const shape::Scheme s = shape::find_scheme("ibug68");
-  return s;
-}
-
 // A smooth skin-like photo: no edges, so that resampling twice changes little.
 cv::Mat smooth_photo() {
   cv::Mat m(400, 400, CV_8UC3);
@@ -72,7 +67,7 @@ SyntheticSet synthetic_set() {
     const shape::Shape n = closed_mouth(centres[k][0], centres[k][1]);
     const shape::Shape x = opened(n);
     const cv::Mat neutral = smooth_photo();
-    cv::Mat expressed = synthesise_expression(neutral, ibug68(), n, x, plain).image;
+    cv::Mat expressed = synthesise_expression(neutral, test::ibug68(), n, x, plain).image;
     const cv::Point cheek(int(centres[k][0] + kCheek.x), int(centres[k][1] + kCheek.y));
     cv::Mat patch(expressed.size(), CV_8U, cv::Scalar(0));
     cv::circle(patch, cheek, 12, cv::Scalar(255), cv::FILLED);
@@ -94,7 +89,7 @@ FapTable textured_table() {
   const SyntheticSet set = synthetic_set();
   LearnOptions lo;
   lo.fapu = FapuMode::kPixels;
-  FapTable table = learn_fap_table(ibug68(), set.shapes, lo);
+  FapTable table = learn_fap_table(test::ibug68(), set.shapes, lo);
   learn_textures(table, set.photos);
   return table;
 }
@@ -131,9 +126,10 @@ TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
   const cv::Mat photo = smooth_photo();
   SynthesisOptions plain;
   plain.fill_mouth = false;
-  const Synthesis geometry = synthesise_expression(photo, ibug68(), face, target, plain);
+  const Synthesis geometry = synthesise_expression(photo, test::ibug68(), face, target, plain);
   const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
-  const Synthesis shaded = synthesise_expression(photo, ibug68(), face, target, plain, &ratio);
+  const Synthesis shaded =
+      synthesise_expression(photo, test::ibug68(), face, target, plain, &ratio);
   EXPECT_GT(shaded.ratio_pixels, 100);
   const cv::Point cheek(int(210 + kCheek.x), int(190 + kCheek.y));
   // The luma is scaled by the ratio; the colour differences stay.
@@ -146,7 +142,7 @@ TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
 
   // The mouth: the learned interior fills the new opening, and only it (plus its blend band).
   const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
-  const Synthesis filled = synthesise_expression(photo, ibug68(), face, target, {}, &mouth);
+  const Synthesis filled = synthesise_expression(photo, test::ibug68(), face, target, {}, &mouth);
   EXPECT_TRUE(filled.mouth.learned);
   const cv::Point centre(int(std::lround(target.x(66))),
                          int(std::lround((target.y(62) + target.y(66)) / 2)));
@@ -175,14 +171,14 @@ TEST(Texture, ARatioOfOnesChangesNothing) {
   plain.fill_mouth = false;
   const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
   const cv::Mat photo = smooth_photo();
-  const Synthesis a = synthesise_expression(photo, ibug68(), face, target, plain);
-  const Synthesis b = synthesise_expression(photo, ibug68(), face, target, plain, &ratio);
+  const Synthesis a = synthesise_expression(photo, test::ibug68(), face, target, plain);
+  const Synthesis b = synthesise_expression(photo, test::ibug68(), face, target, plain, &ratio);
   EXPECT_EQ(b.ratio_pixels, 0);
   EXPECT_EQ(cv::norm(a.image, b.image, cv::NORM_INF), 0.0);
   // And a constant photo stays constant through the whole synthesis without a mouth fill.
   const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(90, 120, 200));
-  EXPECT_EQ(cv::norm(synthesise_expression(flat, ibug68(), face, target, plain, &ratio).image, flat,
-                     cv::NORM_INF),
+  EXPECT_EQ(cv::norm(synthesise_expression(flat, test::ibug68(), face, target, plain, &ratio).image,
+                     flat, cv::NORM_INF),
             0.0);
 }
 
@@ -238,7 +234,7 @@ TEST(Texture, AsymmetricExpressionsStayAsymmetric) {
   for (LearnRule rule : {LearnRule::kMeanShape, LearnRule::kPaired}) {
     LearnOptions lo;
     lo.rule = rule;
-    const FapTable t = learn_fap_table(ibug68(), set, lo);
+    const FapTable t = learn_fap_table(test::ibug68(), set, lo);
     const ExpressionTable& w = t.find("wink");
     EXPECT_GT(w.ty[43], 0.1);
     EXPECT_GT(w.ty[44], 0.1);
