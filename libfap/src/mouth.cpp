@@ -239,7 +239,7 @@ cv::Scalar fill_tone(bool cavity, const MouthRegion& m, const cv::Mat& photo,
 
 // A learned interior (texture_apply.hpp) in the mouth's box, and the face luma it is scaled by.
 struct Interior {
-  FrameWarp colour;  // colour / face luma; empty when none was learned
+  FrameWarp colour;  // colour / the reference luma (interior_luma); empty when none was learned
   double luma = 0;
 };
 
@@ -323,7 +323,7 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   Interior interior;
   if (learned) {
     interior.colour = interior_in_photo(mesh, expressed, *texture, m.box);
-    interior.luma = face_luma(photo, neutral);
+    interior.luma = interior_luma(texture->interior_reference, photo, scheme, neutral);
     r.learned = true;
   }
   shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity, interior);

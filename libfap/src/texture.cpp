@@ -1,5 +1,6 @@
 #include "mien/fap/texture.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "mien/core/error.hpp"
@@ -32,6 +33,44 @@ double face_luma(const cv::Mat& photo, const shape::Shape& face) {
   cv::fillConvexPoly(mask, hull, cv::Scalar(255));
   const cv::Scalar m = cv::mean(photo(box), mask);
   return photo.channels() >= 3 ? 0.114 * m[0] + 0.587 * m[1] + 0.299 * m[2] : m[0];
+}
+
+double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const shape::Shape& face) {
+  if (photo.empty() || face.empty()) throw InvalidArgument("eye_white_luma: empty photo or face");
+  cv::Mat grey;
+  if (photo.channels() >= 3)
+    cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = photo;
+  std::vector<uchar> values;
+  for (const auto& c : scheme.contours) {
+    if (c.name != "right_eye" && c.name != "left_eye") continue;
+    std::vector<cv::Point> poly;
+    for (int i : c.points) {
+      if (i < 0 || i >= face.size())
+        throw InvalidArgument("eye_white_luma: the scheme does not fit the face");
+      poly.emplace_back(int(std::clamp(face.x(i), -1e6, 1e6)),
+                        int(std::clamp(face.y(i), -1e6, 1e6)));
+    }
+    const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (box.area() == 0) continue;
+    cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
+    for (auto& p : poly) p -= box.tl();
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
+    for (int y = 0; y < box.height; ++y)
+      for (int x = 0; x < box.width; ++x)
+        if (mask.at<uchar>(y, x)) values.push_back(grey.at<uchar>(y + box.y, x + box.x));
+  }
+  if (values.size() < 12) return face_luma(photo, face);
+  const auto k = values.begin() + std::ptrdiff_t(0.8 * double(values.size() - 1));
+  std::nth_element(values.begin(), k, values.end());
+  return double(*k);
+}
+
+double interior_luma(InteriorReference reference, const cv::Mat& photo, const shape::Scheme& scheme,
+                     const shape::Shape& face) {
+  return reference == InteriorReference::kEyeWhites ? eye_white_luma(photo, scheme, face)
+                                                    : face_luma(photo, face);
 }
 
 }  // namespace mien::fap

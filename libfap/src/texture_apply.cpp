@@ -30,6 +30,7 @@ TextureRequest texture_request(const FapTable& table, const std::string& express
   if (!t || mode == TextureMode::kNone) return r;
   r.frame = &table.textures.frame;
   r.texture = t;
+  r.interior_reference = table.textures.interior_reference;
   r.canonical = r.frame->to_pixels(canonical_expression(table, table.find(expression)));
   r.strength = 0.5 * (mu.mu_x + mu.mu_y);
   r.ratio = (mode == TextureMode::kAll || mode == TextureMode::kRatio) && !t->log_ratio.empty();

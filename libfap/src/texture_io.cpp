@@ -53,6 +53,9 @@ void write_textures(cv::FileStorage& fs, const TextureModel& t) {
      << "{";
   fs << "x0" << t.frame.x0 << "y0" << t.frame.y0 << "scale" << t.frame.scale << "width"
      << t.frame.size.width << "height" << t.frame.size.height;
+  // Absent in tables written before it: their interiors are relative to the face's mean luma.
+  fs << "interior_reference"
+     << (t.interior_reference == InteriorReference::kEyeWhites ? "eye_whites" : "face");
   fs << "expressions"
      << "[";
   for (const auto& e : t.expressions) {
@@ -86,6 +89,16 @@ TextureModel read_textures(const cv::FileNode& node, const std::string& path) {
       !std::isfinite(t.frame.y0))
     throw FormatError(path + ": the texture frame's origin or scale is out of range");
   t.frame.size = cv::Size(side(r, "width"), side(r, "height"));
+  t.interior_reference = InteriorReference::kFace;
+  if (!node["interior_reference"].empty()) {
+    const std::string ref = r.str("interior_reference");
+    if (ref == "eye_whites")
+      t.interior_reference = InteriorReference::kEyeWhites;
+    else if (ref != "face")
+      throw FormatError(path +
+                        ": key 'textures.interior_reference' must be eye_whites or face, not '" +
+                        ref + "'");
+  }
   const cv::FileNode list = r.node("expressions");
   if (!list.isSeq()) throw FormatError(path + ": key 'textures.expressions' must be a list");
   for (const auto& item : list) {

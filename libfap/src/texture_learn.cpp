@@ -166,7 +166,7 @@ PairTexture pair_texture(const FapTable& table, const Canvas& canvas, const Text
       cv::cvtColor(wx.image(canvas.interior), g, cv::COLOR_GRAY2BGR);
       g.convertTo(colour, CV_32FC3);
     }
-    t.interior = colour / std::max(1.0, face_luma(neutral.photo, neutral.shape));
+    t.interior = colour / std::max(1.0, eye_white_luma(neutral.photo, table.scheme, neutral.shape));
   }
   return t;
 }

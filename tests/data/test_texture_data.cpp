@@ -70,7 +70,7 @@ TEST(TextureData, LondonHappyLooksMoreLikeTheRealSmile) {
   const auto a = appearance(root + "/london");
   const auto [textured, geometry] = a.at("happy");
   EXPECT_LT(textured, geometry);
-  EXPECT_LT(textured, 0.92);  // measured 0.895 (geometry alone 0.928)
+  EXPECT_LT(textured, 0.92);  // measured 0.879 (geometry alone 0.928), 2026-12-15
 }
 
 TEST(TextureData, YaleExpressionsLookMoreLikeTheRealOnes) {

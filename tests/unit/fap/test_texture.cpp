@@ -112,10 +112,10 @@ TEST(Texture, LearnsTheKnownRatioAndInterior) {
   // Elsewhere on the face the geometry cancels: no change.
   const cv::Point other(int(std::lround((40 * units - f.x0) * f.scale)), cheek.y);
   EXPECT_NEAR(t.log_ratio.at<float>(other), 0.0, 0.01);
-  // The interior: light grey over the subject's face luma.
+  // The interior: light grey over the subject's eye-white luma.
   ASSERT_FALSE(t.interior.empty());
   const cv::Vec3f mid = t.interior.at<cv::Vec3f>(t.interior.rows / 2, t.interior.cols / 2);
-  const double luma = face_luma(smooth_photo(), closed_mouth(200, 200));
+  const double luma = eye_white_luma(smooth_photo(), test::ibug68(), closed_mouth(200, 200));
   EXPECT_NEAR(mid[1] * luma, 210.0, 12.0);
 }
 
@@ -204,6 +204,7 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
   EXPECT_LE(cv::norm(a.log_ratio, b.log_ratio, cv::NORM_INF), 1.0 / 4096 + 1e-6);
   EXPECT_LE(cv::norm(a.interior, b.interior, cv::NORM_INF), 1.0 / 64 + 1e-6);
   EXPECT_EQ(a.interior_box, b.interior_box);
+  EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhites);
 
   std::ifstream in(path);
   std::stringstream text;
@@ -217,6 +218,51 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
     FAIL() << "a texture of 99999999 columns was accepted";
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  }
+}
+
+// A table written before the interior_reference key existed keeps its meaning (relative to the
+// face's luma); an unknown reference is refused.
+TEST(Texture, TablesWithoutAnInteriorReferenceAreRelativeToTheFace) {
+  const std::string dir = test::temp_dir("texture_reference");
+  save_fap_table(dir + "/table.yml", textured_table());
+  std::ifstream in(dir + "/table.yml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::regex key("\n   interior_reference: [a-z_]+");
+  ASSERT_TRUE(std::regex_search(text.str(), key));
+  std::ofstream(dir + "/old.yml") << std::regex_replace(text.str(), key, "");
+  EXPECT_EQ(load_fap_table(dir + "/old.yml").textures.interior_reference, InteriorReference::kFace);
+  std::ofstream(dir + "/bad.yml") << std::regex_replace(text.str(), key,
+                                                        "\n   interior_reference: teeth");
+  try {
+    load_fap_table(dir + "/bad.yml");
+    FAIL() << "an unknown interior reference was accepted";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("interior_reference"), std::string::npos) << e.what();
+  }
+}
+
+// The eye whites' luma does not follow the skin: two faces of different skin with the same eye
+// whites (each eye a third dark iris) give the same reference; without eye contours it is the
+// face's mean luma.
+TEST(Texture, EyeWhiteLumaIsTheEyeWhitesNotTheSkin) {
+  const shape::Shape face = test::face68();
+  for (int skin : {60, 190}) {
+    cv::Mat photo(400, 400, CV_8UC3, cv::Scalar(skin, skin, skin));
+    for (int first : {36, 42}) {
+      std::vector<cv::Point> eye;
+      for (int i = first; i < first + 6; ++i)
+        eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
+      cv::fillConvexPoly(photo, eye, cv::Scalar(215, 215, 215));
+      const cv::Rect box = cv::boundingRect(eye);
+      cv::circle(photo, (box.tl() + box.br()) / 2, box.height / 2, cv::Scalar(40, 40, 40),
+                 cv::FILLED);
+    }
+    EXPECT_NEAR(eye_white_luma(photo, test::ibug68(), face), 215.0, 1.0) << "skin " << skin;
+    shape::Scheme no_eyes = test::ibug68();
+    no_eyes.contours.clear();
+    EXPECT_DOUBLE_EQ(eye_white_luma(photo, no_eyes, face), face_luma(photo, face));
   }
 }
 

@@ -49,21 +49,36 @@ struct ExpressionTexture {
   // frame.size, CV_32F: the mean log luma ratio, smoothed, 0 (no change) outside the face and
   // inside the inner lips.
   cv::Mat log_ratio;
-  // The interior in the box of the canonical inner lips: CV_32FC3 colour / face luma of the
-  // subject (face_luma); empty when no pair has an open mouth.
+  // The interior in the box of the canonical inner lips: CV_32FC3 colour / the subject's
+  // reference luma (interior_luma); empty when no pair has an open mouth.
   cv::Rect interior_box;
   cv::Mat interior;
 };
 
+// What a mouth interior is measured against (the tables' key textures.interior_reference; tables
+// written before 2026-12-15 have none and are read as kFace, relative to face_luma).
+enum class InteriorReference { kFace, kEyeWhites };
+
 struct TextureModel {
   TextureFrame frame;
   std::vector<ExpressionTexture> expressions;
+  InteriorReference interior_reference = InteriorReference::kEyeWhites;
   bool empty() const { return expressions.empty(); }
   const ExpressionTexture* find(const std::string& name) const;  // null when absent
 };
 
-// The mean luma (8-bit units) of `photo` over the convex hull of `face`: what a mouth interior is
-// measured against. Throws InvalidArgument for an empty photo or a hull outside it.
+// The mean luma (8-bit units) of `photo` over the convex hull of `face`. Throws InvalidArgument
+// for an empty photo or a hull outside it.
 double face_luma(const cv::Mat& photo, const shape::Shape& face);
+
+// The luma of the eye whites: the 80th percentile of the luma inside the scheme's right_eye and
+// left_eye contours (face_luma where the scheme has none or they cover fewer than 12 pixels).
+// Teeth are lit like the eye whites and, unlike the skin, are about as light on every face: an
+// interior measured against the face's mean luma came out grey on dark skin.
+double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const shape::Shape& face);
+
+// The luma a mouth interior is relative to, in `photo`.
+double interior_luma(InteriorReference reference, const cv::Mat& photo, const shape::Scheme& scheme,
+                     const shape::Shape& face);
 
 }  // namespace mien::fap

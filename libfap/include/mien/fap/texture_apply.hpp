@@ -22,6 +22,7 @@ struct TextureRequest {
   std::vector<cv::Point2d> canonical;          // the canonical expression shape, texture pixels
   double strength = 1.0;                       // the log ratio's factor: mu
   bool ratio = false, interior = false;
+  InteriorReference interior_reference = InteriorReference::kEyeWhites;
 };
 
 // What `mode` asks of the table's texture of `expression` at `mu` (strength (mu_x + mu_y) / 2).
