@@ -36,8 +36,31 @@ find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# Where the shipped schemes, models and cascades are looked up when no path is given.
+# Where the shipped schemes, models and cascades are looked up when no path is given: an
+# installation's share/mien first (mien/core/shipped_files.hpp), else this source tree.
 set(MIEN_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+include(GNUInstallDirs)
+# Shared libraries by default: what an installation, pkg-config and the Python module need (a
+# static libmien_asm would bring Ceres' whole link line to every consumer). The sanitizer tree
+# builds them static.
+option(BUILD_SHARED_LIBS "Build the mien libraries as shared objects" ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Installed programs and libraries find the installed libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The commit `--version` reports (mien/core/version.hpp); configuring again after a commit or a
+# checkout updates it.
+find_package(Git QUIET)
+set(MIEN_GIT_COMMIT unknown)
+if(GIT_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --abbrev=7
+                  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" OUTPUT_VARIABLE MIEN_GIT_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  foreach(f HEAD logs/HEAD index)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${f}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${f}")
+    endif()
+  endforeach()
+endif()
 set(MIEN_CASCADE_DIR "/usr/share/opencv4/haarcascades" CACHE PATH "OpenCV Haar cascade folder")
 
 add_subdirectory(libcore)
@@ -48,6 +71,7 @@ add_subdirectory(libportrait)
 if(MIEN_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+include(cmake/install.cmake)
 if(MIEN_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

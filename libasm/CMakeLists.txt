@@ -24,9 +24,9 @@ add_library(mien_asm
   src/working_frame.cpp)
 
 add_library(mien::asm ALIAS mien_asm)
-target_include_directories(mien_asm PUBLIC include)
+target_include_directories(mien_asm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mien_asm
   PUBLIC mien::core opencv_core opencv_imgproc opencv_objdetect Eigen3::Eigen
   PRIVATE opencv_imgcodecs Ceres::ceres tinyxml2::tinyxml2)
-target_compile_definitions(mien_asm PRIVATE
-  MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}" MIEN_CASCADE_DIR="${MIEN_CASCADE_DIR}")
+target_compile_definitions(mien_asm PRIVATE MIEN_CASCADE_DIR="${MIEN_CASCADE_DIR}")

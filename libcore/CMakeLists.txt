@@ -10,13 +10,26 @@ add_library(mien_core
   src/parallel.cpp
   src/png_check.cpp
   src/provenance.cpp
+  src/shipped_files.cpp
   src/staged_folder.cpp
   src/temp_cleanup.cpp
   src/text_lines.cpp
+  src/version.cpp
   src/yaml_file.cpp
   src/yaml_syntax.cpp)
 add_library(mien::core ALIAS mien_core)
-target_include_directories(mien_core PUBLIC include)
+set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MIEN_VERSION=\"${PROJECT_VERSION}\";MIEN_GIT_COMMIT=\"${MIEN_GIT_COMMIT}\"")
+# One file each (not batched in the unity build): a new commit recompiles only version.cpp.
+set_source_files_properties(src/version.cpp src/shipped_files.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_include_directories(mien_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Where an installation keeps share/mien, relative to its library and program folders
+# (shipped_files.hpp finds the shipped models from there, so an installed tree can move).
+file(RELATIVE_PATH lib_to_share "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/mien")
+file(RELATIVE_PATH bin_to_share "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/mien")
+set_source_files_properties(src/shipped_files.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MIEN_SOURCE_DIR=\"${MIEN_SOURCE_DIR}\";MIEN_LIB_TO_SHARE=\"${lib_to_share}\";MIEN_BIN_TO_SHARE=\"${bin_to_share}\"")
 # libyaml checks YAML syntax before OpenCV's parser sees a file (yaml_syntax.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
@@ -24,4 +37,4 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(ZLIB REQUIRED)
 target_link_libraries(mien_core
   PUBLIC opencv_core Eigen3::Eigen Threads::Threads
-  PRIVATE opencv_imgcodecs PkgConfig::YAML ZLIB::ZLIB)
+  PRIVATE opencv_imgcodecs PkgConfig::YAML ZLIB::ZLIB ${CMAKE_DL_LIBS})

@@ -20,5 +20,6 @@ add_library(mien_fap
   src/warp.cpp
   src/warp_evaluation.cpp)
 add_library(mien::fap ALIAS mien_fap)
-target_include_directories(mien_fap PUBLIC include)
+target_include_directories(mien_fap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mien_fap PUBLIC mien::asm mien::core opencv_core opencv_imgproc Eigen3::Eigen)

@@ -22,7 +22,7 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\
   rm -rf "$build"
 fi
 CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=OFF -DBUILD_SHARED_LIBS=OFF \
   -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS="${MIEN_SANITIZE_DATA_TESTS:-OFF}" -DMIEN_BUILD_TOOLS=ON \
   -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
 if [ $# -gt 0 ]; then

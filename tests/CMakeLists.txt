@@ -56,3 +56,8 @@ add_test(NAME data.experiments COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/tes
 # The longest test (about 2 minutes) starts first, so that the others run beside it rather than
 # after it (a clean build has no timing history for ctest to order by).
 set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600 COST 10000)
+
+# The installation: cmake --install into a temporary prefix and a consumer project built against it.
+add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh
+  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.install PROPERTIES LABELS cli TIMEOUT 300)

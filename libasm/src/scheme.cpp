@@ -6,6 +6,7 @@
 #include <set>
 
 #include "mien/core/error.hpp"
+#include "mien/core/shipped_files.hpp"
 #include "mien/core/yaml_file.hpp"
 #include "mien/core/yaml_syntax.hpp"
 
@@ -218,7 +219,7 @@ Scheme load_scheme(const std::string& path) {
 
 std::string shipped_scheme_dir() {
   if (const char* env = std::getenv("MIEN_SCHEME_DIR")) return env;
-  return std::string(MIEN_SOURCE_DIR) + "/models/schemes";
+  return shipped_root() + "/models/schemes";
 }
 
 Scheme find_scheme(const std::string& name_or_path) {

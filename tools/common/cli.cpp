@@ -15,7 +15,9 @@
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/memory_policy.hpp"
+#include "mien/core/shipped_files.hpp"
 #include "mien/core/temp_cleanup.hpp"
+#include "mien/core/version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,6 +25,7 @@ namespace mien::cli {
 
 void add_common_options(po::options_description& desc, CommonOptions& common) {
   desc.add_options()("help,h", "print this help and exit")(
+      "version", "print the version and the git commit it was built from, and exit")(
       "quiet,q", po::bool_switch(&common.quiet), "no progress output on stderr")(
       "threads", po::value<int>(&common.threads)->default_value(0),
       "worker threads (0: all cores)")(
@@ -43,6 +46,10 @@ bool parse(int argc, char** argv, const po::options_description& desc,
     po::store(parser.run(), vm);
     if (vm.count("help")) {
       std::cout << "usage: " << usage_line << "\n\n" << desc << "\n";
+      return false;
+    }
+    if (vm.count("version")) {
+      std::cout << version_line(program_name()) << "\n";
       return false;
     }
     if (vm.count("config")) {
@@ -136,7 +143,7 @@ void Progress::message(const std::string& line) const {
 
 std::string models_dir() {
   if (const char* env = std::getenv("MIEN_MODELS_DIR")) return env;
-  return std::string(MIEN_SOURCE_DIR) + "/models";
+  return shipped_root() + "/models";
 }
 
 std::string default_asm_model() { return models_dir() + "/asm_helen68.yml"; }
@@ -197,6 +204,6 @@ void ensure_output_dir(const std::string& dir) {
     throw IoError(dir + ": cannot write outputs: permission denied");
 }
 
-std::string version_string(const std::string& tool) { return tool + " " + MIEN_VERSION; }
+std::string version_string(const std::string& tool) { return tool + " " + mien::version(); }
 
 }  // namespace mien::cli
