@@ -46,6 +46,13 @@ for tool in mien-asm-train mien-asm-fit mien-eval mien-fap-learn mien-stylize mi
   check "man $tool" 0 "$tool" -- env MANWIDTH=100 man -l "$prefix/share/man/man1/$tool.1"
 done
 
+# The Python module, where it was built: imported from the prefix, it uses the prefix's models.
+module=$(find "$prefix" -name 'mien.cpython-*.so' | head -n 1)
+if [ -n "$module" ]; then
+  check "python import" 0 "$prefix/share/mien/models" -- env PYTHONPATH="$(dirname "$module")" \
+    /usr/bin/python3 -c 'import mien; print(mien.shipped_models(), mien.__version__)'
+fi
+
 # Moved: the tools find the models next to them, not at the old prefix.
 mv "$prefix" "$work/moved"
 check "moved prefix" 0 "$work/moved/share/mien/models/asm_helen68.yml" -- "$work/moved/bin/mien-asm-fit" --help

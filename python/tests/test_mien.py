@@ -1,0 +1,112 @@
+"""The Python module on the shipped sample and, with MIEN_DATA, on real data (HELEN, London)."""
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import mien
+
+SOURCE = pathlib.Path(os.environ.get("MIEN_SOURCE", pathlib.Path(__file__).parents[2]))
+SAMPLE = SOURCE / "data" / "samples" / "london_010_neutral.jpg"
+DATA = os.environ.get("MIEN_DATA")
+needs_data = pytest.mark.skipif(not DATA, reason="MIEN_DATA is unset")
+
+
+def test_version_matches_the_project():
+    cmake = (SOURCE / "CMakeLists.txt").read_text()
+    assert f"project(mien VERSION {mien.__version__} " in cmake
+    assert mien.git_commit
+
+
+def test_pts_round_trip(tmp_path):
+    points = np.array([[10.5, 20.25], [30.0, 40.125], [1e3, 2e3]])
+    mien.write_pts(str(tmp_path / "a.pts"), points)
+    back = mien.read_pts(str(tmp_path / "a.pts"))
+    assert back.shape == (3, 2)
+    np.testing.assert_allclose(back, points, atol=1e-3)
+
+
+def test_errors_are_exceptions_with_the_tools_messages(tmp_path):
+    bad = tmp_path / "bad.pts"
+    bad.write_text("version: 1\nn_points: 2\n{\n1 2\n")
+    with pytest.raises(mien.FormatError, match="bad.pts"):
+        mien.read_pts(str(bad))
+    with pytest.raises(OSError, match="missing.pts"):
+        mien.read_pts(str(tmp_path / "missing.pts"))
+    with pytest.raises(ValueError, match="n x 2"):
+        mien.write_pts(str(tmp_path / "x.pts"), np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="no_such"):
+        mien.load_fap_table().apply(np.zeros((68, 2)), "no_such")
+
+
+def test_fit_expressions_warp_and_portrait_on_the_sample():
+    photo = mien.read_image(str(SAMPLE))
+    assert photo.dtype == np.uint8 and photo.ndim == 3 and photo.shape[2] == 3
+    landmarker = mien.Landmarker()
+    boxes = landmarker.detect(photo)
+    assert len(boxes) >= 1
+    neutral = landmarker.fit(photo)
+    assert neutral.shape == (68, 2)
+    # The fit from the detector's own box is the same fit.
+    largest = max(boxes, key=lambda b: b[2] * b[3])
+    np.testing.assert_allclose(landmarker.fit(photo, largest), neutral, atol=1e-6)
+    table = mien.load_fap_table()
+    assert "happy" in table.expressions
+    # eq 8: the mouth corners (48, 54) move apart, twice as far at mu 2 as at mu 1.
+    width = lambda s: s[54, 0] - s[48, 0]
+    happy1 = table.apply(neutral, "happy", 1.0)
+    happy2 = table.apply(neutral, "happy", 2.0)
+    assert width(happy1) > width(neutral)
+    assert width(happy2) - width(neutral) == pytest.approx(2 * (width(happy1) - width(neutral)), rel=0.02)
+    warped = mien.warp(photo, neutral, happy1)
+    assert warped.shape == photo.shape
+    assert np.abs(warped.astype(int) - photo.astype(int)).mean() > 0.1
+    portrait = mien.stylize(warped)
+    assert portrait.shape == photo.shape
+
+
+def test_constant_images_stay_constant():
+    grey = np.full((120, 160, 3), 77, np.uint8)
+    assert (mien.stylize(grey) == 77).all()
+
+
+@needs_data
+def test_nme_on_held_out_helen_faces():
+    # The project's held-out split (scripts/split_helen.sh): every 10th image, the first 20.
+    everything = sorted((pathlib.Path(DATA) / "helen68" / "trainset").glob("*.jpg"))
+    images = everything[::10][:20]
+    assert images
+    landmarker = mien.Landmarker()
+    errors = []
+    for image in images:
+        truth = mien.read_pts(str(image.with_suffix(".pts")))
+        pred = landmarker.fit(mien.read_image(str(image)))
+        errors.append(np.inf if pred is None else mien.nme(pred, truth))
+    # The largest detection, a miss counted as infinite. NME over the outer eye corners: the
+    # shipped model's median on held-out HELEN faces is about 0.045.
+    assert np.isfinite(errors).mean() >= 0.6, errors  # 15 of 20 found, 2026-12-15
+    assert np.median(errors) < 0.08, errors
+    assert mien.nme(truth, truth) == 0.0
+
+
+@needs_data
+def test_learn_a_table_from_london():
+    table = mien.learn_fap_table([str(pathlib.Path(DATA) / "london")], scheme="ibug68-extended")
+    assert table.expressions == ["happy"]
+    neutral = mien.read_pts(str(pathlib.Path(DATA) / "london" / "neutral" / "001.pts"))
+    happy = table.apply(neutral, "happy")
+    assert happy[54, 0] - happy[48, 0] > neutral[54, 0] - neutral[48, 0]
+
+
+@needs_data
+def test_the_ced_example_draws_its_plot(tmp_path):
+    pytest.importorskip("matplotlib")
+    import subprocess
+    import sys
+    out = tmp_path / "ced.png"
+    run = subprocess.run([sys.executable, str(SOURCE / "python" / "examples" / "ced.py"), DATA,
+                          str(out), "10"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert out.stat().st_size > 10000
+    assert "10 faces" in run.stdout
