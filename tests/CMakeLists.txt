@@ -64,3 +64,7 @@ if(BUILD_SHARED_LIBS AND NOT MIEN_SANITIZE AND NOT MIEN_FUZZ)
     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.install PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+
+add_test(NAME cli.shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_shards.sh
+  $<TARGET_FILE_DIR:mien-portrait> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli.shards PROPERTIES LABELS cli TIMEOUT 300)

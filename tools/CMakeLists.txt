@@ -1,4 +1,5 @@
-add_library(mien_cli STATIC common/cli.cpp common/option_groups.cpp common/plot.cpp common/draw.cpp common/sheet.cpp)
+add_library(mien_cli STATIC common/cli.cpp common/option_groups.cpp common/plot.cpp common/draw.cpp
+  common/shard.cpp common/sheet.cpp)
 target_include_directories(mien_cli PUBLIC common)
 target_link_libraries(mien_cli PUBLIC mien::asm mien::fap mien::stylize mien::portrait Boost::program_options opencv_imgcodecs opencv_imgproc)
 

@@ -9,13 +9,28 @@ namespace fs = std::filesystem;
 namespace mien::shape {
 namespace {
 
-FaceError face_error(const std::string& stem, const Shape& truth, const std::string& pred_dir,
-                     const Scheme& scheme, NmeNormalisation norm) {
+// The one prediction of `stem` among `dirs` ("" when none has one). Two are an error of the
+// whole evaluation, not a missing face: throws IoError naming both.
+std::string prediction_path(const std::string& stem, const std::vector<std::string>& dirs) {
+  std::string found;
+  for (const auto& d : dirs) {
+    const std::string p = d + "/" + stem + ".pts";
+    if (!fs::exists(p)) continue;
+    if (!found.empty())
+      throw IoError(p + ": a second prediction of " + stem + " (also " + found + ")");
+    found = p;
+  }
+  return found;
+}
+
+FaceError face_error(const std::string& stem, const Shape& truth,
+                     const std::vector<std::string>& pred_dirs, const Scheme& scheme,
+                     NmeNormalisation norm) {
   FaceError r;
   r.stem = stem;
-  const std::string p = pred_dir + "/" + stem + ".pts";
+  const std::string p = prediction_path(stem, pred_dirs);
   try {
-    if (!fs::exists(p)) throw IoError(p + ": no prediction");
+    if (p.empty()) throw IoError(pred_dirs.front() + "/" + stem + ".pts: no prediction");
     const Shape s = read_pts(p, scheme.n_points);
     r.nme = nme(s, truth, scheme, norm);
     for (const auto& [name, idx] : scheme.regions)
@@ -32,7 +47,15 @@ FaceError face_error(const std::string& stem, const Shape& truth, const std::str
 LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
                                         const std::string& pred_dir, const Scheme& scheme,
                                         NmeNormalisation norm) {
-  if (!fs::is_directory(pred_dir)) throw IoError(pred_dir + ": predictions folder does not exist");
+  return evaluate_predictions(truth, std::vector<std::string>{pred_dir}, scheme, norm);
+}
+
+LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
+                                        const std::vector<std::string>& pred_dirs,
+                                        const Scheme& scheme, NmeNormalisation norm) {
+  if (pred_dirs.empty()) throw InvalidArgument("evaluate_predictions: no predictions folder");
+  for (const auto& d : pred_dirs)
+    if (!fs::is_directory(d)) throw IoError(d + ": predictions folder does not exist");
   LandmarkEvaluation ev;
   for (const auto& e : truth) {
     std::optional<Shape> t;
@@ -43,7 +66,7 @@ LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
       continue;
     }
     if (!t) continue;  // an image without truth is not part of the evaluation
-    ev.faces.push_back(face_error(file_stem(e.image), *t, pred_dir, scheme, norm));
+    ev.faces.push_back(face_error(file_stem(e.image), *t, pred_dirs, scheme, norm));
   }
   if (ev.faces.empty()) return ev;
   std::map<std::string, std::vector<double>> region_errors;

@@ -10,6 +10,7 @@
 #include "../common/draw.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/shard.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
   cli::Tool tool("mien-asm-fit",
                  "mien-asm-fit [--model MODEL.yml] --out DIR (IMAGE... | --list LIST) [options]");
   cli::FitOptionGroup fit_group;
-  std::string model_path = cli::default_asm_model(), out, list, report_path;
+  std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false;
   tool.options().add_options()("model,m", cli::defaulted(&model_path), "the ASM model")(
@@ -139,7 +140,10 @@ int main(int argc, char** argv) {
       "match-truth", po::bool_switch(&match_truth),
       "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else "
       "the largest)")("report", po::value(&report_path),
-                      "write per-image status and timings as JSON here");
+                      "write per-image status and timings as JSON here")(
+      "shard", cli::defaulted(&shard_text),
+      "fit part K of N of the images only (K/N, by the digest of each file stem: the parts' "
+      "outputs together are one run's; docs/cli.md, \"Batches on a cluster\")");
   cli::add_fit_options(tool.options(), fit_group);
   tool.positional().add("image", -1);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
@@ -157,8 +161,16 @@ int main(int argc, char** argv) {
     } else {
       for (const auto& i : images) entries.push_back({i, "", std::nullopt});
     }
+    const cli::Shard shard = cli::parse_shard(shard_text);
     const AsmModel model = load_model(model_path);
     check_outputs(out, report_path, entries, model_path);
+    {  // after the checks, which see every input whatever the part
+      std::vector<std::string> paths;
+      for (const auto& e : entries) paths.push_back(e.image);
+      std::vector<ListEntry> part;
+      for (size_t i : cli::shard_indices(shard, paths)) part.push_back(entries[i]);
+      entries = std::move(part);
+    }
     cli::ensure_output_dir(out);
     const int threads = mien::resolve_threads(tool.common().threads);
     std::vector<std::unique_ptr<FaceDetector>> detectors(threads);

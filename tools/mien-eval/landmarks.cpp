@@ -37,14 +37,14 @@ nlohmann::json summary_json(const ErrorSummary& s) {
 
 // report.json, per_image.csv, ced.csv and ced.png.
 void write_report(const std::string& out, const LandmarkEvaluation& ev, NmeNormalisation norm,
-                  const std::string& truth, const std::string& pred, const std::string& label,
-                  double ced_max) {
+                  const std::string& truth, const std::vector<std::string>& pred,
+                  const std::string& label, double ced_max) {
   cli::ensure_output_dir(out);
   const ErrorSummary& s = ev.overall;
   nlohmann::json j;
   j["normalisation"] = to_string(norm);
   j["truth"] = truth;
-  j["pred"] = pred;
+  j["pred"] = pred.size() == 1 ? nlohmann::json(pred.front()) : nlohmann::json(pred);
   j["overall"] = summary_json(s);
   for (const auto& [k, v] : ev.regions) j["regions"][k] = summary_json(v);
   mien::write_text_atomically(out + "/report.json", j.dump(2) + "\n");
@@ -79,16 +79,18 @@ void write_report(const std::string& out, const LandmarkEvaluation& ev, NmeNorma
 }  // namespace
 
 int eval_landmarks(int argc, char** argv) {
-  cli::Tool tool("mien-eval landmarks", "mien-eval landmarks --truth DIR|LIST --pred DIR [--norm " +
-                                            mien::enum_choices(kNmeNormalisationNames, "|") +
-                                            "] [--out DIR]");
-  std::string truth, pred, norm_name = to_string(NmeNormalisation::kOuterCorners), out,
-                           scheme_name = kDefaultScheme, label = "mien ASM";
+  cli::Tool tool("mien-eval landmarks",
+                 "mien-eval landmarks --truth DIR|LIST --pred DIR [--pred DIR...] [--norm " +
+                     mien::enum_choices(kNmeNormalisationNames, "|") + "] [--out DIR]");
+  std::vector<std::string> pred;
+  std::string truth, norm_name = to_string(NmeNormalisation::kOuterCorners), out,
+                     scheme_name = kDefaultScheme, label = "mien ASM";
   double ced_max = 0.15;
   tool.options().add_options()(
       "truth", po::value(&truth),
       "true landmarks: a folder of images with .pts, a list file or an imglab .xml")(
-      "pred", po::value(&pred), "folder of predicted <stem>.pts")(
+      "pred", po::value(&pred)->composing(),
+      "folder of predicted <stem>.pts (repeatable: the folders of a sharded run, merged)")(
       "norm", cli::defaulted(&norm_name),
       "reference distance: corners (outer eye corners), pupils (eye centres) or box (box "
       "diagonal)")("scheme", cli::defaulted(&scheme_name), "landmark scheme")(

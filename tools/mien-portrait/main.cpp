@@ -13,6 +13,7 @@
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/shard.hpp"
 #include "../common/sheet.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
@@ -166,7 +167,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs, pts;
   PipelineOptions defaults;
   std::string out, model_path = cli::default_asm_model(), fap_path = cli::default_fap_table(),
-                   expressions, texture = mien::fap::to_string(defaults.texture);
+                   expressions, texture = mien::fap::to_string(defaults.texture),
+                   shard_text = "1/1";
   for (const auto& e : defaults.expressions) expressions += (expressions.empty() ? "" : ",") + e;
   bool no_stylize = false;
   Figure figure;
@@ -187,7 +189,10 @@ int main(int argc, char** argv) {
                     "landmarks to use instead of fitting: one .pts per input, in order")(
       "figure", po::value(&figure.path),
       "also write the Figure 4 sheet of the one input here (.png or .jpg), e.g. for a paper")(
-      "figure-width", cli::defaulted(&figure.width), "--figure: scaled to this width (0: as made)");
+      "figure-width", cli::defaulted(&figure.width), "--figure: scaled to this width (0: as made)")(
+      "shard", cli::defaulted(&shard_text),
+      "make part K of N of the inputs only (K/N, by the digest of each file stem: the parts' "
+      "outputs together are one run's; docs/cli.md, \"Batches on a cluster\")");
   cli::add_mu_options(tool.options(), mu, false);
   cli::add_portrait_options(tool.options(), portrait, false);
   tool.positional().add("input", -1);
@@ -219,6 +224,16 @@ int main(int argc, char** argv) {
     if (!figure.path.empty()) {
       cli::check_image_path(figure.path);
       cli::check_not_input(figure.path, all_inputs);
+    }
+    const cli::Shard shard = cli::parse_shard(shard_text);
+    {  // after the checks, which see every input whatever the part
+      std::vector<std::string> part_inputs, part_pts;
+      for (size_t i : cli::shard_indices(shard, inputs)) {
+        part_inputs.push_back(inputs[i]);
+        if (!pts.empty()) part_pts.push_back(pts[i]);
+      }
+      inputs = std::move(part_inputs);
+      pts = std::move(part_pts);
     }
     cli::ensure_output_dir(out);
     const int failed =

@@ -46,4 +46,33 @@ TEST(LandmarkEvaluation, PerfectShiftedMissingAndBadTruth) {
                mien::IoError);
 }
 
+// The folders of a sharded run are evaluated as one folder; a stem predicted in two is an error.
+TEST(LandmarkEvaluation, SeveralFoldersAreOneRun) {
+  const std::string dir = mien::test::temp_dir("landmark_eval_parts");
+  for (const char* d : {"/one", "/part1", "/part2"}) std::filesystem::create_directories(dir + d);
+  const Scheme scheme = find_scheme("ibug68");
+  const Shape face = mien::test::face68(200, 200);
+  std::vector<ListEntry> truth;
+  int k = 0;
+  for (const char* stem : {"a", "b", "c"}) {
+    cv::imwrite(dir + "/" + stem + ".png", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
+    write_pts(dir + "/" + stem + ".pts", face);
+    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt});
+    Shape moved = face;
+    for (int i = 0; i < moved.size(); ++i) moved.set(i, face.x(i) + k, face.y(i));
+    write_pts(dir + "/one/" + stem + ".pts", moved);
+    write_pts(dir + (k == 1 ? "/part2/" : "/part1/") + stem + ".pts", moved);
+    ++k;
+  }
+  const auto one =
+      evaluate_predictions(truth, dir + "/one", scheme, NmeNormalisation::kOuterCorners);
+  const auto parts = evaluate_predictions(truth, {dir + "/part1", dir + "/part2"}, scheme,
+                                          NmeNormalisation::kOuterCorners);
+  EXPECT_EQ(parts.errors, one.errors);
+  EXPECT_NEAR(parts.errors[2], 2.0 / 88.0, 1e-6);
+  EXPECT_THROW(evaluate_predictions(truth, {dir + "/one", dir + "/part2"}, scheme,
+                                    NmeNormalisation::kOuterCorners),
+               mien::IoError);
+}
+
 }  // namespace

@@ -27,8 +27,13 @@ struct LandmarkEvaluation {
   std::map<std::string, ErrorSummary> regions;
 };
 
-// Reads `<pred_dir>/<stem>.pts` for every entry with true landmarks. Throws IoError when
-// `pred_dir` is not a folder; `faces` is empty when no entry has true landmarks.
+// Reads `<pred_dir>/<stem>.pts` for every entry with true landmarks, from whichever of
+// `pred_dirs` holds it (the folders of a sharded run: together they are one run's). Throws
+// IoError when one is not a folder or two hold a prediction of one stem; `faces` is empty when
+// no entry has true landmarks.
+LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
+                                        const std::vector<std::string>& pred_dirs,
+                                        const Scheme& scheme, NmeNormalisation norm);
 LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
                                         const std::string& pred_dir, const Scheme& scheme,
                                         NmeNormalisation norm);
