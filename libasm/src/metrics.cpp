@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "mien/core/error.hpp"
 
@@ -74,21 +75,33 @@ ErrorSummary summarise_errors(const std::vector<double>& errors) {
   ErrorSummary s;
   s.n = static_cast<int>(errors.size());
   if (errors.empty()) return s;
-  double sum = 0.0;
-  int finite = 0;
+  std::vector<double> fitted;
   for (double e : errors) {
-    if (std::isfinite(e)) {
-      sum += e;
-      ++finite;
-    } else {
+    if (std::isfinite(e))
+      fitted.push_back(e);
+    else
       ++s.missing;
-    }
   }
-  s.mean = finite > 0 ? sum / finite : kMissing;
-  std::vector<double> sorted = errors;
-  std::sort(sorted.begin(), sorted.end());
-  const size_t n = sorted.size();
-  s.median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  const size_t n = errors.size();
+  if (fitted.empty()) {
+    s.mean = s.std = s.median = s.mad = s.max = kMissing;
+  } else {
+    const double m = fitted.size();
+    s.mean = std::accumulate(fitted.begin(), fitted.end(), 0.0) / m;
+    double ss = 0.0;
+    for (double e : fitted) ss += (e - s.mean) * (e - s.mean);
+    s.std = fitted.size() > 1 ? std::sqrt(ss / (m - 1)) : 0.0;  // the sample deviation
+    auto median_of = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const size_t k = v.size();
+      return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
+    };
+    s.median = median_of(fitted);
+    std::vector<double> deviations;
+    for (double e : fitted) deviations.push_back(std::abs(e - s.median));
+    s.mad = median_of(deviations);
+    s.max = *std::max_element(fitted.begin(), fitted.end());
+  }
   auto rate = [&](double t) {
     return double(
                std::count_if(errors.begin(), errors.end(), [&](double e) { return !(e <= t); })) /
@@ -97,6 +110,7 @@ ErrorSummary summarise_errors(const std::vector<double>& errors) {
   s.failure_rate_008 = rate(0.08);
   s.failure_rate_010 = rate(0.10);
   s.auc_008 = ced_auc(errors, 0.08);
+  s.auc_010 = ced_auc(errors, 0.10);
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/version.hpp"
 #include "mien/shape/landmark_evaluation.hpp"
 #include "mien/shape/landmark_io.hpp"
 
@@ -29,10 +30,14 @@ nlohmann::json summary_json(const ErrorSummary& s) {
   return {{"faces", s.n},
           {"missing", s.missing},
           {"mean", num(s.mean)},
+          {"std", num(s.std)},
           {"median", num(s.median)},
+          {"mad", num(s.mad)},
+          {"max", num(s.max)},
           {"failure_rate_0.08", s.failure_rate_008},
           {"failure_rate_0.10", s.failure_rate_010},
-          {"auc_0.08", s.auc_008}};
+          {"auc_0.08", s.auc_008},
+          {"auc_0.10", s.auc_010}};
 }
 
 // report.json, per_image.csv, ced.csv and ced.png.
@@ -42,6 +47,7 @@ void write_report(const std::string& out, const LandmarkEvaluation& ev, NmeNorma
   cli::ensure_output_dir(out);
   const ErrorSummary& s = ev.overall;
   nlohmann::json j;
+  j["tool"] = mien::version_line("mien-eval landmarks");
   j["normalisation"] = to_string(norm);
   j["truth"] = truth;
   j["pred"] = pred.size() == 1 ? nlohmann::json(pred.front()) : nlohmann::json(pred);
@@ -109,9 +115,12 @@ int eval_landmarks(int argc, char** argv) {
     const ErrorSummary& s = ev.overall;
     std::cout << std::fixed << std::setprecision(4) << "faces: " << s.n
               << " (missing predictions: " << s.missing << ")\nNME (" << to_string(norm)
-              << "): mean " << s.mean << ", median " << s.median
-              << "\nfailure rate: " << s.failure_rate_008 << " at 0.08, " << s.failure_rate_010
-              << " at 0.10\nAUC@0.08: " << s.auc_008 << "\n";
+              << "): mean " << s.mean << ", median " << s.median << " (std " << s.std << ", MAD "
+              << s.mad << ", max " << s.max << "; over the " << s.n - s.missing
+              << " faces with a prediction)\nfailure rate: " << s.failure_rate_008 << " at 0.08, "
+              << s.failure_rate_010
+              << " at 0.10 (a missing prediction is a failure)\nAUC@0.08: " << s.auc_008
+              << " (AUC@0.10 " << s.auc_010 << ")\n";
     for (const auto& [k, v] : ev.regions)
       std::cout << "  " << std::left << std::setw(6) << k << " mean " << v.mean << "\n";
     if (!out.empty()) write_report(out, ev, norm, truth, pred, label, ced_max);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mien/core/error.hpp"
 #include "mien/shape/metrics.hpp"
 #include "mien/shape/scheme.hpp"
@@ -28,11 +30,24 @@ TEST(Metrics, CedAucAndFailureRate) {
   EXPECT_EQ(s.n, 5);
   EXPECT_EQ(s.missing, 1);
   EXPECT_NEAR(s.mean, (0.02 + 0.04 + 0.06 + 0.09) / 4, 1e-12);
-  EXPECT_NEAR(s.median, 0.06, 1e-12);
+  // The spread is over the four predicted faces; the missing one is a failure.
+  EXPECT_NEAR(s.median, 0.05, 1e-12);
+  EXPECT_NEAR(s.mad, 0.02, 1e-12);  // |0.02 0.04 0.06 0.09 - 0.05| = 0.03 0.01 0.01 0.04
+  EXPECT_NEAR(s.max, 0.09, 1e-12);
+  const double mean = 0.0525;
+  EXPECT_NEAR(s.std,
+              std::sqrt((std::pow(0.02 - mean, 2) + std::pow(0.04 - mean, 2) +
+                         std::pow(0.06 - mean, 2) + std::pow(0.09 - mean, 2)) /
+                        3),
+              1e-12);
   EXPECT_NEAR(s.failure_rate_008, 0.4, 1e-12);
   EXPECT_NEAR(s.failure_rate_010, 0.2, 1e-12);
   // AUC@0.08 = mean over faces of max(0, 0.08 - e) / 0.08.
   EXPECT_NEAR(s.auc_008, (0.06 + 0.04 + 0.02) / 0.08 / 5, 1e-12);
+  EXPECT_NEAR(s.auc_010, (0.08 + 0.06 + 0.04 + 0.01) / 0.10 / 5, 1e-12);
+  const ErrorSummary none = summarise_errors({kMissing, kMissing});
+  EXPECT_EQ(none.median, kMissing);
+  EXPECT_DOUBLE_EQ(none.failure_rate_008, 1.0);
   const auto ced = ced_curve(e, {0.0, 0.05, 0.1});
   EXPECT_DOUBLE_EQ(ced[0], 0.0);
   EXPECT_DOUBLE_EQ(ced[1], 0.4);

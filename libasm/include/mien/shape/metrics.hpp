@@ -33,13 +33,15 @@ double nme(const Shape& pred, const Shape& truth, const Scheme& scheme, NmeNorma
 
 constexpr double kMissing = std::numeric_limits<double>::infinity();
 
+// The statistics of menpofit's and 300-W's tables. The spread (mean, standard deviation, median,
+// median absolute deviation, maximum) is over the faces that have a prediction (kMissing when
+// none has); the failure rates and the areas under the CED count a missing face as a failure.
 struct ErrorSummary {
-  int n = 0;
-  double mean = 0.0;    // over the faces that have a prediction
-  double median = 0.0;  // over all faces, missing ones counted as infinite
+  int n = 0;        // faces
+  int missing = 0;  // of them without a prediction
+  double mean = 0.0, std = 0.0, median = 0.0, mad = 0.0, max = 0.0;
   double failure_rate_008 = 0.0, failure_rate_010 = 0.0;
-  double auc_008 = 0.0;
-  int missing = 0;
+  double auc_008 = 0.0, auc_010 = 0.0;
 };
 // `errors` holds one NME per face, kMissing for a face with no prediction.
 ErrorSummary summarise_errors(const std::vector<double>& errors);
