@@ -14,10 +14,12 @@ if [ "$reduced" = 1 ]; then
   head -n 20 "$test_list" >"$out/split/test_small.txt" && test_list="$out/split/test_small.txt"
   variances=(0.98 0.90)
 fi
-for v in "${variances[@]}"; do
-  run "$tools/mien-asm-train" --config "$cfg" --data "$train_list" --variance "$v" \
-    --out "$out/model_$v.yml" -q >"$out/train_$v.txt"
-done
+# One model, trained with the most variance asked; the others keep fewer of its shape modes at
+# fit time (mien-asm-fit --variance), which is what training with less would give.
+most=$(printf '%s\n' "${variances[@]}" | sort -g | tail -n 1)
+model="$out/model_$most.yml"
+run "$tools/mien-asm-train" --config "$cfg" --data "$train_list" --variance "$most" \
+  --out "$model" -q >"$out/train_$most.txt"
 echo "config,start,faces_fitted,mean_nme,median_nme,failure_0.08,failure_0.10,auc_0.08" >"$out/nme.csv"
 evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
   local name=$1 model=$2 start=$3
@@ -37,15 +39,14 @@ evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
   auc=$(awk '/^AUC/ { print $2 }' "$out/eval_$name.txt")
   echo "$name,$start,$fitted,$mean,$median,$fr8,$fr10,$auc" >>"$out/nme.csv"
 }
-m98="$out/model_0.98.yml"
-evaluate "98%_robust_detector" "$m98" detector
-evaluate "98%_robust_truebox" "$m98" true
-evaluate "98%_classic_detector" "$m98" detector --method classic
-evaluate "98%_classic_truebox" "$m98" true --method classic
-evaluate "98%_robust_paperbound_detector" "$m98" detector --bound paper
-evaluate "98%_robust_noprior_detector" "$m98" detector --prior 0
+evaluate "98%_robust_detector" "$model" detector --variance 0.98
+evaluate "98%_robust_truebox" "$model" true --variance 0.98
+evaluate "98%_classic_detector" "$model" detector --method classic --variance 0.98
+evaluate "98%_classic_truebox" "$model" true --method classic --variance 0.98
+evaluate "98%_robust_paperbound_detector" "$model" detector --bound paper --variance 0.98
+evaluate "98%_robust_noprior_detector" "$model" detector --prior 0 --variance 0.98
 for v in "${variances[@]:1}"; do
-  evaluate "${v#0.}%_robust_detector" "$out/model_$v.yml" detector
+  evaluate "${v#0.}%_robust_detector" "$model" detector --variance "$v"
 done
 curves=()
 for name in 98%_robust_detector 98%_robust_truebox 98%_classic_detector 98%_robust_noprior_detector; do

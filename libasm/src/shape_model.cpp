@@ -88,6 +88,26 @@ ShapeModel build_shape_model(const std::vector<Shape>& aligned, const Shape& mea
   return m;
 }
 
+ShapeModel keep_variance(const ShapeModel& model, double variance) {
+  if (!(variance > 0.0 && variance <= 1.0))
+    throw InvalidArgument("keep_variance: the variance must be in (0, 1], got " +
+                          std::to_string(variance));
+  if (variance > model.variance_explained() + 1e-12)
+    throw InvalidArgument("keep_variance: the model keeps " +
+                          std::to_string(model.variance_explained()) +
+                          " of the variance, less than the " + std::to_string(variance) +
+                          " asked (train it with a larger --variance)");
+  // The training rule: the smallest t whose eigenvalues reach variance * total.
+  int t = 0;
+  double acc = 0.0;
+  while (t < model.n_modes() && (t == 0 || acc < variance * model.total_variance))
+    acc += model.eigenvalues(t++);
+  ShapeModel m = model;
+  m.modes = model.modes.leftCols(t);
+  m.eigenvalues = model.eigenvalues.head(t);
+  return m;
+}
+
 ClassicFit fit_shape_classic(const ShapeModel& model, const Shape& target,
                              const Eigen::VectorXd& limits, const Eigen::VectorXd* weights,
                              int max_iterations) {

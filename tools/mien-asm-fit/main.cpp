@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false;
+  double variance = 0.0;
   tool.options().add_options()("model,m", cli::defaulted(&model_path), "the ASM model")(
       "out,o", po::value(&out), "output folder: <stem>.pts per fitted image")(
       "image", po::value(&images)->composing(), "images to fit (also as positional arguments)")(
@@ -141,6 +142,9 @@ int main(int argc, char** argv) {
       "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else "
       "the largest)")("report", po::value(&report_path),
                       "write per-image status and timings as JSON here")(
+      "variance", cli::defaulted(&variance),
+      "keep only the model's first shape modes, those that hold this share of the variance (as "
+      "if trained with --variance; 0: all the model keeps)")(
       "shard", cli::defaulted(&shard_text),
       "fit part K of N of the images only (K/N, by the digest of each file stem: the parts' "
       "outputs together are one run's; docs/cli.md, \"Batches on a cluster\")");
@@ -162,7 +166,12 @@ int main(int argc, char** argv) {
       for (const auto& i : images) entries.push_back({i, "", std::nullopt});
     }
     const cli::Shard shard = cli::parse_shard(shard_text);
-    const AsmModel model = load_model(model_path);
+    AsmModel model = load_model(model_path);
+    if (variance != 0.0) {
+      if (!(variance > 0.0 && variance <= 1.0))
+        throw cli::UsageError("--variance must be in (0, 1] (or 0: the model's own)");
+      model.shape_model = mien::shape::keep_variance(model.shape_model, variance);
+    }
     check_outputs(out, report_path, entries, model_path);
     {  // after the checks, which see every input whatever the part
       std::vector<std::string> paths;

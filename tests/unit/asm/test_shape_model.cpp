@@ -83,6 +83,28 @@ TEST(ShapeModel, NinetyEightPercentRulePicksSmallestT) {
   EXPECT_THROW(build_shape_model(gpa.aligned, gpa.mean, opt), mien::InvalidArgument);
 }
 
+// Truncating a model to less variance is training at that variance, without training again.
+TEST(ShapeModel, KeepVarianceIsTrainingWithLess) {
+  const KnownModes k = make_known_modes(30, 400, 9);
+  const ProcrustesResult gpa = generalised_procrustes(k.shapes);
+  ShapeModelOptions opt;
+  opt.variance_kept = 0.999999;
+  const ShapeModel full = build_shape_model(gpa.aligned, gpa.mean, opt);
+  ASSERT_GT(full.n_modes(), 2);
+  for (double v : {0.8, 0.95, 0.98, 0.99999}) {
+    opt.variance_kept = v;
+    const ShapeModel trained = build_shape_model(gpa.aligned, gpa.mean, opt);
+    const ShapeModel kept = keep_variance(full, v);
+    ASSERT_EQ(kept.n_modes(), trained.n_modes()) << v;
+    EXPECT_LT((kept.eigenvalues - trained.eigenvalues).cwiseAbs().maxCoeff(), 1e-15) << v;
+    EXPECT_DOUBLE_EQ(kept.total_variance, full.total_variance);
+  }
+  const ShapeModel one = keep_variance(full, 0.8);
+  EXPECT_EQ(one.n_modes(), 1);
+  EXPECT_THROW(keep_variance(one, 0.98), mien::InvalidArgument);  // dropped modes do not return
+  EXPECT_THROW(keep_variance(full, 0.0), mien::InvalidArgument);
+}
+
 TEST(ShapeModel, BoundRules) {
   ShapeModel m;
   m.mean = Eigen::VectorXd::Zero(6);

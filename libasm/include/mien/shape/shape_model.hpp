@@ -46,6 +46,12 @@ struct ShapeModel {
   Eigen::VectorXd bounds(BoundRule rule, double k_sigma = 3.0) const;
 };
 
+// The same model with only its first modes, the fewest whose variance is at least `variance` of
+// the total (the rule build_shape_model applies): what training at `variance` gives, without
+// training again. Throws InvalidArgument when `variance` is outside (0, 1] or more than the model
+// keeps (modes it dropped cannot come back).
+ShapeModel keep_variance(const ShapeModel& model, double variance);
+
 // Builds the model from shapes already aligned by generalised_procrustes onto `mean`.
 ShapeModel build_shape_model(const std::vector<Shape>& aligned, const Shape& mean,
                              const ShapeModelOptions& options = {});
