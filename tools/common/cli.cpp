@@ -125,8 +125,18 @@ void Progress::operator()(const std::string& stage, int done, int total) {
     stage_start_ = now;
     last_print_ = now - std::chrono::seconds(1);
     if (!tty_) std::cerr << tool_ << ": " << stage << " (" << total << ")\n";
+    if (!tty_) last_print_ = now;
   }
-  if (!tty_) return;
+  if (!tty_) {
+    // A log file or a batch job: a whole line every 10 s while a stage lasts, not a redrawn one.
+    if (done >= total || now - last_print_ < std::chrono::seconds(10)) return;
+    last_print_ = now;
+    const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+    std::fprintf(stderr, "%s: %s %d/%d, %.0fs elapsed, ETA %.0fs\n", tool_.c_str(), stage.c_str(),
+                 done, total, elapsed, eta);
+    return;
+  }
   if (done < total && now - last_print_ < std::chrono::milliseconds(200)) return;
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
