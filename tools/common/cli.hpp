@@ -82,7 +82,8 @@ class Progress {
   std::chrono::steady_clock::time_point last_print_;
 };
 
-// The shipped model folder ($MIEN_MODELS_DIR or the source tree's models/).
+// The shipped model folder: $MIEN_MODELS_DIR, else shipped_root()/models (an installation's
+// share/mien/models, or the source tree's models/).
 std::string models_dir();
 std::string default_asm_model();
 std::string default_fap_table();

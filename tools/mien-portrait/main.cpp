@@ -201,6 +201,7 @@ int main(int argc, char** argv) {
     cli::require(vm, "out");
     const auto mus = mu.resolve(vm);
     if (mus.size() != 1) throw cli::UsageError("--mu: give one value (mien-eval warp sweeps mu)");
+    const cli::Shard shard = cli::parse_shard(shard_text);
     if (!pts.empty() && pts.size() != inputs.size())
       throw cli::UsageError("--pts: " + std::to_string(pts.size()) + " files for " +
                             std::to_string(inputs.size()) + " inputs (one per input)");
@@ -225,7 +226,6 @@ int main(int argc, char** argv) {
       cli::check_image_path(figure.path);
       cli::check_not_input(figure.path, all_inputs);
     }
-    const cli::Shard shard = cli::parse_shard(shard_text);
     {  // after the checks, which see every input whatever the part
       std::vector<std::string> part_inputs, part_pts;
       for (size_t i : cli::shard_indices(shard, inputs)) {
