@@ -82,7 +82,9 @@ Size bmp(const Bytes& b) {
 }
 
 // P1-P6: "P6", then width and height as decimal tokens between whitespace and # comments. A
-// number too long to be a size reads as one beyond any cap.
+// number too long to be a size reads as one beyond any cap. Any other byte between the numbers is
+// skipped as OpenCV 4.6's reader skips it: "P6 1000132r860" is 1000132 x 860 to it (found by
+// fuzz_image: a 25-byte file that had it allocate 2.6 GB), so it must be that here too.
 Size pnm(const Bytes& b) {
   std::size_t pos = 2;
   std::int64_t values[2] = {0, 0};
@@ -91,7 +93,7 @@ Size pnm(const Bytes& b) {
       const unsigned c = b.at(pos);
       if (c == '#') {
         while (b.has(pos, 1) && b.at(pos) != '\n') ++pos;
-      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
+      } else if (c < '0' || c > '9') {
         ++pos;
       } else {
         break;

@@ -52,6 +52,17 @@ TEST(ImageHeader, ACutHeaderSaysNothingRatherThanReadPastIt) {
   }
 }
 
+// Bytes between a PNM header's numbers are skipped as OpenCV's reader skips them, so that the cap
+// sees the size OpenCV would allocate (fuzz_image's finding: 1000132 x 860 x 3 bytes).
+TEST(ImageHeader, PnmNumbersAreReadAsOpenCvReadsThem) {
+  const std::string text = "P6\n1000132r860.47:";
+  const auto size = mien::image_size_from_header(
+      reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->width, 1000132);
+  EXPECT_EQ(size->height, 860);
+}
+
 TEST(ImageHeader, OtherBytesAreUnknown) {
   const std::string text = "not an image at all";
   EXPECT_FALSE(mien::image_size_from_header(reinterpret_cast<const unsigned char*>(text.data()),
