@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "mien/core/enum_names.hpp"
+#include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
 
 namespace mien::fap {
