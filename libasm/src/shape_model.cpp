@@ -53,6 +53,19 @@ Eigen::VectorXd ShapeModel::bounds(BoundRule rule, double k_sigma) const {
   return lim;
 }
 
+namespace {
+
+// The paper's rule: the smallest t >= 1 whose first t eigenvalues (decreasing) reach `variance`
+// of `total` (all of `values` when they do not).
+int modes_for_variance(const Eigen::VectorXd& values, double total, double variance) {
+  int t = 0;
+  double acc = 0.0;
+  while (t < values.size() && (t == 0 || acc < variance * total)) acc += values(t++);
+  return t;
+}
+
+}  // namespace
+
 ShapeModel build_shape_model(const std::vector<Shape>& aligned, const Shape& mean_shape,
                              const ShapeModelOptions& options) {
   options.validate();
@@ -77,9 +90,7 @@ ShapeModel build_shape_model(const std::vector<Shape>& aligned, const Shape& mea
   ShapeModel m;
   m.mean = mean;
   m.total_variance = values.sum();
-  int t = 0;
-  double acc = 0.0;
-  while (t < d && (t == 0 || acc < options.variance_kept * m.total_variance)) acc += values(t++);
+  int t = modes_for_variance(values, m.total_variance, options.variance_kept);
   if (options.max_modes > 0) t = std::min(t, options.max_modes);
   t = std::min<int>(t, static_cast<int>(aligned.size()) - 1);
   t = std::max(t, 1);
@@ -97,11 +108,7 @@ ShapeModel keep_variance(const ShapeModel& model, double variance) {
                           std::to_string(model.variance_explained()) +
                           " of the variance, less than the " + std::to_string(variance) +
                           " asked (train it with a larger --variance)");
-  // The training rule: the smallest t whose eigenvalues reach variance * total.
-  int t = 0;
-  double acc = 0.0;
-  while (t < model.n_modes() && (t == 0 || acc < variance * model.total_variance))
-    acc += model.eigenvalues(t++);
+  const int t = modes_for_variance(model.eigenvalues, model.total_variance, variance);
   ShapeModel m = model;
   m.modes = model.modes.leftCols(t);
   m.eigenvalues = model.eigenvalues.head(t);
