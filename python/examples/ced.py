@@ -11,27 +11,35 @@ usage: ced.py DATA OUT.png [N]   (DATA: the shared data folder; N: how many held
 import pathlib
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 import mien
 
 
-def main():
-    data, out = pathlib.Path(sys.argv[1]), sys.argv[2]
-    count = int(sys.argv[3]) if len(sys.argv) > 3 else None
-    # The project's split (scripts/split_helen.sh): every 10th image of helen68/trainset.
-    images = sorted((data / "helen68" / "trainset").glob("*.jpg"))[::10][:count]
+def held_out_errors(data, count=None):
+    """NME of the first `count` held-out HELEN faces (all when None), infinite where none is found.
+
+    The project's split (scripts/split_helen.sh): every 10th image of helen68/trainset.
+    """
+    images = sorted((pathlib.Path(data) / "helen68" / "trainset").glob("*.jpg"))[::10][:count]
     landmarker = mien.Landmarker()
     errors = []
     for image in images:
         truth = mien.read_pts(str(image.with_suffix(".pts")))
         pred = landmarker.fit(mien.read_image(str(image)))
         errors.append(np.inf if pred is None else mien.nme(pred, truth))
-    errors = np.sort(np.array(errors))
+    return np.array(errors)
+
+
+def main():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data, out = sys.argv[1], sys.argv[2]
+    count = int(sys.argv[3]) if len(sys.argv) > 3 else None
+    errors = np.sort(held_out_errors(data, count))
     limit = 0.08
     x = np.linspace(0, limit, 161)
     ced = [(errors <= t).mean() for t in x]

@@ -73,20 +73,17 @@ def test_constant_images_stay_constant():
 
 @needs_data
 def test_nme_on_held_out_helen_faces():
-    # The project's held-out split (scripts/split_helen.sh): every 10th image, the first 20.
-    everything = sorted((pathlib.Path(DATA) / "helen68" / "trainset").glob("*.jpg"))
-    images = everything[::10][:20]
-    assert images
-    landmarker = mien.Landmarker()
-    errors = []
-    for image in images:
-        truth = mien.read_pts(str(image.with_suffix(".pts")))
-        pred = landmarker.fit(mien.read_image(str(image)))
-        errors.append(np.inf if pred is None else mien.nme(pred, truth))
+    import sys
+    sys.path.insert(0, str(SOURCE / "python" / "examples"))
+    from ced import held_out_errors  # the example's own loop, so that both measure alike
+
+    errors = held_out_errors(DATA, 20)
+    assert len(errors) == 20
     # The largest detection, a miss counted as infinite. NME over the outer eye corners: the
     # shipped model's median on held-out HELEN faces is about 0.045.
     assert np.isfinite(errors).mean() >= 0.6, errors  # 15 of 20 found, 2026-12-15
     assert np.median(errors) < 0.08, errors
+    truth = mien.read_pts(str(sorted((pathlib.Path(DATA) / "helen68" / "trainset").glob("*.pts"))[0]))
     assert mien.nme(truth, truth) == 0.0
 
 
