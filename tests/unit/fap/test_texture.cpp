@@ -85,6 +85,23 @@ SyntheticSet synthetic_set() {
   return set;
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Loading `path` fails with a FormatError whose message contains `needle`.
+void expect_refused(const std::string& path, const std::string& needle) {
+  try {
+    load_fap_table(path);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
 FapTable textured_table() {
   const SyntheticSet set = synthetic_set();
   LearnOptions lo;
@@ -206,19 +223,12 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
   EXPECT_EQ(a.interior_box, b.interior_box);
   EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhites);
 
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = file_text(path);
   const std::string hostile =
-      std::regex_replace(text.str(), std::regex("\n   width: [0-9]+"), "\n   width: 99999999");
-  ASSERT_NE(hostile, text.str());
+      std::regex_replace(text, std::regex("\n   width: [0-9]+"), "\n   width: 99999999");
+  ASSERT_NE(hostile, text);
   std::ofstream(dir + "/hostile.yml") << hostile;
-  try {
-    load_fap_table(dir + "/hostile.yml");
-    FAIL() << "a texture of 99999999 columns was accepted";
-  } catch (const FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
-  }
+  expect_refused(dir + "/hostile.yml", "out of range");  // a texture of 99999999 columns
 }
 
 // A table written before the interior_reference key existed keeps its meaning (relative to the
@@ -226,21 +236,14 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
 TEST(Texture, TablesWithoutAnInteriorReferenceAreRelativeToTheFace) {
   const std::string dir = test::temp_dir("texture_reference");
   save_fap_table(dir + "/table.yml", textured_table());
-  std::ifstream in(dir + "/table.yml");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = file_text(dir + "/table.yml");
   const std::regex key("\n   interior_reference: [a-z_]+");
-  ASSERT_TRUE(std::regex_search(text.str(), key));
-  std::ofstream(dir + "/old.yml") << std::regex_replace(text.str(), key, "");
+  ASSERT_TRUE(std::regex_search(text, key));
+  std::ofstream(dir + "/old.yml") << std::regex_replace(text, key, "");
   EXPECT_EQ(load_fap_table(dir + "/old.yml").textures.interior_reference, InteriorReference::kFace);
-  std::ofstream(dir + "/bad.yml") << std::regex_replace(text.str(), key,
+  std::ofstream(dir + "/bad.yml") << std::regex_replace(text, key,
                                                         "\n   interior_reference: teeth");
-  try {
-    load_fap_table(dir + "/bad.yml");
-    FAIL() << "an unknown interior reference was accepted";
-  } catch (const FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("interior_reference"), std::string::npos) << e.what();
-  }
+  expect_refused(dir + "/bad.yml", "interior_reference");
 }
 
 // The eye whites' luma does not follow the skin: two faces of different skin with the same eye
