@@ -123,27 +123,22 @@ void Progress::operator()(const std::string& stage, int done, int total) {
   if (stage != stage_) {
     stage_ = stage;
     stage_start_ = now;
-    last_print_ = now - std::chrono::seconds(1);
+    last_print_ = tty_ ? now - std::chrono::seconds(1) : now;
     if (!tty_) std::cerr << tool_ << ": " << stage << " (" << total << ")\n";
-    if (!tty_) last_print_ = now;
   }
-  if (!tty_) {
-    // A log file or a batch job: a whole line every 10 s while a stage lasts, not a redrawn one.
-    if (done >= total || now - last_print_ < std::chrono::seconds(10)) return;
-    last_print_ = now;
-    const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
-    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
-    std::fprintf(stderr, "%s: %s %d/%d, %.0fs elapsed, ETA %.0fs\n", tool_.c_str(), stage.c_str(),
-                 done, total, elapsed, eta);
+  // On a terminal one line redrawn 5 times a second; in a log file or a batch job a whole line
+  // every 10 s while the stage lasts.
+  if (tty_ ? done < total && now - last_print_ < std::chrono::milliseconds(200)
+           : done >= total || now - last_print_ < std::chrono::seconds(10))
     return;
-  }
-  if (done < total && now - last_print_ < std::chrono::milliseconds(200)) return;
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
   const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
-  std::fprintf(stderr, "\r%s: %s %d/%d  %.0fs elapsed, ETA %.0fs   ", tool_.c_str(), stage.c_str(),
-               done, total, elapsed, eta);
-  if (done >= total) std::fprintf(stderr, "\n");
+  std::fprintf(stderr,
+               tty_ ? "\r%s: %s %d/%d  %.0fs elapsed, ETA %.0fs   "
+                    : "%s: %s %d/%d, %.0fs elapsed, ETA %.0fs\n",
+               tool_.c_str(), stage.c_str(), done, total, elapsed, eta);
+  if (tty_ && done >= total) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }
 
