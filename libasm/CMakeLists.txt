@@ -13,6 +13,7 @@ add_library(mien_asm
   src/metrics.cpp
   src/procrustes.cpp
   src/profile.cpp
+  src/profile_statistics.cpp
   src/pts_io.cpp
   src/scheme.cpp
   src/shape.cpp
@@ -20,6 +21,8 @@ add_library(mien_asm
   src/shape_model.cpp
   src/similarity.cpp
   src/train.cpp
+  src/train_part.cpp
+  src/train_part_io.cpp
   src/train_samples.cpp
   src/working_frame.cpp)
 

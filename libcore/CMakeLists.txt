@@ -4,6 +4,7 @@ add_library(mien_core
   src/atomic_file.cpp
   src/digest.cpp
   src/error.cpp
+  src/exact_sum.cpp
   src/image_header.cpp
   src/image_io.cpp
   src/jpeg_check.cpp

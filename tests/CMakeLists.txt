@@ -57,6 +57,10 @@ add_test(NAME data.experiments COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/tes
 # after it (a clean build has no timing history for ctest to order by).
 set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600 COST 10000)
 
+add_test(NAME data.shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/test_shards_data.sh
+  $<TARGET_FILE_DIR:mien-asm-train> ${CMAKE_SOURCE_DIR})
+set_tests_properties(data.shards PROPERTIES LABELS data TIMEOUT 300)
+
 # The installation: cmake --install into a temporary prefix and a consumer project built against
 # it. Not in the sanitizer tree: its static, instrumented libraries are not what is installed.
 if(BUILD_SHARED_LIBS AND NOT MIEN_SANITIZE AND NOT MIEN_FUZZ)

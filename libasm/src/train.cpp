@@ -60,24 +60,6 @@ std::string samples_digest(const TrainingSamples& samples) {
   return fnv1a_hex(digest.str());
 }
 
-// samples[level][point]: one row per copy of every sample.
-std::vector<std::vector<Eigen::MatrixXd>> descriptor_rows(const TrainingSamples& samples,
-                                                          const Scheme& scheme,
-                                                          const ProfileOptions& po, int rows) {
-  const int len = po.descriptor_length();
-  std::vector<std::vector<Eigen::MatrixXd>> out(
-      po.levels, std::vector<Eigen::MatrixXd>(scheme.n_points, Eigen::MatrixXd(rows, len)));
-  int row = 0;
-  for (const TrainingSample& d : samples.used) {
-    for (const auto& copy : d.descriptors) {
-      for (int l = 0; l < po.levels; ++l)
-        for (int p = 0; p < scheme.n_points; ++p) out[l][p].row(row) = copy[l].row(p);
-      ++row;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& scheme,
@@ -101,6 +83,10 @@ TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& sch
     throw InvalidArgument("train: fewer than 2 usable training images (" +
                           std::to_string(rep.n_used) + " of " + std::to_string(rep.n_listed) + ")");
   }
+  if (samples.profiles.count != (long long)shapes.size())
+    throw InvalidArgument("train: the profile statistics hold " +
+                          std::to_string(samples.profiles.count) + " descriptors for " +
+                          std::to_string(shapes.size()) + " shapes");
   if (progress) progress("train: shape model", 0, 1);
   const ProcrustesResult gpa = generalised_procrustes(shapes);
   rep.procrustes_iterations = gpa.iterations;
@@ -109,8 +95,7 @@ TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& sch
   model.scheme = scheme;
   model.shape_model = build_shape_model(gpa.aligned, gpa.mean, options.shape);
   if (progress) progress("train: shape model", 1, 1);
-  model.profiles = build_profile_model(
-      descriptor_rows(samples, scheme, options.profile, int(shapes.size())), options.profile);
+  model.profiles = build_profile_model(samples.profiles, options.profile);
   model.detector = options.detector;
   model.points_box = mean_mapping(points_in_box);
   model.detector_box = mean_mapping(detector_in_box);

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/shape/train.hpp"
 #include "mien/shape/working_frame.hpp"
@@ -30,7 +31,8 @@ std::vector<Eigen::MatrixXd> sample_descriptors(const cv::Mat& gray, const Shape
 // One image's sample, or the reason it cannot be used.
 struct Collected {
   TrainingSample sample;
-  std::string skip_reason;  // empty: used
+  std::vector<std::vector<Eigen::MatrixXd>> descriptors;  // [copy][level]: points x length
+  std::string skip_reason;                                // empty: used
   bool detector_missed = false;
 };
 
@@ -62,13 +64,13 @@ bool sample_copies(const cv::Mat& gray, const Scheme& scheme, const TrainOptions
                    Collected& c) {
   TrainingSample& s = c.sample;
   try {
-    s.descriptors.push_back(sample_descriptors(gray, s.shape, scheme, options.profile));
+    c.descriptors.push_back(sample_descriptors(gray, s.shape, scheme, options.profile));
     s.shapes_for_model.push_back(s.shape);
     if (options.mirror) {
       cv::Mat flipped;
       cv::flip(gray, flipped, 1);
       const Shape m = mirror_shape(s.shape, scheme, gray.cols);
-      s.descriptors.push_back(sample_descriptors(flipped, m, scheme, options.profile));
+      c.descriptors.push_back(sample_descriptors(flipped, m, scheme, options.profile));
       s.shapes_for_model.push_back(m);
     }
   } catch (const std::exception& ex) {
@@ -84,7 +86,8 @@ Collected collect_one(const ListEntry& e, const Scheme& scheme, const TrainOptio
   c.sample.image = e.image;
   cv::Mat gray;
   if (!read_sample(e, scheme, c, gray) || !sample_copies(gray, scheme, options, c)) {
-    c.sample = TrainingSample{e.image, Shape(), {}, {}, std::nullopt};
+    c.sample = TrainingSample{e.image, Shape(), {}, std::nullopt};
+    c.descriptors.clear();
     return c;
   }
   if (!options.learn_detector_box) return c;
@@ -120,18 +123,37 @@ TrainingSamples collect_samples(const std::vector<ListEntry>& entries, const Sch
   const int threads = resolve_threads(options.threads);
   // One cascade per worker: cv::CascadeClassifier is not safe to share between threads.
   std::vector<std::unique_ptr<FaceDetector>> detectors(threads);
+  // Each worker sums its images' descriptors; exact sums make the total independent of which
+  // worker took which image.
+  const ProfileStatistics none(options.profile, scheme.n_points);
+  std::vector<ProfileStatistics> sums(threads, none);
   parallel_for_progress(n, threads, "train: images", progress, [&](int i, int slot) {
-    collected[i] = collect_one(entries[i], scheme, options, detectors[slot]);
+    Collected& c = collected[i];
+    c = collect_one(entries[i], scheme, options, detectors[slot]);
+    if (!c.skip_reason.empty()) return;
+    ProfileStatistics mine = none;
+    try {
+      for (const auto& copy : c.descriptors) mine.add(copy);
+      sums[slot] += mine;
+    } catch (const InvalidArgument& ex) {
+      c.skip_reason = std::string("profile sampling failed: ") + ex.what();
+    }
+    c.descriptors.clear();
   });
   TrainingSamples out;
   out.n_listed = n;
-  for (auto& c : collected) {
+  out.profiles = none;
+  for (const ProfileStatistics& s : sums) out.profiles += s;
+  for (int i = 0; i < n; ++i) {
+    Collected& c = collected[i];
     if (!c.skip_reason.empty()) {
       out.skipped.push_back({c.sample.image, c.skip_reason});
+      out.skipped_at.push_back(i);
       continue;
     }
     if (c.detector_missed) out.detector_missed.push_back(c.sample.image);
     out.used.push_back(std::move(c.sample));
+    out.used_at.push_back(i);
   }
   return out;
 }

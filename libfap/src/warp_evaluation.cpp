@@ -147,7 +147,14 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
     lo.apply = mu;
     const auto cases =
         table ? table_cases(*table, set, lo) : leave_one_subject_out(scheme, set, lo);
-    for (const auto& c : cases) scored.push_back({c, mu, ImageScore(), ""});
+    for (const auto& c : cases) scored.push_back({c, mu, ImageScore(), "", int(scored.size()), 0});
+  }
+  for (ScoredCase& s : scored) s.places = int(scored.size());
+  if (options.holds_subject) {
+    std::vector<ScoredCase> held;
+    for (ScoredCase& s : scored)
+      if (options.holds_subject(s.c.subject)) held.push_back(std::move(s));
+    scored = std::move(held);
   }
   // Every photo once; a photo that cannot be read fails only its cases.
   std::vector<cv::Mat> photos(set.size());

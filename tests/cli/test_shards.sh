@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # --shard K/N: the parts of a batch, run one by one, with GNU parallel and as Slurm array tasks
 # (scripts/slurm_portraits.sbatch run with the task variables set), together give the files of
-# one run, byte for byte (report.json of mien-portrait without its timings); every input lands
+# one run, byte for byte (report.json of mien-portrait without its timings; mien-asm-train's
+# parts merged into one model); every input lands
 # in exactly one part; mien-eval landmarks merges the parts' prediction folders into the
 # evaluation of one folder; bad --shard values are usage errors.
 # usage: test_shards.sh TOOLS_DIR SOURCE_DIR
@@ -40,6 +41,51 @@ for f in per_image.csv ced.csv; do
 done
 check "a stem in two folders" 1 "a second prediction" -- "$tools/mien-eval" landmarks --truth "$truth" \
   --pred "$work/fit_one" --pred "$work/fit_parts"
+
+# mien-asm-train: three parts (with GNU parallel where present) merged in any order = one run's
+# model, byte for byte (SOURCE_DATE_EPOCH fixes the model's date); parts that do not make one
+# run are refused by name.
+mkdir -p "$work/train_set"
+for i in 1 2 3 4 5 6 7; do
+  cp "${images[$((i - 1))]}" "$work/train_set/"
+  # Every copy's landmarks moved differently, so that the shapes vary.
+  awk -v i="$i" 'NF == 2 && $1 + 0 == $1 { printf "%.3f %.3f\n", $1 + i * sin(NR), $2 + i * cos(3 * NR) / 2; next } { print }' \
+    "$work/fit_one/face_$i.pts" >"$work/train_set/face_$i.pts"
+done
+export SOURCE_DATE_EPOCH=1796083200
+train=("$tools/mien-asm-train" -q --data "$work/train_set" --mirror --levels 2)
+"${train[@]}" --out "$work/model_one.yml" >/dev/null 2>&1 && ok || fail "train one run"
+if command -v parallel >/dev/null; then
+  parallel --halt now,fail=1 "${train[@]}" --shard {}/3 --out "$work/part_{}.yml" ::: 1 2 3 \
+    >/dev/null 2>&1 && ok || fail "GNU parallel training parts"
+else
+  for k in 1 2 3; do "${train[@]}" --shard "$k/3" --out "$work/part_$k.yml" >/dev/null 2>&1; done
+fi
+merge=("$tools/mien-asm-train" -q --mirror --levels 2)
+"${merge[@]}" --merge "$work/part_3.yml" --merge "$work/part_1.yml" --merge "$work/part_2.yml" \
+  --out "$work/model_merged.yml" >/dev/null 2>&1 && ok || fail "merge the training parts"
+cmp -s "$work/model_one.yml" "$work/model_merged.yml" && ok || fail "the merged model differs from one run's"
+check "a training part missing" 1 "part 2 of 3 is not given" -- "${merge[@]}" --merge "$work/part_1.yml" \
+  --merge "$work/part_3.yml" --out "$work/m.yml"
+check "a merge with other options" 1 "sampled with other options" -- "$tools/mien-asm-train" -q \
+  --merge "$work/part_1.yml" --merge "$work/part_2.yml" --merge "$work/part_3.yml" --out "$work/m.yml"
+check "--merge with --data" 2 "give it no --data" -- "${merge[@]}" --merge "$work/part_1.yml" \
+  --data "$work/train_set" --out "$work/m.yml"
+check "a merge onto its part" 2 "refusing to overwrite" -- "${merge[@]}" --merge "$work/part_1.yml" \
+  --out "$work/part_1.yml"
+unset SOURCE_DATE_EPOCH
+
+# mien-eval warp parts that cannot be read are named (tests/data/test_shards_data.sh merges real
+# ones and compares them with one run).
+mkdir -p "$work/warp_bad"
+printf '{"format": "mien.warp_part", "format_version": 1, "part": 1, "parts": 1, "sheet_rows": 0,
+ "header": {}, "cases": [{"place": 0, "mu_x": "many"}]}\n' >"$work/warp_bad/part.json"
+check "a warp part that is not one" 1 "$work/warp_bad/part.json: not a valid warp evaluation part" -- \
+  "$tools/mien-eval" warp --merge "$work/warp_bad" --out "$work/warp_x"
+check "a warp part folder that is missing" 1 "$work/none/part.json: cannot open" -- \
+  "$tools/mien-eval" warp --merge "$work/none" --out "$work/warp_x"
+check "a warp merge with --set" 2 "give it no --set" -- \
+  "$tools/mien-eval" warp --merge "$work/warp_bad" --set "$work/in" --out "$work/warp_x"
 
 # mien-portrait: one run, GNU parallel over four parts, and Slurm array tasks.
 portrait=(-q --no-stylize --expressions happy)

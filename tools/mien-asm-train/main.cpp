@@ -1,12 +1,15 @@
 // mien-asm-train: trains the 68-point ASM from images with landmarks (docs/cli.md).
+#include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
+#include "../common/shard.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/shape/train.hpp"
+#include "mien/shape/train_part.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;
@@ -64,16 +67,44 @@ void write_report(const std::string& path, const std::string& out, const TrainRe
   mien::write_text_atomically(path, j.dump(2) + "\n");
 }
 
+// --shard K/N: samples the part's images and writes the part file; exit 3 if the part skipped
+// images (the merge reports them again).
+int write_part(const std::string& out, const std::vector<ListEntry>& entries,
+               const cli::Shard& shard, const Scheme& scheme, const TrainOptions& opt,
+               cli::Progress& progress) {
+  std::vector<std::string> images;
+  for (const auto& e : entries) images.push_back(e.image);
+  const TrainingPart part = collect_part(entries, cli::shard_indices(shard, images), shard.k,
+                                         shard.n, scheme, opt, std::ref(progress));
+  save_training_part(out, part);
+  const TrainingSamples& s = part.samples;
+  std::cout << "part: " << out << " (" << shard.k << "/" << shard.n << ")\n"
+            << "images: " << s.n_listed << " of the " << part.n_listed << " listed, "
+            << s.used.size() << " used, " << s.skipped.size() << " skipped\n";
+  for (const auto& k : s.skipped) std::cout << "skipped: " << k.image << ": " << k.reason << "\n";
+  return s.skipped.empty() ? cli::kExitOk : cli::kExitSomeFailed;
+}
+
+// --merge PART ...: the samples of the whole list, from its parts.
+TrainingSamples merge_part_files(const std::vector<std::string>& files, const Scheme& scheme,
+                                 const TrainOptions& opt) {
+  std::vector<TrainingPart> parts;
+  for (const auto& f : files) parts.push_back(load_training_part(f));
+  return merge_parts(parts, files, scheme, opt);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   cli::Tool tool("mien-asm-train",
-                 "mien-asm-train --data DIR|LIST|XML [--data ...] --out MODEL.yml [options]");
+                 "mien-asm-train --data DIR|LIST|XML [--data ...] --out MODEL.yml [options]\n"
+                 "       mien-asm-train --data ... --shard K/N --out PART.yml [options]\n"
+                 "       mien-asm-train --merge PART.yml [--merge ...] --out MODEL.yml [options]");
   TrainOptions opt;
-  std::vector<std::string> data;
+  std::vector<std::string> data, merge;
   bool no_upright = false;
-  std::string out, scheme_name = kDefaultScheme, report_path,
-                   descriptor_kind = to_string(opt.profile.kind);
+  std::string shard_text, out, scheme_name = kDefaultScheme, report_path,
+                               descriptor_kind = to_string(opt.profile.kind);
   tool.options().add_options()(
       "data", po::value(&data)->composing(),
       "training images: a folder of images with same-stem .pts, a list file, or an "
@@ -100,17 +131,27 @@ int main(int argc, char** argv) {
       "sample the descriptors unrotated (default: in a frame where the eye line is level)")(
       "cascade", cli::defaulted(&opt.detector.cascade),
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
-      "report", po::value(&report_path), "also write the training report as JSON here");
+      "report", po::value(&report_path), "also write the training report as JSON here")(
+      "shard", po::value(&shard_text),
+      "K/N: sample only part K of N of the images and write that part's statistics to --out "
+      "(a training part, not a model); --merge makes the model")(
+      "merge", po::value(&merge)->composing(),
+      "a training part written with --shard (repeatable: all N parts): make the model from "
+      "them, byte for byte the model of one run; give the options the parts were made with");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
-    cli::require(vm, "data");
+    if (merge.empty()) cli::require(vm, "data");
     cli::require(vm, "out");
+    if (!merge.empty() && (!data.empty() || !shard_text.empty()))
+      throw cli::UsageError("--merge makes the model from parts: give it no --data or --shard");
+    if (!shard_text.empty() && !report_path.empty())
+      throw cli::UsageError("--report is written by the merge, not by a --shard part");
     opt.threads = tool.common().threads;
     opt.profile.kind = descriptor_kind_from_string(descriptor_kind);
     opt.profile.upright = !no_upright;
     opt.producer = cli::version_string(tool.name());
     opt.validate();
     const Scheme scheme = find_scheme(scheme_name);
-    std::vector<std::string> inputs = data;
+    std::vector<std::string> inputs = merge.empty() ? data : merge;
     const std::vector<ListEntry> entries = read_training_sets(data, inputs);
     cli::check_not_input(out, inputs);
     cli::check_output_file(out);
@@ -118,9 +159,20 @@ int main(int argc, char** argv) {
       cli::check_not_input(report_path, inputs);
       cli::check_output_file(report_path);
     }
-    if (entries.empty()) throw mien::IoError(data.front() + ": no images found");
+    if (merge.empty() && entries.empty()) throw mien::IoError(data.front() + ": no images found");
     cli::Progress progress(tool.name(), tool.common().quiet);
-    const TrainResult result = train(entries, scheme, opt, std::ref(progress));
+    if (!shard_text.empty())
+      return write_part(out, entries, cli::parse_shard(shard_text), scheme, opt, progress);
+    TrainResult result;
+    if (merge.empty()) {
+      result = train(entries, scheme, opt, std::ref(progress));
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      result =
+          train_from_samples(merge_part_files(merge, scheme, opt), scheme, opt, std::ref(progress));
+      result.report.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
     save_model(out, result.model);
     print_result(out, result, opt);
     if (!report_path.empty()) write_report(report_path, out, result);

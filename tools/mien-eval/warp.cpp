@@ -14,12 +14,14 @@
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/shard.hpp"
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/labelled_set.hpp"
 #include "mien/fap/warp_evaluation.hpp"
+#include "warp_part.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;
@@ -245,15 +247,41 @@ void usable_samples(const std::vector<mien::fap::LoadedSample>& samples,
   }
 }
 
+// The report of the cases (of one run, or of all parts merged); exit 3 if some were not scored.
+int report_cases(const std::string& out, const std::vector<ScoredCase>& scored,
+                 const nlohmann::json& header, int sheet_rows) {
+  const auto summary = summarise_warps(scored, kRegions);
+  print_summary(summary);
+  write_outputs(out, scored, summary, header, sheet_rows);
+  int failed = 0;
+  for (const auto& s : scored) {
+    if (s.error.empty()) continue;
+    ++failed;
+    std::cerr << "mien-eval: " << s.c.subject << " " << s.c.expression << ": " << s.error << "\n";
+  }
+  return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
+}
+
+// --merge DIR ...: the parts of a sharded run, reported as one run.
+int merge_parts(const std::vector<std::string>& dirs, const std::string& out, int sheet_rows) {
+  std::vector<cli::WarpPart> parts;
+  for (const auto& d : dirs) parts.push_back(cli::load_warp_part(d));
+  nlohmann::json header;
+  const auto scored = cli::merge_warp_parts(parts, dirs, sheet_rows, header);
+  return report_cases(out, scored, header, sheet_rows);
+}
+
 }  // namespace
 
 int eval_warp(int argc, char** argv) {
   cli::Tool tool("mien-eval warp",
                  "mien-eval warp --set PATH [--set ...] (--fap TABLE.yml | --learn) --out DIR "
-                 "[--mu LIST | --mu-x LIST --mu-y LIST] [options]");
+                 "[--mu LIST | --mu-x LIST --mu-y LIST] [--shard K/N] [options]\n"
+                 "       mien-eval warp --merge PART_DIR [--merge ...] --out DIR");
   std::vector<std::string> sets;
   std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
-              scheme_name = mien::shape::kDefaultScheme, fap_path, out;
+              scheme_name = mien::shape::kDefaultScheme, fap_path, out, shard_text;
+  std::vector<std::string> merge;
   bool learn = false;
   int sheet_rows = 4;
   std::string texture = mien::fap::to_string(WarpEvaluationOptions().texture);
@@ -274,19 +302,35 @@ int eval_warp(int argc, char** argv) {
       ("learned textures to apply: " + mien::enum_choices(mien::fap::kTextureModeNames) +
        " (none: the paper's geometry-only warp; --learn learns them without the held-out subject)")
           .c_str())("out,o", po::value(&out),
-                    "output folder: report.json, cases.csv, summary.csv, sheet.png");
+                    "output folder: report.json, cases.csv, summary.csv, sheet.png")(
+      "shard", po::value(&shard_text),
+      "K/N: score only the held-out subjects of part K of N (all subjects still teach the "
+      "tables) and write the part (part.json, crops/) to --out; --merge reports the parts")(
+      "merge", po::value(&merge)->composing(),
+      "a part folder written with --shard (repeatable: all N parts): the report of one run, "
+      "byte for byte");
   cli::add_mu_options(tool.options(), mu, true);
   cli::add_learn_options(tool.options(), learn_group, "--learn: ");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
-    cli::require(vm, "set");
     cli::require(vm, "out");
-    if (learn == !fap_path.empty()) throw cli::UsageError("give exactly one of --fap and --learn");
     if (sheet_rows < 0) throw cli::UsageError("--sheet-rows must be >= 0");
+    if (!merge.empty()) {
+      if (vm.count("set") || !shard_text.empty())
+        throw cli::UsageError("--merge reports the parts' cases: give it no --set or --shard");
+      cli::check_not_input(out, merge);
+      cli::ensure_output_dir(out);
+      return merge_parts(merge, out, sheet_rows);
+    }
+    cli::require(vm, "set");
+    if (learn == !fap_path.empty()) throw cli::UsageError("give exactly one of --fap and --learn");
+    const cli::Shard shard = cli::parse_shard(shard_text.empty() ? "1/1" : shard_text);
     WarpEvaluationOptions options;
     options.mu = mu.resolve(vm);
     options.loso.learn = learn_group.resolve();
     options.threads = tool.common().threads;
     options.texture = mien::fap::texture_mode_from_string(texture);
+    if (!shard_text.empty())
+      options.holds_subject = [shard](const std::string& subject) { return shard.holds(subject); };
     FapTable table;
     mien::shape::Scheme scheme;
     if (!fap_path.empty()) {
@@ -305,7 +349,6 @@ int eval_warp(int argc, char** argv) {
     usable_samples(samples, set, images);
     const auto scored =
         evaluate_warps(scheme, set, images, learn ? nullptr : &table, options, std::ref(progress));
-    const auto summary = summarise_warps(scored, kRegions);
     nlohmann::json j;
     j["mode"] = learn ? "leave-one-subject-out" : "given table";
     j["rule"] = learn ? learn_group.rule : to_string(table.rule);
@@ -313,14 +356,11 @@ int eval_warp(int argc, char** argv) {
     if (!fap_path.empty()) j["fap"] = fap_path;
     j["texture"] = texture;
     j["sets"] = sets;
-    print_summary(summary);
-    write_outputs(out, scored, summary, j, sheet_rows);
-    int failed = 0;
-    for (const auto& s : scored) {
-      if (s.error.empty()) continue;
-      ++failed;
-      std::cerr << "mien-eval: " << s.c.subject << " " << s.c.expression << ": " << s.error << "\n";
-    }
-    return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
+    if (shard_text.empty()) return report_cases(out, scored, j, sheet_rows);
+    cli::WarpPart part{j, shard, sheet_rows, scored};
+    cli::save_warp_part(out, part, sheet_rows_of(part.scored, sheet_rows));
+    std::cout << "wrote " << out << "/part.json: part " << shard.k << " of " << shard.n << ", "
+              << scored.size() << " cases\n";
+    return cli::kExitOk;
   });
 }

@@ -31,14 +31,28 @@ TEST(TrainSamples, MirroringDoublesTheCopiesAndInMemorySamplesTrain) {
   o.mirror = true;
   TrainingSamples samples = collect_samples(set.entries, scheme, o);
   ASSERT_EQ(samples.used.size(), 4u);
-  EXPECT_EQ(samples.used[0].descriptors.size(), 2u);
   EXPECT_EQ(samples.used[0].shapes_for_model.size(), 2u);
-  EXPECT_EQ(samples.used[0].descriptors[0].size(), size_t(o.profile.levels));
-  // One sample alone is too few shapes without its mirror; with it, a model can be made.
-  samples.used.resize(1);
+  EXPECT_EQ(samples.profiles.count, 8);  // 4 images and their flips
+  EXPECT_EQ(samples.profiles.levels, o.profile.levels);
+  EXPECT_EQ(samples.used_at, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_NO_THROW(train_from_samples(samples, scheme, o));
+  // Statistics that do not match the shapes are refused, not trained on.
+  samples.used.resize(1);
+  EXPECT_THROW(train_from_samples(samples, scheme, o), mien::InvalidArgument);
   samples.used.clear();
   EXPECT_THROW(train_from_samples(samples, scheme, o), mien::InvalidArgument);
+}
+
+TEST(TrainSamples, TheSumsDoNotDependOnTheNumberOfThreads) {
+  const auto set = mien::test::make_star_set("samples_threads", 9, 13);
+  const Scheme scheme = mien::test::ring_scheme(mien::test::kStarPoints);
+  TrainOptions o = mien::test::star_options(DescriptorKind::kNormal);
+  o.threads = 1;
+  const TrainingSamples one = collect_samples(set.entries, scheme, o);
+  o.threads = 3;
+  const TrainingSamples three = collect_samples(set.entries, scheme, o);
+  EXPECT_TRUE(one.profiles == three.profiles);
+  EXPECT_EQ(one.profiles.count, 9);
 }
 
 TEST(TrainSamples, MirrorShapeRenumbersThroughTheScheme) {

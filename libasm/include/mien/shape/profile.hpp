@@ -33,8 +33,6 @@ struct ProfileModel {
   int n_levels() const { return static_cast<int>(models.size()); }
 };
 
-// Builds the Gaussian models from samples[level][point] = rows of descriptors.
-ProfileModel build_profile_model(const std::vector<std::vector<Eigen::MatrixXd>>& samples,
-                                 const ProfileOptions& options);
+// The models are built from their training statistics: profile_statistics.hpp.
 
 }  // namespace mien::shape

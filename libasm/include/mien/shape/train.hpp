@@ -9,6 +9,7 @@
 #include "mien/core/parallel.hpp"
 #include "mien/shape/asm_model.hpp"
 #include "mien/shape/landmark_io.hpp"
+#include "mien/shape/profile_statistics.hpp"
 
 namespace mien::shape {
 
@@ -44,14 +45,12 @@ struct TrainResult {
   TrainReport report;
 };
 
-// What one training image contributes, in memory: its shape and the descriptors of each copy
-// (the image and, with mirroring, its flip).
+// What one training image contributes to the shape model, in memory (its descriptors go into
+// TrainingSamples::profiles): its shape and, with mirroring, its flip's.
 struct TrainingSample {
   std::string image;
-  Shape shape;  // image coordinates
-  // [copy][level] -> points x descriptor length
-  std::vector<std::vector<Eigen::MatrixXd>> descriptors;
-  std::vector<Shape> shapes_for_model;   // per copy
+  Shape shape;                           // image coordinates
+  std::vector<Shape> shapes_for_model;   // per copy (the image and, with mirroring, its flip)
   std::optional<Shape> in_detector_box;  // the shape in the matching detection's box, if found
 };
 
@@ -60,6 +59,10 @@ struct TrainingSamples {
   std::vector<TrainingSample> used;          // in list order
   std::vector<SkippedSample> skipped;        // with the reason
   std::vector<std::string> detector_missed;  // used, but the detector did not find the face
+  ProfileStatistics profiles;                // the descriptors of every copy of every used image
+  // used[i] is the image used_at[i] of the entries given (skipped likewise): what a part of a
+  // list (train_part.hpp) keeps to merge with the others.
+  std::vector<int> used_at, skipped_at;
 };
 
 // Reads every image and its landmarks and samples the descriptors (and, with

@@ -5,6 +5,7 @@
 // `threads` workers and its result does not depend on their number.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <opencv2/core/mat.hpp>
 #include <string>
@@ -44,6 +45,9 @@ struct ScoredCase {
   ApplyOptions mu;
   ImageScore image;
   std::string error;  // why the photos could not be scored (the landmark figures stand)
+  // Its place among the `places` cases of the whole evaluation (all subjects): the order of one
+  // run, by which the cases of a sharded run (holds_subject) merge.
+  int place = 0, places = 0;
 };
 
 struct WarpEvaluationOptions {
@@ -54,6 +58,9 @@ struct WarpEvaluationOptions {
   TextureLearnOptions texture_learning;
   std::vector<ApplyOptions> mu = {ApplyOptions{}};
   int threads = 0;  // 0: all cores
+  // Which held-out subjects to warp and score (null: all): a part of a sharded run. The others
+  // still teach the tables and textures, so a case scores as in a run of all subjects.
+  std::function<bool(const std::string& subject)> holds_subject;
 };
 
 // `table` null: leave one subject out (learn on the others); else the table on every subject.
