@@ -65,6 +65,14 @@ merge=("$tools/mien-asm-train" -q --mirror --levels 2)
 "${merge[@]}" --merge "$work/part_3.yml" --merge "$work/part_1.yml" --merge "$work/part_2.yml" \
   --out "$work/model_merged.yml" >/dev/null 2>&1 && ok || fail "merge the training parts"
 cmp -s "$work/model_one.yml" "$work/model_merged.yml" && ok || fail "the merged model differs from one run's"
+# The same parts as Slurm array tasks (scripts/slurm_train.sbatch), merged from a glob.
+for task in 0 1 2; do
+  SLURM_ARRAY_TASK_ID=$task SLURM_ARRAY_TASK_COUNT=3 MIEN_TOOLS=$tools bash "$src/scripts/slurm_train.sbatch" \
+    "$work/train_set" "$work/slurm_parts" -q --mirror --levels 2 >/dev/null 2>&1 && ok || fail "slurm training task $task"
+done
+"${merge[@]}" --merge "$work"/slurm_parts/part_*.yml --out "$work/model_slurm.yml" >/dev/null 2>&1 &&
+  ok || fail "merge the Slurm parts"
+cmp -s "$work/model_one.yml" "$work/model_slurm.yml" && ok || fail "the Slurm parts' model differs from one run's"
 check "a training part missing" 1 "part 2 of 3 is not given" -- "${merge[@]}" --merge "$work/part_1.yml" \
   --merge "$work/part_3.yml" --out "$work/m.yml"
 check "a merge with other options" 1 "sampled with other options" -- "$tools/mien-asm-train" -q \

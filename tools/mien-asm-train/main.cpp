@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
       "shard", po::value(&shard_text),
       "K/N: sample only part K of N of the images and write that part's statistics to --out "
       "(a training part, not a model); --merge makes the model")(
-      "merge", po::value(&merge)->composing(),
-      "a training part written with --shard (repeatable: all N parts): make the model from "
+      "merge", po::value(&merge)->composing()->multitoken(),
+      "training parts written with --shard (all N, in any order; repeatable): make the model from "
       "them, byte for byte the model of one run; give the options the parts were made with");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (merge.empty()) cli::require(vm, "data");

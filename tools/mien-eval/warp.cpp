@@ -306,8 +306,8 @@ int eval_warp(int argc, char** argv) {
       "shard", po::value(&shard_text),
       "K/N: score only the held-out subjects of part K of N (all subjects still teach the "
       "tables) and write the part (part.json, crops/) to --out; --merge reports the parts")(
-      "merge", po::value(&merge)->composing(),
-      "a part folder written with --shard (repeatable: all N parts): the report of one run, "
+      "merge", po::value(&merge)->composing()->multitoken(),
+      "part folders written with --shard (all N, in any order; repeatable): the report of one run, "
       "byte for byte");
   cli::add_mu_options(tool.options(), mu, true);
   cli::add_learn_options(tool.options(), learn_group, "--learn: ");
