@@ -56,7 +56,7 @@ add_test(NAME data.experiments COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/tes
 # The longest test (about 2 minutes) starts first, so that the others run beside it rather than
 # after it (a clean build has no timing history for ctest to order by).
 set_tests_properties(data.experiments PROPERTIES LABELS data TIMEOUT 600 COST 10000)
-if(MIEN_SANITIZE)
+if(MIEN_SANITIZE OR MIEN_FUZZ)
   # Under ASan and UBSan (scripts/test.sh --sanitize --all) it runs about five times longer.
   set_tests_properties(data.experiments PROPERTIES TIMEOUT 3600)
 endif()
