@@ -1,4 +1,5 @@
-// Speed of the landmark stage: detection alone, the search alone (per face, one core) and training
+// Speed of the landmark stage: detection alone, the search alone (per face, one core: the profile
+// search and the cascade) and training
 // per 100 HELEN images (needs MIEN_DATA). Run: build/bench/mien_bench_asm
 #include <benchmark/benchmark.h>
 
@@ -44,13 +45,22 @@ void BM_Fit(benchmark::State& state) {
     state.SkipWithError("no face detected in the sample");
     return;
   }
+  // 0: profile search, robust shape fit; 1: profile search, classic fit; 2: the cascade.
   FitOptions o;
-  o.method = state.range(0) == 0 ? ShapeFitMethod::kRobust : ShapeFitMethod::kClassic;
+  o.method = state.range(0) == 1 ? ShapeFitMethod::kClassic : ShapeFitMethod::kRobust;
+  o.search = state.range(0) == 2 ? SearchMethod::kCascade : SearchMethod::kProfile;
+  if (o.search == SearchMethod::kCascade && f.model.cascade.empty()) {
+    state.SkipWithError("the shipped model has no cascade");
+    return;
+  }
   const Shape start = initial_shape(f.model, f.box, BoxSource::kDetector);
   for (auto _ : state) benchmark::DoNotOptimize(fit(f.model, f.gray, start, o));
-  state.SetLabel(std::string("search only, ") + to_string(o.method) + " shape fit");
+  state.SetLabel(o.search == SearchMethod::kCascade
+                     ? "search only, " + std::to_string(f.model.cascade.stages.size()) +
+                           " cascade stages"
+                     : std::string("search only, profile, ") + to_string(o.method) + " shape fit");
 }
-BENCHMARK(BM_Fit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fit)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_Train100(benchmark::State& state) {
   const char* data = std::getenv("MIEN_DATA");

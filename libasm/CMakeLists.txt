@@ -1,5 +1,7 @@
 add_library(mien_asm
   src/asm_model_io.cpp
+  src/cascade.cpp
+  src/cascade_train.cpp
   src/descriptor_hog.cpp
   src/descriptor_normal.cpp
   src/descriptor_patch.cpp

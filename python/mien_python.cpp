@@ -92,15 +92,19 @@ class Landmarker {
   }
   // The landmarks from the largest detected face, or from `box` (x, y, w, h) given in the
   // detector's convention; None when no face is found.
+  // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
   std::optional<PointArray> fit(const ImageArray& image,
-                                const std::optional<std::array<double, 4>>& box) {
+                                const std::optional<std::array<double, 4>>& box,
+                                const std::string& search) {
     const cv::Mat grey = grey_of(to_mat(image));
+    shape::LocateOptions o;
+    o.fit.search = shape::search_method_from_string(search);
     if (box) {
       const cv::Rect2d r((*box)[0], (*box)[1], (*box)[2], (*box)[3]);
       const shape::Shape start = shape::initial_shape(model_, r, shape::BoxSource::kDetector);
-      return to_points(shape::fit(model_, grey, start).shape);
+      return to_points(shape::fit(model_, grey, start, o.fit).shape);
     }
-    const shape::LocateResult r = shape::locate_landmarks(model_, detector_, grey);
+    const shape::LocateResult r = shape::locate_landmarks(model_, detector_, grey, o);
     if (!r.fit) return std::nullopt;
     return to_points(r.fit->shape);
   }
@@ -179,7 +183,9 @@ PYBIND11_MODULE(mien, m) {
            "loads a model file (default: the shipped asm_helen68.yml)")
       .def("detect", &Landmarker::detect, py::arg("image"), "face boxes as (x, y, w, h)")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
-           "landmarks (n x 2) of the largest face, or from a detector box; None without a face")
+           py::arg("search") = "auto",
+           "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
+           "search: auto, profile (the paper's), cascade or both")
       .def_property_readonly("points", [](const Landmarker& l) { return l.scheme().n_points; });
 
   py::class_<fap::FapTable>(m, "FapTable", "expression displacements in FAPU (eq 5-8)")

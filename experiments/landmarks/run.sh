@@ -2,14 +2,18 @@
 # The ASM trained on part of helen68/trainset and evaluated on the rest: NME table and CED
 # curves from the detector's box and from the true box, with 90/95/98/99% of the shape variance,
 # the classic and the robust (Ceres) shape fit, the 3-sigma and the paper's printed bound, and
-# the robust fit's shape prior on and off (off: the paper's constraint alone).
+# the robust fit's shape prior on and off (off: the paper's constraint alone); and the search: the
+# paper's profile search, the supervised descent cascade, and both (the cascade, then the profile
+# search).
 # usage: run.sh DATA OUT
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh" "$@"
 run "$root/scripts/split_helen.sh" "$data" "$out/split" >/dev/null
 train_list="$out/split/helen_train.txt" test_list="$out/split/helen_test.txt"
 variances=(0.98 0.90 0.95 0.99)
+cascade=()
 if [ "$reduced" = 1 ]; then
+  cascade=(--cascade-starts 3)
   head -n 120 "$train_list" >"$out/split/train_small.txt" && train_list="$out/split/train_small.txt"
   head -n 20 "$test_list" >"$out/split/test_small.txt" && test_list="$out/split/test_small.txt"
   variances=(0.98 0.90)
@@ -18,7 +22,7 @@ fi
 # fit time (mien-asm-fit --variance), which is what training with less would give.
 most=$(printf '%s\n' "${variances[@]}" | sort -g | tail -n 1)
 model="$out/model_$most.yml"
-run "$tools/mien-asm-train" --config "$cfg" --data "$train_list" --variance "$most" \
+run "$tools/mien-asm-train" --config "$cfg" --data "$train_list" --variance "$most" "${cascade[@]}" \
   --out "$model" -q >"$out/train_$most.txt"
 echo "config,start,faces_fitted,mean_nme,median_nme,failure_0.08,failure_0.10,auc_0.08" >"$out/nme.csv"
 evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
@@ -39,17 +43,22 @@ evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
   auc=$(awk '/^AUC/ { print $2 }' "$out/eval_$name.txt")
   echo "$name,$start,$fitted,$mean,$median,$fr8,$fr10,$auc" >>"$out/nme.csv"
 }
-evaluate "98%_robust_detector" "$model" detector --variance 0.98
-evaluate "98%_robust_truebox" "$model" true --variance 0.98
-evaluate "98%_classic_detector" "$model" detector --method classic --variance 0.98
-evaluate "98%_classic_truebox" "$model" true --method classic --variance 0.98
-evaluate "98%_robust_paperbound_detector" "$model" detector --bound paper --variance 0.98
-evaluate "98%_robust_noprior_detector" "$model" detector --prior 0 --variance 0.98
+# The paper's profile search in every variant, then the cascade alone and before the search.
+evaluate "98%_robust_detector" "$model" detector --search profile --variance 0.98
+evaluate "98%_robust_truebox" "$model" true --search profile --variance 0.98
+evaluate "98%_classic_detector" "$model" detector --search profile --method classic --variance 0.98
+evaluate "98%_classic_truebox" "$model" true --search profile --method classic --variance 0.98
+evaluate "98%_robust_paperbound_detector" "$model" detector --search profile --bound paper --variance 0.98
+evaluate "98%_robust_noprior_detector" "$model" detector --search profile --prior 0 --variance 0.98
 for v in "${variances[@]:1}"; do
-  evaluate "${v#0.}%_robust_detector" "$model" detector --variance "$v"
+  evaluate "${v#0.}%_robust_detector" "$model" detector --search profile --variance "$v"
 done
+evaluate "98%_cascade_detector" "$model" detector --search cascade --variance 0.98
+evaluate "98%_cascade_truebox" "$model" true --search cascade --variance 0.98
+evaluate "98%_both_detector" "$model" detector --search both --variance 0.98
 curves=()
-for name in 98%_robust_detector 98%_robust_truebox 98%_classic_detector 98%_robust_noprior_detector; do
+for name in 98%_robust_detector 98%_robust_truebox 98%_classic_detector 98%_robust_noprior_detector \
+  98%_cascade_detector 98%_both_detector; do
   curves+=(--curve "$name=$out/eval/$name/ced.csv")
 done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: CED" --out "$out/ced.png" -q
@@ -61,7 +70,7 @@ done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: shape variance kept" \
   --out "$out/ced_variance.png" -q
 {
-  echo "<h2>Landmarks: the ASM on held-out HELEN faces</h2>"
+  echo "<h2>Landmarks: the ASM and its cascade on held-out HELEN faces</h2>"
   echo "<p>Trained on $(wc -l <"$train_list") images of helen68/trainset (scripts/split_helen.sh),"
   echo "tested on $(wc -l <"$test_list"). NME over the outer-eye-corner distance; faces the"
   echo "detector misses count as failures (failure rates), the means are over fitted faces.</p>"

@@ -54,6 +54,66 @@ ProfileOptions read_profile_options(const cv::FileStorage& in, const Reader& r,
   return po;
 }
 
+// The cascade (cascade.hpp), when the model has one.
+void write_cascade(cv::FileStorage& fs, const Cascade& c) {
+  const CascadeOptions& o = c.options;
+  fs << "cascade"
+     << "{"
+     << "face_rms_px" << o.face_rms_px << "starts" << o.starts << "jitter_shift" << o.jitter_shift
+     << "jitter_scale" << o.jitter_scale << "jitter_roll" << o.jitter_roll << "regularisation"
+     << o.regularisation << "seed" << int(o.seed);
+  write_matrix(fs, "basis", c.basis.cast<double>(), true);
+  fs << "stages"
+     << "[";
+  for (const CascadeStage& st : c.stages) {
+    fs << "{"
+       << "cell" << st.cell;
+    write_matrix(fs, "map", st.map.cast<double>(), true);
+    fs << "}";
+  }
+  fs << "]"
+     << "}";
+}
+
+Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::string& path, int n) {
+  Cascade c;
+  if (in.root()["cascade"].empty()) return c;
+  CascadeOptions& o = c.options;
+  if (!in.root()["cascade"]["face_rms_px"].empty()) o.face_rms_px = r.real("cascade.face_rms_px");
+  o.starts = r.integer("cascade.starts");
+  o.jitter_shift = r.real("cascade.jitter_shift");
+  o.jitter_scale = r.real("cascade.jitter_scale");
+  o.jitter_roll = r.real("cascade.jitter_roll");
+  o.regularisation = r.real("cascade.regularisation");
+  o.seed = unsigned(r.integer("cascade.seed"));
+  c.basis = r.matrix("cascade.basis", 2 * n, -1).cast<float>();
+  if (c.basis.cols() > 2 * n)
+    throw FormatError(path + ": key 'cascade.basis' has too many columns");
+  const cv::FileNode stages = r.node("cascade.stages");
+  if (!stages.isSeq() || stages.size() < 1 || stages.size() > 10)
+    throw FormatError(path + ": key 'cascade.stages' must hold 1 to 10 stages");
+  o.cell_px.clear();
+  for (int s = 0; s < int(stages.size()); ++s) {
+    const Reader sr(stages[s], path);
+    CascadeStage st;
+    st.cell = sr.integer("cell");
+    try {
+      st.map = sr.matrix("map", n * kCascadePointFeatures + 1, int(c.basis.cols())).cast<float>();
+    } catch (const FormatError& e) {
+      throw FormatError(std::string(e.what()) + " (in cascade.stages[" + std::to_string(s) + "])");
+    }
+    o.cell_px.push_back(st.cell);
+    c.stages.push_back(std::move(st));
+  }
+  o.stages = int(c.stages.size());
+  try {
+    o.validate();
+  } catch (const InvalidArgument& e) {
+    throw FormatError(path + ": key 'cascade': " + e.what());
+  }
+  return c;
+}
+
 }  // namespace
 
 void save_model(const std::string& path, const AsmModel& model) {
@@ -108,6 +168,7 @@ void save_model(const std::string& path, const AsmModel& model) {
        << "}";
     write_mapping(fs, "detector_box", model.detector_box);
     write_mapping(fs, "points_box", model.points_box);
+    if (!model.cascade.empty()) write_cascade(fs, model.cascade);
   });
 }
 
@@ -175,6 +236,7 @@ static AsmModel read_model_file(const std::string& path) {
   }
   m.detector_box = read_mapping(r, "detector_box", n);
   m.points_box = read_mapping(r, "points_box", n);
+  m.cascade = read_cascade(in, r, path, n);
   return m;
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "mien/core/error.hpp"
+#include "mien/shape/cascade.hpp"
 #include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {
@@ -47,6 +48,24 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
                           " points, the model " + std::to_string(model.n_points()));
   }
   if (!start.all_finite()) throw InvalidArgument("fit: start shape has non-finite points");
+  SearchMethod search = options.search;
+  if (search == SearchMethod::kAuto)
+    search = model.cascade.empty() ? SearchMethod::kProfile : SearchMethod::kCascade;
+  if (search != SearchMethod::kProfile && model.cascade.empty())
+    throw InvalidArgument(std::string("fit: --search ") + to_string(search) +
+                          " needs a model with a cascade (mien-asm-train --cascade-stages)");
+  if (search != SearchMethod::kProfile) {
+    const Shape refined = run_cascade(model, gray, start);
+    if (search == SearchMethod::kBoth) {
+      FitOptions profile = options;
+      profile.search = SearchMethod::kProfile;
+      return fit(model, gray, refined, profile);
+    }
+    FitResult r;
+    r.shape = refined;
+    r.status = FitStatus::kConverged;
+    return r;
+  }
   const ProfileModel& pm = model.profiles;
   const ShapeModel& sm = model.shape_model;
   const int levels = options.levels > 0 ? std::min(options.levels, pm.n_levels()) : pm.n_levels();

@@ -9,6 +9,7 @@
 
 #include "mien/core/digest.hpp"
 #include "mien/core/error.hpp"
+#include "mien/shape/cascade.hpp"
 #include "mien/shape/procrustes.hpp"
 
 namespace mien::shape {
@@ -33,6 +34,7 @@ void TrainOptions::validate() const {
   shape.validate();
   profile.validate();
   detector.validate();
+  cascade.validate();
 }
 
 std::string TrainOptions::describe() const {
@@ -43,6 +45,13 @@ std::string TrainOptions::describe() const {
     << " search_half_length=" << profile.search_half_length
     << " face_rms_px=" << profile.face_rms_px << " regularisation=" << profile.regularisation
     << " upright=" << profile.upright << " mirror=" << mirror << " cascade=" << detector.cascade;
+  // Only with a cascade: the options of models without one read as before.
+  if (cascade.stages > 0) {
+    o << " cascade_stages=" << cascade.stages << " cascade_cells=";
+    for (int s = 0; s < cascade.stages; ++s) o << (s ? "," : "") << cascade.cell(s);
+    o << " cascade_face_rms_px=" << cascade.face_rms_px << " cascade_starts=" << cascade.starts
+      << " cascade_regularisation=" << cascade.regularisation;
+  }
   return o.str();
 }
 
@@ -113,6 +122,9 @@ TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
   const auto start = std::chrono::steady_clock::now();
   TrainResult result = train_from_samples(collect_samples(entries, scheme, options, progress),
                                           scheme, options, progress);
+  if (options.cascade.stages > 0)
+    result.model.cascade = train_cascade(entries, result.model, options.cascade, options.mirror,
+                                         options.threads, progress);
   result.report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -51,6 +51,12 @@ def test_fit_expressions_warp_and_portrait_on_the_sample():
     # The fit from the detector's own box is the same fit.
     largest = max(boxes, key=lambda b: b[2] * b[3])
     np.testing.assert_allclose(landmarker.fit(photo, largest), neutral, atol=1e-6)
+    # The paper's profile search finds the same face within a tenth of the eye distance.
+    profile = landmarker.fit(photo, search="profile")
+    eyes = np.linalg.norm(neutral[45] - neutral[36])
+    assert np.linalg.norm(profile - neutral, axis=1).mean() < 0.1 * eyes
+    with pytest.raises(ValueError, match="search method"):
+        landmarker.fit(photo, search="sideways")
     table = mien.load_fap_table()
     assert "happy" in table.expressions
     # eq 8: the mouth corners (48, 54) move apart, twice as far at mu 2 as at mu 1.

@@ -20,10 +20,18 @@ std::vector<std::string> expression_list(const std::string& s) {
 
 void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
   shape::FitOptions& f = g.fit;
-  desc.add_options()("method", defaulted(&g.method),
-                     ("shape fit: " + enum_choices(shape::kShapeFitMethodNames) +
-                      " (robust: Ceres, Huber, bounded)")
-                         .c_str())(
+  desc.add_options()(
+      "search", defaulted(&g.search),
+      ("how the points are found: " + enum_choices(shape::kSearchMethodNames) +
+       " (profile: the paper's search; cascade: the model's supervised descent stages; both: "
+       "the cascade, then the profile search; auto: cascade when the model has one, else profile)")
+          .c_str())(
+      "fit-levels", defaulted(&f.levels),
+      "pyramid levels the profile search uses, counted from the finest (0: all of the model's)")(
+      "method", defaulted(&g.method),
+      ("shape fit: " + enum_choices(shape::kShapeFitMethodNames) +
+       " (robust: Ceres, Huber, bounded)")
+          .c_str())(
       "bound", defaulted(&g.bound),
       "shape parameter bound: three-sigma (|b|<=3 sqrt(l)), paper (|b|<=sqrt(3) l) or none")(
       "max-iterations", defaulted(&f.max_iterations), "per pyramid level")(
@@ -37,6 +45,7 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
 }
 
 const shape::FitOptions& FitOptionGroup::resolve() {
+  fit.search = shape::search_method_from_string(search);
   fit.method = shape::shape_fit_method_from_string(method);
   fit.bound = shape::bound_rule_from_string(bound);
   fit.validate();

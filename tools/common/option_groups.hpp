@@ -37,7 +37,8 @@ std::vector<std::string> expression_list(const std::string& s);
 // --method, --bound, --max-iterations, --tolerance, --huber, --prior, --search-half-length.
 struct FitOptionGroup {
   shape::FitOptions fit;
-  std::string method = shape::to_string(fit.method), bound = shape::to_string(fit.bound);
+  std::string method = shape::to_string(fit.method), bound = shape::to_string(fit.bound),
+              search = shape::to_string(fit.search);
   const shape::FitOptions& resolve();  // parses the names and validates
 };
 void add_fit_options(po::options_description& desc, FitOptionGroup& group);

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
@@ -67,6 +68,33 @@ void write_report(const std::string& path, const std::string& out, const TrainRe
   mien::write_text_atomically(path, j.dump(2) + "\n");
 }
 
+std::string cell_list(const std::vector<int>& cells) {
+  std::string s;
+  for (int c : cells) s += (s.empty() ? "" : ",") + std::to_string(c);
+  return s;
+}
+
+// "16,12,8": whole numbers; their range is CascadeOptions::validate's.
+std::vector<int> parse_cells(const std::string& text) {
+  std::vector<int> cells;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+      throw cli::UsageError("--cascade-cells " + text + ": give whole numbers, e.g. 16,12,8,8");
+    cells.push_back(v);
+  }
+  if (cells.empty()) throw cli::UsageError("--cascade-cells: give at least one cell size");
+  return cells;
+}
+
 // --shard K/N: samples the part's images and writes the part file; exit 3 if the part skipped
 // images (the merge reports them again).
 int write_part(const std::string& out, const std::vector<ListEntry>& entries,
@@ -103,6 +131,7 @@ int main(int argc, char** argv) {
   TrainOptions opt;
   std::vector<std::string> data, merge;
   bool no_upright = false;
+  std::string cascade_cells = cell_list(opt.cascade.cell_px);
   std::string shard_text, out, scheme_name = kDefaultScheme, report_path,
                                descriptor_kind = to_string(opt.profile.kind);
   tool.options().add_options()(
@@ -132,6 +161,16 @@ int main(int argc, char** argv) {
       "cascade", cli::defaulted(&opt.detector.cascade),
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
       "report", po::value(&report_path), "also write the training report as JSON here")(
+      "cascade-stages", cli::defaulted(&opt.cascade.stages),
+      "supervised descent stages learned after the profile models (0: none; Xiong and De la "
+      "Torre 2013)")("cascade-face-size", cli::defaulted(&opt.cascade.face_rms_px),
+                     "the cascade's working resolution: RMS radius of the face in pixels")(
+      "cascade-cells", cli::defaulted(&cascade_cells),
+      "HOG cell sizes of the cascade's stages in working pixels, coarse to fine "
+      "(comma-separated; the last repeats)")("cascade-starts", cli::defaulted(&opt.cascade.starts),
+                                             "perturbed starts per training face for the cascade")(
+      "cascade-regularisation", cli::defaulted(&opt.cascade.regularisation),
+      "ridge weight of the cascade's regression, times the mean feature variance")(
       "shard", po::value(&shard_text),
       "K/N: sample only part K of N of the images and write that part's statistics to --out "
       "(a training part, not a model); --merge makes the model")(
@@ -143,8 +182,12 @@ int main(int argc, char** argv) {
     cli::require(vm, "out");
     if (!merge.empty() && (!data.empty() || !shard_text.empty()))
       throw cli::UsageError("--merge makes the model from parts: give it no --data or --shard");
+    if ((!shard_text.empty() || !merge.empty()) && opt.cascade.stages > 0)
+      throw cli::UsageError(
+          "--cascade-stages trains on every image at once: it cannot be sharded or merged");
     if (!shard_text.empty() && !report_path.empty())
       throw cli::UsageError("--report is written by the merge, not by a --shard part");
+    opt.cascade.cell_px = parse_cells(cascade_cells);
     opt.threads = tool.common().threads;
     opt.profile.kind = descriptor_kind_from_string(descriptor_kind);
     opt.profile.upright = !no_upright;

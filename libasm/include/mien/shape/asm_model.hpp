@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mien/core/provenance.hpp"
+#include "mien/shape/cascade.hpp"
 #include "mien/shape/detector.hpp"
 #include "mien/shape/profile.hpp"
 #include "mien/shape/scheme.hpp"
@@ -30,6 +31,7 @@ struct AsmModel {
   DetectorConfig detector;
   BoxMapping detector_box;  // box from `detector` -> initial shape
   BoxMapping points_box;    // bounding box of the true points -> initial shape
+  Cascade cascade;          // empty: the profile search alone (files without a `cascade` key)
   TrainingInfo info;
 
   int n_points() const { return scheme.n_points; }

@@ -25,7 +25,23 @@ inline constexpr EnumNames<FitStatus, 2> kFitStatusNames{
     {{FitStatus::kConverged, "converged"}, {FitStatus::kMaxIterations, "max_iterations"}}};
 MIEN_ENUM_FUNCTIONS(FitStatus, kFitStatusNames, fit_status_from_string, "fit status")
 
+// Which search finds the points from the start shape.
+enum class SearchMethod {
+  // kCascade when the model has a cascade (on held-out HELEN the profile search after it
+  // loses accuracy: models/README.md), else kProfile
+  kAuto,
+  kProfile,  // the paper's multi-resolution profile search
+  kCascade,  // the model's supervised descent cascade (cascade.hpp) alone
+  kBoth,     // the cascade, then the profile search from its result
+};
+inline constexpr EnumNames<SearchMethod, 4> kSearchMethodNames{{{SearchMethod::kAuto, "auto"},
+                                                                {SearchMethod::kProfile, "profile"},
+                                                                {SearchMethod::kCascade, "cascade"},
+                                                                {SearchMethod::kBoth, "both"}}};
+MIEN_ENUM_FUNCTIONS(SearchMethod, kSearchMethodNames, search_method_from_string, "search method")
+
 struct FitOptions {
+  SearchMethod search = SearchMethod::kAuto;
   int max_iterations = 10;    // per pyramid level
   double tolerance_px = 0.3;  // converged when the mean point move falls below this (level px)
   BoundRule bound = BoundRule::kThreeSigma;

@@ -17,6 +17,7 @@ struct TrainOptions {
   ShapeModelOptions shape;
   ProfileOptions profile;
   DetectorConfig detector;
+  CascadeOptions cascade;          // stages 0: no cascade
   bool mirror = false;             // add every image flipped, through the scheme's mirror map
   bool learn_detector_box = true;  // run the detector on every image (most of training's time)
   int threads = 0;                 // 0: all cores

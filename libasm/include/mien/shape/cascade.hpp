@@ -1,0 +1,68 @@
+// A cascade of supervised descent stages (Xiong and De la Torre, CVPR 2013, "Supervised Descent
+// Method and its Applications to Face Alignment"): each stage maps HOG features sampled at the
+// current points to an update of the points, by a linear map learned with ridge regression from
+// many perturbed starts. Every stage works in the working frame of the current estimate (upright,
+// the face at the model's size, working_frame.hpp); its update lies in the span of the shape
+// model (pose and modes) and the result is projected onto the model within its bounds, so that
+// every estimate stays a plausible face. Thread-safety: pure functions and value types.
+#pragma once
+
+#include <vector>
+
+#include "mien/core/parallel.hpp"
+#include "mien/shape/descriptor.hpp"
+#include "mien/shape/landmark_io.hpp"
+#include "mien/shape/shape_model.hpp"
+
+namespace mien::shape {
+
+struct AsmModel;
+
+struct CascadeOptions {
+  int stages = 0;  // 0: no cascade
+  // The working frame's face size (RMS radius, px) the stages read their features in.
+  double face_rms_px = 80.0;
+  // HOG cell size (working pixels) of each stage, coarse to fine; the last repeats.
+  std::vector<int> cell_px = {16, 12, 8, 8, 6, 6};
+  int starts = 10;              // perturbed starts per training image (and per mirrored copy)
+  double jitter_shift = 0.05;   // start translation sigma, times the face's box width
+  double jitter_scale = 0.06;   // start log-scale sigma
+  double jitter_roll = 0.06;    // start rotation sigma, radians
+  double regularisation = 0.3;  // ridge weight, times the mean feature variance
+  unsigned seed = 1;
+  void validate() const;
+  int cell(int stage) const { return cell_px[std::min<size_t>(stage, cell_px.size() - 1)]; }
+};
+
+struct CascadeStage {
+  int cell = 8;         // HOG cell size, working pixels
+  Eigen::MatrixXf map;  // (features + 1) x basis size: bias last
+};
+
+struct Cascade {
+  CascadeOptions options;
+  // 2n x q orthonormal columns (x0, y0, x1, y1, ...): the span of every update in the working
+  // frame: translation, scale, rotation of the mean shape and the shape modes.
+  Eigen::MatrixXf basis;
+  std::vector<CascadeStage> stages;
+  bool empty() const { return stages.empty(); }
+};
+
+// Features per point: 2x2 HOG cells of f.cell pixels around it (kHogBins orientations each),
+// normalised as SIFT (unit length, clipped at 0.2, unit length again).
+constexpr int kCascadeCells = 2;
+constexpr int kCascadePointFeatures = kCascadeCells * kCascadeCells * kHogBins;
+// The features of `working` (working-frame points) on `f` (a kHog FeatureImage), in `out`.
+void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out);
+
+// The cascade of `model` run from `start` (image coordinates) on the 8-bit grey image.
+Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start);
+
+// Learns the cascade on the images of `entries` with landmarks (their flips too with `mirror`)
+// from model's shape model, scheme and face size. Throws InvalidArgument when fewer than 2 images
+// can be read.
+Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& model,
+                      const CascadeOptions& options, bool mirror, int threads,
+                      const ProgressFn& progress = nullptr);
+
+}  // namespace mien::shape

@@ -1,0 +1,113 @@
+#include "mien/shape/cascade.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+#include "cascade_stage.hpp"
+#include "mien/core/error.hpp"
+
+namespace mien::shape {
+
+void CascadeOptions::validate() const {
+  const char* w = "CascadeOptions";
+  check(stages >= 0 && stages <= 10, w, "stages", stages, "0..10");
+  check(face_rms_px >= 10.0 && face_rms_px <= 500.0, w, "face_rms_px", face_rms_px, "10..500");
+  check(!cell_px.empty(), w, "cell_px", 0, "at least one cell size");
+  for (int c : cell_px) check(c >= 2 && c <= 64, w, "cell_px", c, "2..64");
+  check(starts >= 1 && starts <= 100, w, "starts", starts, "1..100");
+  check(jitter_shift >= 0 && jitter_shift <= 0.5, w, "jitter_shift", jitter_shift, "0..0.5");
+  check(jitter_scale >= 0 && jitter_scale <= 0.5, w, "jitter_scale", jitter_scale, "0..0.5");
+  check(jitter_roll >= 0 && jitter_roll <= 0.5, w, "jitter_roll", jitter_roll, "0..0.5");
+  check(regularisation > 0 && regularisation <= 1e3, w, "regularisation", regularisation,
+        "(0, 1000]");
+}
+
+void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out) {
+  const int cell = f.cell, w = f.cells.cols / kHogBins, h = f.cells.rows;
+  out.resize(working.size() * kCascadePointFeatures);
+  for (int p = 0; p < working.size(); ++p) {
+    float* o = out.data() + p * kCascadePointFeatures;
+    const int x0 = int(std::lround(working.x(p))) - cell,
+              y0 = int(std::lround(working.y(p))) - cell;
+    float sq = 0.f;
+    for (int cy = 0; cy < kCascadeCells; ++cy)
+      for (int cx = 0; cx < kCascadeCells; ++cx, o += kHogBins) {
+        const int xa = x0 + cx * cell, ya = y0 + cy * cell;
+        const bool in = xa >= 0 && xa < w && ya >= 0 && ya < h;
+        const float* v = in ? f.cells.ptr<float>(ya) + xa * kHogBins : nullptr;
+        for (int b = 0; b < kHogBins; ++b) {
+          o[b] = in ? v[b] : 0.f;
+          sq += o[b] * o[b];
+        }
+      }
+    // SIFT's normalisation, as the profile models' HOG (descriptor_hog.cpp).
+    float* d = out.data() + p * kCascadePointFeatures;
+    const float inv = 1.f / std::sqrt(sq + 1e-12f);
+    float sq2 = 0.f;
+    for (int i = 0; i < kCascadePointFeatures; ++i) {
+      d[i] = std::min(d[i] * inv, 0.2f);
+      sq2 += d[i] * d[i];
+    }
+    const float inv2 = 1.f / std::sqrt(sq2 + 1e-12f);
+    for (int i = 0; i < kCascadePointFeatures; ++i) d[i] *= inv2;
+  }
+}
+
+namespace detail {
+
+StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
+                       const Shape& estimate, int cell) {
+  const double roll = model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
+  const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll);
+  // prepare's k is the descriptor half size; its cells are k/2 pixels.
+  const FeatureImage f = descriptor(DescriptorKind::kHog).prepare(frame.image, 2 * cell);
+  StageInput in;
+  in.to_frame = frame.to_frame;
+  in.working = frame.to_working(estimate);
+  Eigen::VectorXf features;
+  cascade_features(f, in.working, features);
+  in.features.resize(features.size() + 1);
+  in.features << features, 1.f;
+  return in;
+}
+
+Shape apply_update(const AsmModel& model, const Eigen::MatrixXf& basis, const StageInput& in,
+                   const Eigen::VectorXf& coefficients) {
+  const Eigen::VectorXd move = (basis * coefficients).cast<double>();
+  Eigen::VectorXd moved = in.working.as_vector() + move;
+  const Shape image = in.to_frame.inverse().apply(Shape::from_vector(moved));
+  const ShapeModel& sm = model.shape_model;
+  const ClassicFit c = fit_shape_classic(sm, image, sm.bounds(BoundRule::kThreeSigma));
+  return c.pose.apply(sm.reconstruct(c.b));
+}
+
+Eigen::MatrixXf update_basis(const ShapeModel& sm) {
+  const int n2 = int(sm.mean.size()), t = sm.n_modes();
+  Eigen::MatrixXd span(n2, 4 + t);
+  for (int i = 0; i < n2; ++i) {
+    span(i, 0) = i % 2 == 0 ? 1.0 : 0.0;                         // x translation
+    span(i, 1) = i % 2 == 1 ? 1.0 : 0.0;                         // y translation
+    span(i, 2) = sm.mean(i);                                     // scale
+    span(i, 3) = i % 2 == 0 ? -sm.mean(i + 1) : sm.mean(i - 1);  // rotation
+  }
+  span.rightCols(t) = sm.modes;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(span);
+  return (qr.householderQ() * Eigen::MatrixXd::Identity(n2, 4 + t)).cast<float>();
+}
+
+}  // namespace detail
+
+Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start) {
+  if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
+  Shape estimate = start;
+  for (const CascadeStage& stage : model.cascade.stages) {
+    const detail::StageInput in =
+        detail::stage_input(model, model.cascade.options.face_rms_px, gray, estimate, stage.cell);
+    const Eigen::VectorXf coefficients = stage.map.transpose() * in.features;
+    estimate = detail::apply_update(model, model.cascade.basis, in, coefficients);
+  }
+  return estimate;
+}
+
+}  // namespace mien::shape

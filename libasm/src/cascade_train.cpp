@@ -1,0 +1,122 @@
+// Training the cascade (Xiong and De la Torre 2013, section 3): perturbed starts around every
+// training face, then stage by stage the features at the current estimates, the ridge regression
+// of the true update on them, and every estimate moved by the learned stage.
+#include <Eigen/Cholesky>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "cascade_stage.hpp"
+#include "mien/core/error.hpp"
+#include "mien/core/image_io.hpp"
+#include "mien/shape/train.hpp"
+
+namespace mien::shape {
+namespace {
+
+struct Face {
+  cv::Mat gray;
+  Shape truth;
+};
+
+// Every readable image with landmarks, and its flip with `mirror`; the others are left out (the
+// profile training reports them).
+std::vector<Face> read_faces(const std::vector<ListEntry>& entries, const Scheme& scheme,
+                             bool mirror, int threads) {
+  std::vector<std::vector<Face>> per(entries.size());
+  parallel_for(int(entries.size()), threads, [&](int i) {
+    try {
+      const auto truth = load_landmarks(entries[i], scheme.n_points);
+      if (!truth) return;
+      Face f{read_image(entries[i].image, cv::IMREAD_GRAYSCALE), *truth};
+      if (mirror) {
+        Face m;
+        cv::flip(f.gray, m.gray, 1);
+        m.truth = mirror_shape(f.truth, scheme, f.gray.cols);
+        per[i].push_back(std::move(m));
+      }
+      per[i].insert(per[i].begin(), std::move(f));
+    } catch (const std::exception&) {
+    }
+  });
+  std::vector<Face> faces;
+  for (auto& p : per)
+    for (auto& f : p) faces.push_back(std::move(f));
+  return faces;
+}
+
+// The model's mean shape placed on the truth by scale and translation (where a detector box
+// would put it), then moved by a random similarity: a start as the fit sees them.
+Shape perturbed_start(const AsmModel& model, const Shape& truth, const CascadeOptions& o,
+                      std::mt19937& rng) {
+  const Shape mean = model.shape_model.mean_shape();
+  const double scale = truth.rms_radius() / mean.rms_radius();
+  const Eigen::RowVector2d c = truth.centroid();
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double width = truth.bounding_box().width;
+  const Similarity jitter = Similarity::from_scale_rotation(
+      scale * std::exp(o.jitter_scale * g(rng)), o.jitter_roll * g(rng),
+      c.x() + o.jitter_shift * width * g(rng), c.y() + o.jitter_shift * width * g(rng));
+  return jitter.apply(mean);
+}
+
+// The ridge solution W of min |X W - Y|^2 + lambda |W without its bias row|^2, lambda =
+// `regularisation` times the mean diagonal of X^T X (the features' mean square).
+Eigen::MatrixXf ridge(const Eigen::MatrixXf& x, const Eigen::MatrixXf& y, double regularisation) {
+  const Eigen::MatrixXd xd = x.cast<double>();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(x.cols(), x.cols());
+  a.selfadjointView<Eigen::Lower>().rankUpdate(xd.transpose());
+  const int features = int(x.cols()) - 1;
+  const double lambda = regularisation * a.diagonal().head(features).mean();
+  a.diagonal().head(features).array() += lambda;
+  const Eigen::MatrixXd rhs = xd.transpose() * y.cast<double>();
+  return a.selfadjointView<Eigen::Lower>().llt().solve(rhs).cast<float>();
+}
+
+}  // namespace
+
+Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& model,
+                      const CascadeOptions& options, bool mirror, int threads,
+                      const ProgressFn& progress) {
+  options.validate();
+  threads = resolve_threads(threads);
+  const std::vector<Face> faces = read_faces(entries, model.scheme, mirror, threads);
+  if (faces.size() < 2) throw InvalidArgument("train_cascade: fewer than 2 readable faces");
+  Cascade cascade;
+  cascade.options = options;
+  cascade.basis = detail::update_basis(model.shape_model);
+  const int q = int(cascade.basis.cols());
+  const int n = int(faces.size()) * options.starts;
+  std::vector<Shape> estimates(n);
+  for (int i = 0; i < n; ++i) {
+    // One generator per start, seeded by its number: the starts do not depend on the threads.
+    std::mt19937 rng(options.seed * 1000003u + unsigned(i));
+    estimates[i] = perturbed_start(model, faces[i / options.starts].truth, options, rng);
+  }
+  const int d = model.n_points() * kCascadePointFeatures + 1;
+  for (int s = 0; s < options.stages; ++s) {
+    const int cell = options.cell(s);
+    Eigen::MatrixXf x(n, d), y(n, q);
+    std::vector<detail::StageInput> inputs(n);
+    const std::string stage = "train: cascade stage " + std::to_string(s + 1);
+    parallel_for_progress(n, threads, stage, progress, [&](int i, int) {
+      const Face& f = faces[i / options.starts];
+      inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell);
+      x.row(i) = inputs[i].features.transpose();
+      const Eigen::VectorXf target =
+          (inputs[i].to_frame.apply(f.truth).as_vector() - inputs[i].working.as_vector())
+              .cast<float>();
+      y.row(i) = (cascade.basis.transpose() * target).transpose();
+    });
+    CascadeStage st;
+    st.cell = cell;
+    st.map = ridge(x, y, options.regularisation);
+    parallel_for(n, threads, [&](int i) {
+      const Eigen::VectorXf coefficients = st.map.transpose() * inputs[i].features;
+      estimates[i] = detail::apply_update(model, cascade.basis, inputs[i], coefficients);
+    });
+    cascade.stages.push_back(std::move(st));
+  }
+  return cascade;
+}
+
+}  // namespace mien::shape

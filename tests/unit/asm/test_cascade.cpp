@@ -1,0 +1,105 @@
+// The supervised descent cascade on drawn stars with known answers: it brings perturbed starts
+// closer to the corners, its model file reads back, and the search methods need what they use.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "mien/core/error.hpp"
+#include "mien/shape/fit.hpp"
+#include "mien/shape/train.hpp"
+#include "stars.hpp"
+#include "synthetic.hpp"
+
+using namespace mien::shape;
+
+namespace {
+
+TrainOptions cascade_options() {
+  TrainOptions o = mien::test::star_options(DescriptorKind::kHog);
+  o.cascade.stages = 3;
+  o.cascade.face_rms_px = 30;  // as the profiles (stars of about 40 px radius)
+  o.cascade.cell_px = {6, 4, 3};
+  o.cascade.starts = 8;
+  return o;
+}
+
+// A start 10% too large, turned by 0.08 rad and shifted by (6, -5) px.
+Shape perturbed(const Shape& truth) {
+  const Eigen::RowVector2d c = truth.centroid();
+  const Similarity to_origin = Similarity::from_scale_rotation(1.0, 0.0, -c.x(), -c.y());
+  const Similarity back = Similarity::from_scale_rotation(1.1, 0.08, c.x() + 6, c.y() - 5);
+  return (back * to_origin).apply(truth);
+}
+
+class CascadeOnStars : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto set = mien::test::make_star_set("cascade_train", 40, 31);
+    model_ = new AsmModel(
+        train(set.entries, mien::test::ring_scheme(mien::test::kStarPoints), cascade_options())
+            .model);
+  }
+  static void TearDownTestSuite() { delete model_; }
+  static AsmModel* model_;
+};
+AsmModel* CascadeOnStars::model_ = nullptr;
+
+TEST_F(CascadeOnStars, BringsPerturbedStartsCloserOnUnseenStars) {
+  ASSERT_EQ(model_->cascade.stages.size(), 3u);
+  const auto test = mien::test::make_star_set("cascade_test", 8, 32);
+  double before = 0, after = 0;
+  for (size_t i = 0; i < test.entries.size(); ++i) {
+    const cv::Mat gray = cv::imread(test.entries[i].image, cv::IMREAD_GRAYSCALE);
+    const Shape start = perturbed(test.truths[i]);
+    before += mean_point_distance(start, test.truths[i]);
+    after += mean_point_distance(run_cascade(*model_, gray, start), test.truths[i]);
+  }
+  // The starts are about 9 px off on stars of about 40 px radius.
+  EXPECT_GT(before / 8, 6.0);
+  EXPECT_LT(after / 8, 0.2 * before / 8) << "before " << before / 8 << " after " << after / 8;
+}
+
+TEST_F(CascadeOnStars, TheModelFileKeepsTheCascade) {
+  const std::string path = mien::test::temp_dir("cascade_io") + "/model.yml";
+  save_model(path, *model_);
+  const AsmModel back = load_model(path);
+  ASSERT_EQ(back.cascade.stages.size(), model_->cascade.stages.size());
+  EXPECT_EQ(back.cascade.stages[1].cell, 4);
+  // Stored as float: the maps read back exactly.
+  EXPECT_EQ(back.cascade.stages[2].map, model_->cascade.stages[2].map);
+  EXPECT_EQ(back.cascade.basis, model_->cascade.basis);
+}
+
+TEST_F(CascadeOnStars, SearchMethodsUseWhatTheModelHas) {
+  const auto test = mien::test::make_star_set("cascade_methods", 1, 33);
+  const cv::Mat gray = cv::imread(test.entries[0].image, cv::IMREAD_GRAYSCALE);
+  const Shape start = perturbed(test.truths[0]);
+  FitOptions o;
+  for (SearchMethod m :
+       {SearchMethod::kAuto, SearchMethod::kProfile, SearchMethod::kCascade, SearchMethod::kBoth}) {
+    o.search = m;
+    EXPECT_LT(mean_point_distance(fit(*model_, gray, start, o).shape, test.truths[0]), 3.0)
+        << to_string(m);
+  }
+  AsmModel without = *model_;
+  without.cascade = Cascade();
+  o.search = SearchMethod::kCascade;
+  EXPECT_THROW(fit(without, gray, start, o), mien::InvalidArgument);
+  o.search = SearchMethod::kAuto;  // the profile search
+  EXPECT_NO_THROW(fit(without, gray, start, o));
+}
+
+TEST(Cascade, OptionsOutOfRangeAreRefused) {
+  CascadeOptions o;
+  o.stages = 11;
+  EXPECT_THROW(o.validate(), mien::InvalidArgument);
+  o = CascadeOptions();
+  o.cell_px = {1};
+  EXPECT_THROW(o.validate(), mien::InvalidArgument);
+  o = CascadeOptions();
+  o.regularisation = 0;
+  EXPECT_THROW(o.validate(), mien::InvalidArgument);
+}
+
+}  // namespace
