@@ -102,9 +102,21 @@ double YamlReader::real(const std::string& key) const {
 }
 
 Eigen::MatrixXd YamlReader::matrix(const std::string& key, int rows, int cols) const {
+  // OpenCV allocates the declared rows x cols before it reads the data, and takes a size that is
+  // not a number for 2^31 - 1 (a 32 GB allocation found by fuzzing): the declared size must be
+  // whole numbers that the file's data can fill.
+  const cv::FileNode n = node(key);
+  if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || !n["data"].isSeq())
+    throw FormatError(path_ + ": key '" + key + "' is not a matrix");
+  const long long declared_rows = int(n["rows"]), declared_cols = int(n["cols"]);
+  if (declared_rows < 0 || declared_cols < 0 ||
+      declared_rows * declared_cols > (long long)n["data"].size())
+    throw FormatError(path_ + ": key '" + key + "' declares " + std::to_string(declared_rows) +
+                      "x" + std::to_string(declared_cols) + " values but holds " +
+                      std::to_string(n["data"].size()));
   cv::Mat m;
   try {
-    node(key) >> m;
+    n >> m;
   } catch (const cv::Exception&) {
     throw FormatError(path_ + ": key '" + key + "' is not a matrix");
   }

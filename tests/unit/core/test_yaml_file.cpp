@@ -65,6 +65,32 @@ TEST(YamlFile, ForeignOrNewerFilesAreRefused) {
                mien::IoError);
 }
 
+// OpenCV allocates a matrix's declared size before reading its data, and reads a size that is
+// not a number as 2^31 - 1 (fuzz_train_part: a 32 GB allocation): such sizes are refused first.
+TEST(YamlFile, MatrixSizesTheDataCannotFillAreRefusedBeforeOpenCvAllocates) {
+  const std::string dir = mien::test::temp_dir("yaml_matrix_size");
+  const auto reading = [&](const std::string& rows, const std::string& cols) {
+    const std::string path = dir + "/m.yml";
+    std::ofstream(path) << "%YAML:1.0\n---\nformat: \"mien.test\"\nformat_version: 1\nm: "
+                           "!!opencv-matrix\n   rows: "
+                        << rows << "\n   cols: " << cols
+                        << "\n   dt: d\n   data: [ 1., 2., 3., 4. ]\n";
+    cv::FileStorage in;
+    mien::open_versioned(in, path, "test file", "mien.test", 1);
+    return mien::YamlReader(in.root(), path).matrix("m", -1, -1);
+  };
+  EXPECT_EQ(reading("2", "2")(1, 1), 4.0);
+  for (const auto& [rows, cols] : std::vector<std::pair<std::string, std::string>>{
+           {"r", "2"}, {"2", "\"x\""}, {"100000", "100000"}, {"-2", "-2"}, {"3", "2"}}) {
+    try {
+      reading(rows, cols);
+      ADD_FAILURE() << rows << " x " << cols << " accepted";
+    } catch (const mien::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("key 'm'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 
 namespace {
