@@ -28,8 +28,10 @@ void cascade_features(const FeatureImage& f, const Shape& working, Eigen::Vector
   out.resize(working.size() * kCascadePointFeatures);
   for (int p = 0; p < working.size(); ++p) {
     float* o = out.data() + p * kCascadePointFeatures;
-    const int x0 = int(std::lround(working.x(p))) - cell,
-              y0 = int(std::lround(working.y(p))) - cell;
+    // A point far outside the frame (or not finite) reads empty cells, without an overflowing cast.
+    const bool near = std::fabs(working.x(p)) < 1e6 && std::fabs(working.y(p)) < 1e6;
+    const int x0 = near ? int(std::lround(working.x(p))) - cell : -4 * w;
+    const int y0 = near ? int(std::lround(working.y(p))) - cell : -4 * h;
     float sq = 0.f;
     for (int cy = 0; cy < kCascadeCells; ++cy)
       for (int cx = 0; cx < kCascadeCells; ++cx, o += kHogBins) {

@@ -1,6 +1,5 @@
 #include "mien/shape/train_part.hpp"
 
-#include <algorithm>
 #include <map>
 #include <set>
 
@@ -88,6 +87,8 @@ TrainingSamples merge_parts(const std::vector<TrainingPart>& parts,
   out.profiles = ProfileStatistics(options.profile, scheme.n_points);
   for (size_t i = 0; i < parts.size(); ++i) {
     const TrainingSamples& s = parts[i].samples;
+    if (s.used_at.size() != s.used.size() || s.skipped_at.size() != s.skipped.size())
+      throw InvalidArgument("merge_parts: " + names[i] + " has no place for every image");
     const std::set<std::string> part_missed(s.detector_missed.begin(), s.detector_missed.end());
     const auto take = [&](int at) {
       if (at < 0 || at >= n || used[at] || skipped[at])
