@@ -117,59 +117,66 @@ Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::stri
 }  // namespace
 
 void save_model(const std::string& path, const AsmModel& model) {
-  write_yaml_atomically(path, [&](cv::FileStorage& fs) {
-    fs << "format" << kFormat << "format_version" << kAsmModelFormatVersion;
-    fs << "scheme" << model.scheme.name;
-    const TrainingInfo& i = model.info;
-    fs << "producer" << i.provenance.producer << "created" << i.provenance.created;
-    fs << "training"
-       << "{"
-       << "list_digest" << i.provenance.digest << "options" << i.options << "n_images" << i.n_images
-       << "n_used" << i.n_used << "mirrored" << int(i.mirrored) << "}";
-    fs << "scheme_definition"
-       << "{";
-    write_scheme(fs, model.scheme);
-    fs << "}";
-    const ShapeModel& sm = model.shape_model;
-    fs << "shape_model"
-       << "{"
-       << "n_modes" << sm.n_modes() << "total_variance" << sm.total_variance;
-    write_matrix(fs, "mean", sm.mean);
-    write_matrix(fs, "eigenvalues", sm.eigenvalues);
-    write_matrix(fs, "modes", sm.modes);
-    fs << "}";
-    const ProfileOptions& po = model.profiles.options;
-    fs << "profiles"
-       << "{"
-       << "kind" << to_string(po.kind) << "levels" << po.levels << "half_length" << po.half_length
-       << "search_half_length" << po.search_half_length << "upright" << int(po.upright)
-       << "face_rms_px" << po.face_rms_px << "regularisation" << po.regularisation << "data"
-       << "[";
-    for (const auto& level : model.profiles.models) {
-      const int len = po.descriptor_length();
-      const int cov_size = int(level.front().inverse_cov.size());
-      Eigen::MatrixXd means(level.size(), len), icov(level.size(), cov_size);
-      for (size_t p = 0; p < level.size(); ++p) {
-        means.row(p) = level[p].mean.transpose();
-        icov.row(p) = Eigen::Map<const Eigen::RowVectorXd>(level[p].inverse_cov.data(), cov_size);
-      }
-      fs << "{";
-      write_matrix(fs, "means", means, true);
-      write_matrix(fs, "inverse_covariances", icov, true);
-      fs << "}";
-    }
-    fs << "]";
-    fs << "}";
-    const DetectorConfig& d = model.detector;
-    fs << "detector"
-       << "{"
-       << "cascade" << d.cascade << "scale_factor" << d.scale_factor << "min_neighbors"
-       << d.min_neighbors << "min_size_px" << d.min_size_px << "max_side_px" << d.max_side_px
-       << "}";
-    write_mapping(fs, "detector_box", model.detector_box);
-    write_mapping(fs, "points_box", model.points_box);
-    if (!model.cascade.empty()) write_cascade(fs, model.cascade);
-  });
+  write_yaml_atomically(
+      path,
+      [&](cv::FileStorage& fs) {
+        fs << "format" << kFormat << "format_version" << kAsmModelFormatVersion;
+        fs << "scheme" << model.scheme.name;
+        const TrainingInfo& i = model.info;
+        fs << "producer" << i.provenance.producer << "created" << i.provenance.created;
+        fs << "training"
+           << "{"
+           << "list_digest" << i.provenance.digest << "options" << i.options << "n_images"
+           << i.n_images << "n_used" << i.n_used << "mirrored" << int(i.mirrored) << "}";
+        fs << "scheme_definition"
+           << "{";
+        write_scheme(fs, model.scheme);
+        fs << "}";
+        const ShapeModel& sm = model.shape_model;
+        fs << "shape_model"
+           << "{"
+           << "n_modes" << sm.n_modes() << "total_variance" << sm.total_variance;
+        write_matrix(fs, "mean", sm.mean);
+        write_matrix(fs, "eigenvalues", sm.eigenvalues);
+        write_matrix(fs, "modes", sm.modes);
+        fs << "}";
+        const ProfileOptions& po = model.profiles.options;
+        fs << "profiles"
+           << "{"
+           << "kind" << to_string(po.kind) << "levels" << po.levels << "half_length"
+           << po.half_length << "search_half_length" << po.search_half_length << "upright"
+           << int(po.upright) << "face_rms_px" << po.face_rms_px << "regularisation"
+           << po.regularisation << "data"
+           << "[";
+        for (const auto& level : model.profiles.models) {
+          const int len = po.descriptor_length();
+          const int cov_size = int(level.front().inverse_cov.size());
+          Eigen::MatrixXd means(level.size(), len), icov(level.size(), cov_size);
+          for (size_t p = 0; p < level.size(); ++p) {
+            means.row(p) = level[p].mean.transpose();
+            icov.row(p) =
+                Eigen::Map<const Eigen::RowVectorXd>(level[p].inverse_cov.data(), cov_size);
+          }
+          fs << "{";
+          write_matrix(fs, "means", means, true);
+          write_matrix(fs, "inverse_covariances", icov, true);
+          fs << "}";
+        }
+        fs << "]";
+        fs << "}";
+        const DetectorConfig& d = model.detector;
+        fs << "detector"
+           << "{"
+           << "cascade" << d.cascade << "scale_factor" << d.scale_factor << "min_neighbors"
+           << d.min_neighbors << "min_size_px" << d.min_size_px << "max_side_px" << d.max_side_px
+           << "}";
+        write_mapping(fs, "detector_box", model.detector_box);
+        write_mapping(fs, "points_box", model.points_box);
+        if (!model.cascade.empty()) write_cascade(fs, model.cascade);
+        // A cascade's maps are most of a model (7 of 8 MB as text): binary, it loads in a fraction
+        // of the time.
+      },
+      !model.cascade.empty());
 }
 
 // The model file as written by save_model (load_model turns foreign errors into FormatError).

@@ -13,12 +13,13 @@ namespace fs = std::filesystem;
 namespace mien {
 
 void write_yaml_atomically(const std::string& path,
-                           const std::function<void(cv::FileStorage&)>& write) {
+                           const std::function<void(cv::FileStorage&)>& write, bool binary) {
   write_atomically(path, [&](const std::string& tmp) {
     // FileStorage picks the format from the name: keep the .yml suffix on the temporary file.
     const std::string yml = tmp + ".yml";
     {
-      cv::FileStorage out(yml, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+      cv::FileStorage out(yml, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML |
+                                   (binary ? cv::FileStorage::BASE64 : 0));
       if (!out.isOpened()) throw IoError(path + ": cannot write");
       try {
         write(out);

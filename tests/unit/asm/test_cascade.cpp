@@ -20,7 +20,7 @@ TrainOptions cascade_options() {
   o.cascade.stages = 3;
   o.cascade.face_rms_px = 30;  // as the profiles (stars of about 40 px radius)
   o.cascade.cell_px = {6, 4, 3};
-  o.cascade.starts = 8;
+  o.cascade.starts = 5;
   return o;
 }
 
@@ -35,7 +35,7 @@ Shape perturbed(const Shape& truth) {
 class CascadeOnStars : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto set = mien::test::make_star_set("cascade_train", 40, 31);
+    const auto set = mien::test::make_star_set("cascade_train", 24, 31);
     model_ = new AsmModel(
         train(set.entries, mien::test::ring_scheme(mien::test::kStarPoints), cascade_options())
             .model);

@@ -17,9 +17,10 @@
 namespace mien {
 
 // Writes a YAML FileStorage to `path` atomically: `write` fills it; nothing is left behind on
-// failure.
+// failure. `binary`: matrices as base64 (OpenCV's `!!binary`; read back the same way): a large
+// file parses several times faster than as decimal text.
 void write_yaml_atomically(const std::string& path,
-                           const std::function<void(cv::FileStorage&)>& write);
+                           const std::function<void(cv::FileStorage&)>& write, bool binary = false);
 
 // Writes an Eigen matrix as a cv::Mat node (optionally as 32-bit floats).
 void write_matrix(cv::FileStorage& fs, const std::string& key, const Eigen::MatrixXd& m,
