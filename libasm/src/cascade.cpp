@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cascade_stage.hpp"
+#include "descriptor_square.hpp"
 #include "mien/core/error.hpp"
 
 namespace mien::shape {
@@ -32,27 +33,14 @@ void cascade_features(const FeatureImage& f, const Shape& working, Eigen::Vector
     const bool near = std::fabs(working.x(p)) < 1e6 && std::fabs(working.y(p)) < 1e6;
     const int x0 = near ? int(std::lround(working.x(p))) - cell : -4 * w;
     const int y0 = near ? int(std::lround(working.y(p))) - cell : -4 * h;
-    float sq = 0.f;
     for (int cy = 0; cy < kCascadeCells; ++cy)
       for (int cx = 0; cx < kCascadeCells; ++cx, o += kHogBins) {
         const int xa = x0 + cx * cell, ya = y0 + cy * cell;
         const bool in = xa >= 0 && xa < w && ya >= 0 && ya < h;
         const float* v = in ? f.cells.ptr<float>(ya) + xa * kHogBins : nullptr;
-        for (int b = 0; b < kHogBins; ++b) {
-          o[b] = in ? v[b] : 0.f;
-          sq += o[b] * o[b];
-        }
+        for (int b = 0; b < kHogBins; ++b) o[b] = in ? v[b] : 0.f;
       }
-    // SIFT's normalisation, as the profile models' HOG (descriptor_hog.cpp).
-    float* d = out.data() + p * kCascadePointFeatures;
-    const float inv = 1.f / std::sqrt(sq + 1e-12f);
-    float sq2 = 0.f;
-    for (int i = 0; i < kCascadePointFeatures; ++i) {
-      d[i] = std::min(d[i] * inv, 0.2f);
-      sq2 += d[i] * d[i];
-    }
-    const float inv2 = 1.f / std::sqrt(sq2 + 1e-12f);
-    for (int i = 0; i < kCascadePointFeatures; ++i) d[i] *= inv2;
+    detail::sift_normalise(out.data() + p * kCascadePointFeatures, kCascadePointFeatures);
   }
 }
 

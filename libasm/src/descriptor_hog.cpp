@@ -7,6 +7,20 @@
 #include "descriptor_square.hpp"
 
 namespace mien::shape {
+
+void detail::sift_normalise(float* values, int n) {
+  float sq = 0.f;
+  for (int i = 0; i < n; ++i) sq += values[i] * values[i];
+  const float inv = 1.f / std::sqrt(sq + 1e-12f);
+  float sq2 = 0.f;
+  for (int i = 0; i < n; ++i) {
+    values[i] = std::min(values[i] * inv, 0.2f);
+    sq2 += values[i] * values[i];
+  }
+  const float inv2 = 1.f / std::sqrt(sq2 + 1e-12f);
+  for (int i = 0; i < n; ++i) values[i] *= inv2;
+}
+
 namespace {
 
 constexpr int kHogLength = kHogCells * kHogCells * kHogBins;
@@ -53,7 +67,6 @@ void hog_descriptor(const FeatureImage& f, int cx, int cy, int, float* out) {
   const int w = f.gx.cols, h = f.gx.rows;
   const int x0 = cx - 2 * cell, y0 = cy - 2 * cell;
   float* o = out;
-  float sq = 0.f;
   for (int cyi = 0; cyi < kHogCells; ++cyi) {
     const int ya = y0 + cyi * cell;
     const bool row_in = ya >= 0 && ya < h;
@@ -65,21 +78,10 @@ void hog_descriptor(const FeatureImage& f, int cx, int cy, int, float* out) {
         continue;
       }
       const float* v = row + xa * kHogBins;
-      for (int b = 0; b < kHogBins; ++b) {
-        o[b] = v[b];
-        sq += v[b] * v[b];
-      }
+      for (int b = 0; b < kHogBins; ++b) o[b] = v[b];
     }
   }
-  const float inv = 1.f / std::sqrt(sq + 1e-12f);
-  float sq2 = 0.f;
-  for (int i = 0; i < kHogLength; ++i) {
-    const float v = std::min(out[i] * inv, 0.2f);
-    out[i] = v;
-    sq2 += v * v;
-  }
-  const float inv2 = 1.f / std::sqrt(sq2 + 1e-12f);
-  for (int i = 0; i < kHogLength; ++i) out[i] *= inv2;
+  detail::sift_normalise(out, kHogLength);
 }
 
 // Training reads the same single-precision values, widened.
