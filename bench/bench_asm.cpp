@@ -19,7 +19,7 @@ const std::string kSource = MIEN_SOURCE_DIR;
 struct Fixture {
   AsmModel model = load_model(kSource + "/models/asm_helen68.yml");
   cv::Mat gray = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_GRAYSCALE);
-  cv::Rect2d box;
+  FaceBox box;
   Fixture() {
     const auto faces = FaceDetector(model.detector).detect(gray);
     if (!faces.empty()) box = faces.front();
@@ -31,17 +31,26 @@ const Fixture& fixture() {
   return f;
 }
 
+// The detector on the sample as it is (0.26 MP) and enlarged to 1024 x 1024 (1.05 MP): its cost
+// is mostly the reduced copy's, so it hardly grows with the photo. One core: OpenCV's cascade
+// would otherwise spread its scales over the cores.
 void BM_Detect(benchmark::State& state) {
   const Fixture& f = fixture();
   FaceDetector detector(f.model.detector);
-  for (auto _ : state) benchmark::DoNotOptimize(detector.detect(f.gray));
-  state.SetLabel("512x512 image");
+  cv::Mat image = f.gray;
+  if (state.range(0) == 1) cv::resize(f.gray, image, cv::Size(1024, 1024), 0, 0, cv::INTER_CUBIC);
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  for (auto _ : state) benchmark::DoNotOptimize(detector.detect(image));
+  cv::setNumThreads(threads);
+  state.SetLabel(std::to_string(image.cols) + "x" + std::to_string(image.rows) + " image (" +
+                 std::to_string(image.total() / 1e6).substr(0, 4) + " MP), one core");
 }
-BENCHMARK(BM_Detect)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Fit(benchmark::State& state) {
   const Fixture& f = fixture();
-  if (f.box.area() <= 0) {
+  if (f.box.box.area() <= 0) {
     state.SkipWithError("no face detected in the sample");
     return;
   }

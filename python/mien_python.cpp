@@ -84,24 +84,29 @@ class Landmarker {
   explicit Landmarker(const std::optional<std::string>& path)
       : model_(shape::load_model(path.value_or(shipped("asm_helen68.yml")))),
         detector_(model_.detector) {}
-  std::vector<std::array<double, 4>> detect(const ImageArray& image) {
-    std::vector<std::array<double, 4>> out;
-    for (const auto& r : detector_.detect(grey_of(to_mat(image))))
-      out.push_back({r.x, r.y, r.width, r.height});
+  std::vector<std::array<double, 5>> detect(const ImageArray& image) {
+    std::vector<std::array<double, 5>> out;
+    for (const auto& face : detector_.detect(grey_of(to_mat(image)))) {
+      const cv::Rect2d& r = face.box;
+      out.push_back({r.x, r.y, r.width, r.height, face.roll_deg});
+    }
     return out;
   }
-  // The landmarks from the largest detected face, or from `box` (x, y, w, h) given in the
-  // detector's convention; None when no face is found.
+  // The landmarks from the largest detected face, or from `box` (x, y, w, h[, roll degrees])
+  // given in the detector's convention; None when no face is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
   std::optional<PointArray> fit(const ImageArray& image,
-                                const std::optional<std::array<double, 4>>& box,
+                                const std::optional<std::vector<double>>& box,
                                 const std::string& search) {
     const cv::Mat grey = grey_of(to_mat(image));
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
     if (box) {
-      const cv::Rect2d r((*box)[0], (*box)[1], (*box)[2], (*box)[3]);
-      const shape::Shape start = shape::initial_shape(model_, r, shape::BoxSource::kDetector);
+      if (box->size() != 4 && box->size() != 5)
+        throw InvalidArgument("box must be (x, y, w, h) or (x, y, w, h, roll)");
+      const shape::FaceBox face(cv::Rect2d((*box)[0], (*box)[1], (*box)[2], (*box)[3]),
+                                box->size() == 5 ? (*box)[4] : 0.0);
+      const shape::Shape start = shape::initial_shape(model_, face, shape::BoxSource::kDetector);
       return to_points(shape::fit(model_, grey, start, o.fit).shape);
     }
     const shape::LocateResult r = shape::locate_landmarks(model_, detector_, grey, o);
@@ -181,7 +186,9 @@ PYBIND11_MODULE(mien, m) {
   py::class_<Landmarker>(m, "Landmarker", "the ASM landmarker with its Haar face detector")
       .def(py::init<const std::optional<std::string>&>(), py::arg("model") = py::none(),
            "loads a model file (default: the shipped asm_helen68.yml)")
-      .def("detect", &Landmarker::detect, py::arg("image"), "face boxes as (x, y, w, h)")
+      .def("detect", &Landmarker::detect, py::arg("image"),
+           "face boxes as (x, y, w, h, roll): roll is the face's turn in degrees, "
+           "counter-clockwise on screen")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
            py::arg("search") = "auto",
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "

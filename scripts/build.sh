@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds mien (Release, all cores) into build/ (or $MIEN_BUILD_DIR).
 # Unity build (CMake batches of 8 sources per compiler run): a build from a clean checkout takes half
-# the time. While editing, pass -DCMAKE_UNITY_BUILD=OFF for one-file rebuilds; the sanitizer tree
-# (scripts/sanitize_build.sh) compiles every source on its own, so each file's includes stay checked.
+# the time. While editing, pass -DCMAKE_UNITY_BUILD=OFF for one-file rebuilds (which also shows a
+# source that misses an include of its own: in a batch, an earlier source's includes hide it).
 # usage: scripts/build.sh [CMAKE-OPTION...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

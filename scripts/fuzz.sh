@@ -6,13 +6,13 @@
 # script exits 1 if there is one. Without clang it says so and exits 0. With MIEN_FUZZ_RUNS=N each
 # reader runs N inputs from a fixed seed instead of SECONDS (what scripts/test.sh does, so that
 # the suite's outcome does not depend on the machine's speed).
-# usage: scripts/fuzz.sh [SECONDS] [READER...]   (readers: pts list imglab manifest scheme model fap_table image train_part)
+# usage: scripts/fuzz.sh [SECONDS] [READER...]   (readers: pts list imglab manifest scheme model fap_table image train_part boxes)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-10}
 shift || true
 readers=("$@")
-[ ${#readers[@]} -eq 0 ] && readers=(pts list imglab manifest scheme model fap_table image train_part)
+[ ${#readers[@]} -eq 0 ] && readers=(pts list imglab manifest scheme model fap_table image train_part boxes)
 if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ is not installed: the harnesses are not built (apt-get install clang)" >&2
   exit 0

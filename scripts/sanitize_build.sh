@@ -11,7 +11,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MIEN_SANITIZE_BUILD_DIR:-$root/build-asan}
 # -O1 with line tables only: what the sanitizers' documentation suggests for usable stack traces,
-# and a third less compile time than RelWithDebInfo's -O2 -g.
+# and a third less compile time than RelWithDebInfo's -O2 -g. A unity build as in build/ (batches
+# of 8 sources): on 2 cores it builds in 4.8 min instead of about 8, which keeps CI under its 15
+# minutes; a source that misses an include of its own is then found by a one-file build
+# (-DCMAKE_UNITY_BUILD=OFF), not here.
 if command -v clang++ >/dev/null; then
   compiler=clang++ cc=clang flags=(-DMIEN_FUZZ=ON) debug=-gline-tables-only
 else
@@ -22,7 +25,7 @@ if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\
   rm -rf "$build"
 fi
 CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=OFF -DBUILD_SHARED_LIBS=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 -DBUILD_SHARED_LIBS=OFF \
   -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS="${MIEN_SANITIZE_DATA_TESTS:-OFF}" -DMIEN_BUILD_TOOLS=ON \
   -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
 if [ $# -gt 0 ]; then

@@ -169,7 +169,7 @@ void save_model(const std::string& path, const AsmModel& model) {
            << "{"
            << "cascade" << d.cascade << "scale_factor" << d.scale_factor << "min_neighbors"
            << d.min_neighbors << "min_size_px" << d.min_size_px << "max_side_px" << d.max_side_px
-           << "}";
+           << "border" << d.border << "roll_deg" << d.roll_deg << "}";
         write_mapping(fs, "detector_box", model.detector_box);
         write_mapping(fs, "points_box", model.points_box);
         if (!model.cascade.empty()) write_cascade(fs, model.cascade);
@@ -236,6 +236,10 @@ static AsmModel read_model_file(const std::string& path) {
   m.detector.min_neighbors = r.integer("detector.min_neighbors");
   m.detector.min_size_px = r.integer("detector.min_size_px");
   m.detector.max_side_px = r.integer("detector.max_side_px");
+  // Models made before the padded and turned search (2026-12-16) detect as they were trained.
+  const cv::FileNode detector = in.root()["detector"];
+  m.detector.border = detector["border"].empty() ? 0.0 : r.real("detector.border");
+  m.detector.roll_deg = detector["roll_deg"].empty() ? 0.0 : r.real("detector.roll_deg");
   try {
     m.detector.validate();
   } catch (const InvalidArgument& e) {

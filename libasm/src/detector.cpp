@@ -1,5 +1,6 @@
 #include "mien/shape/detector.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -18,6 +19,13 @@ void DetectorConfig::validate() const {
   if (min_neighbors < 0) throw InvalidArgument("DetectorConfig: min_neighbors must be >= 0");
   if (min_size_px < 8) throw InvalidArgument("DetectorConfig: min_size_px must be >= 8");
   if (max_side_px < 64) throw InvalidArgument("DetectorConfig: max_side_px must be >= 64");
+  if (!(border >= 0.0 && border <= 1.0))
+    throw InvalidArgument("DetectorConfig: border must be in [0, 1], got " +
+                          std::to_string(border));
+  if (!(roll_deg >= 0.0 && roll_deg <= 90.0)) {
+    throw InvalidArgument("DetectorConfig: roll_deg must be in [0, 90], got " +
+                          std::to_string(roll_deg));
+  }
 }
 
 std::string cascade_dir() {
@@ -39,60 +47,119 @@ FaceDetector::FaceDetector(const DetectorConfig& config) : config_(config) {
   if (!cascade_.load(path)) throw FormatError(path + ": not a readable OpenCV cascade");
 }
 
-std::vector<cv::Rect2d> FaceDetector::detect(const cv::Mat& gray) {
+namespace {
+
+// The 2x2 rotation of offsets by `deg` (cv::getRotationMatrix2D's sense: counter-clockwise on
+// screen, where y points down).
+cv::Matx22d turn(double deg) {
+  const double a = deg * CV_PI / 180.0, c = std::cos(a), s = std::sin(a);
+  return {c, s, -s, c};
+}
+
+}  // namespace
+
+std::vector<cv::Rect> FaceDetector::run_cascade(const cv::Mat& image) {
+  std::vector<cv::Rect> found;
+  cascade_.detectMultiScale(image, found, config_.scale_factor, config_.min_neighbors, 0,
+                            cv::Size(config_.min_size_px, config_.min_size_px));
+  return found;
+}
+
+std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("FaceDetector::detect: needs a non-empty 8-bit grey image");
   }
   const int side = std::max(gray.cols, gray.rows);
   const double scale = side > config_.max_side_px ? double(config_.max_side_px) / side : 1.0;
-  cv::Mat small;
+  cv::Mat small, image;
   if (scale < 1.0) {
     cv::resize(gray, small, cv::Size(), scale, scale, cv::INTER_AREA);
   } else {
     small = gray;
   }
-  cv::Mat eq;
-  cv::equalizeHist(small, eq);
-  std::vector<cv::Rect> found;
-  cascade_.detectMultiScale(eq, found, config_.scale_factor, config_.min_neighbors, 0,
-                            cv::Size(config_.min_size_px, config_.min_size_px));
-  std::vector<cv::Rect2d> out;
-  for (const auto& r : found) {
-    out.emplace_back(r.x / scale, r.y / scale, r.width / scale, r.height / scale);
+  cv::equalizeHist(small, image);  // of the photo alone: a replicated border would skew it
+  std::vector<FaceBox> out;
+  cv::Point2d pad(0, 0);  // of `image` in the detection copy's pixels
+  // Faces found in `image` turned by `angle` about `centre`, back in photo coordinates.
+  const auto keep = [&](const std::vector<cv::Rect>& found, double angle, cv::Point2d centre) {
+    const cv::Matx22d back = turn(-angle);
+    for (const cv::Rect& r : found) {
+      // A face upright in the image turned by `angle` is turned by -angle in the photo; its
+      // centre goes back by the inverse turn.
+      const cv::Vec2d c =
+          back * cv::Vec2d(r.x + r.width / 2.0 - centre.x, r.y + r.height / 2.0 - centre.y);
+      const double w = r.width / scale, h = r.height / scale;
+      out.push_back({{(c[0] + centre.x - pad.x) / scale - w / 2,
+                      (c[1] + centre.y - pad.y) / scale - h / 2, w, h},
+                     angle == 0.0 ? 0.0 : -angle});
+    }
+  };
+  // Each pass runs only when the ones before found nothing: the photo as it is; padded (a face
+  // that fills the photo, cut by its frame); padded and turned by +roll, then -roll (a tilted
+  // face). The first pass alone costs what the photo's pixels cost.
+  keep(run_cascade(image), 0.0, {0, 0});
+  if (out.empty() && config_.border > 0.0) {
+    const int pad_x = int(std::lround(config_.border * image.cols));
+    const int pad_y = int(std::lround(config_.border * image.rows));
+    cv::Mat padded;
+    cv::copyMakeBorder(image, padded, pad_y, pad_y, pad_x, pad_x, cv::BORDER_REPLICATE);
+    image = padded;
+    pad = {double(pad_x), double(pad_y)};
+    keep(run_cascade(image), 0.0, {0, 0});
+  }
+  if (out.empty() && config_.roll_deg > 0.0) {
+    const cv::Point2d centre(image.cols / 2.0, image.rows / 2.0);
+    for (const double angle : {config_.roll_deg, -config_.roll_deg}) {
+      cv::Mat turned;
+      cv::warpAffine(image, turned, cv::getRotationMatrix2D(cv::Point2f(centre), angle, 1.0),
+                     image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      keep(run_cascade(turned), angle, centre);
+      if (!out.empty()) break;
+    }
   }
   std::sort(out.begin(), out.end(),
-            [](const cv::Rect2d& a, const cv::Rect2d& b) { return a.area() > b.area(); });
+            [](const FaceBox& a, const FaceBox& b) { return a.box.area() > b.box.area(); });
   return out;
 }
 
-Shape place_in_box(const BoxMapping& m, const cv::Rect2d& box) {
+Shape place_in_box(const BoxMapping& m, const FaceBox& face) {
   if (!m.valid()) throw InvalidArgument("place_in_box: the box mapping is empty");
+  const cv::Rect2d& box = face.box;
   if (!(box.width > 0 && box.height > 0)) throw InvalidArgument("place_in_box: empty box");
   const double cx = box.x + box.width / 2, cy = box.y + box.height / 2;
-  Points p = m.mean_in_box.points() * box.width;
-  p.col(0).array() += cx;
-  p.col(1).array() += cy;
+  const cv::Matx22d r = turn(face.roll_deg);
+  Points p(m.mean_in_box.size(), 2);
+  for (int i = 0; i < m.mean_in_box.size(); ++i) {
+    const cv::Vec2d d = r * cv::Vec2d(m.mean_in_box.x(i), m.mean_in_box.y(i)) * box.width;
+    p(i, 0) = cx + d[0];
+    p(i, 1) = cy + d[1];
+  }
   return Shape(std::move(p));
 }
 
-Shape normalise_to_box(const Shape& s, const cv::Rect2d& box) {
+Shape normalise_to_box(const Shape& s, const FaceBox& face) {
+  const cv::Rect2d& box = face.box;
   const double cx = box.x + box.width / 2, cy = box.y + box.height / 2;
-  Points p = s.points();
-  p.col(0).array() -= cx;
-  p.col(1).array() -= cy;
-  return Shape(Points(p / box.width));
+  const cv::Matx22d r = turn(-face.roll_deg);
+  Points p(s.size(), 2);
+  for (int i = 0; i < s.size(); ++i) {
+    const cv::Vec2d d = r * cv::Vec2d(s.x(i) - cx, s.y(i) - cy) / box.width;
+    p(i, 0) = d[0];
+    p(i, 1) = d[1];
+  }
+  return Shape(std::move(p));
 }
 
 cv::Rect2d points_box(const Shape& s) { return s.bounding_box(); }
 
-int match_detection(const std::vector<cv::Rect2d>& detections, const Shape& truth) {
+int match_detection(const std::vector<FaceBox>& detections, const Shape& truth) {
   constexpr double kMinOverlap = 0.25;  // intersection over union with the points' box
   const cv::Rect2d tb = truth.bounding_box();
   const Eigen::RowVector2d c = truth.centroid();
   int best = -1;
   double best_overlap = 0.0;
   for (size_t i = 0; i < detections.size(); ++i) {
-    const cv::Rect2d& d = detections[i];
+    const cv::Rect2d& d = detections[i].box;
     const double dcx = d.x + d.width / 2, dcy = d.y + d.height / 2;
     const bool centred =
         std::abs(dcx - c(0)) < tb.width / 2 && std::abs(dcy - c(1)) < tb.height / 2;

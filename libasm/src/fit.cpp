@@ -23,7 +23,7 @@ void FitOptions::validate() const {
   check(levels >= 0 && levels <= 6, w, "levels", levels, "0..6");
 }
 
-Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource source) {
+Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source) {
   const BoxMapping& m = model.mapping(source);
   if (!m.valid()) {
     throw InvalidArgument(std::string("initial_shape: the model has no ") +

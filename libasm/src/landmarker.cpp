@@ -17,11 +17,11 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
       r.failure = "no landmarks to make the start box from";
       return false;
     }
-    r.box = points_box(*truth);
+    r.box = {points_box(*truth), 0.0};
     return true;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const auto faces = detector.detect(gray);
+  const std::vector<FaceBox> faces = detector.detect(gray);
   r.detect_ms = ms_since(t0);
   r.n_faces = int(faces.size());
   if (faces.empty()) {
@@ -40,6 +40,13 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
   return true;
 }
 
+void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
+                  const FitOptions& options, LocateResult& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  r.fit = fit(model, gray, initial_shape(model, r.box, source), options);
+  r.fit_ms = ms_since(t0);
+}
+
 }  // namespace
 
 LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
@@ -48,9 +55,31 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
   if (!find_box(detector, gray, options, truth, r)) return r;
   const BoxSource source =
       options.start == StartBox::kTruthBox ? BoxSource::kPoints : BoxSource::kDetector;
+  fit_from_box(model, gray, source, options.fit, r);
+  return r;
+}
+
+std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector& detector,
+                                            const cv::Mat& gray, const FitOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  r.fit = fit(model, gray, initial_shape(model, r.box, source), options.fit);
-  r.fit_ms = ms_since(t0);
+  const std::vector<FaceBox> faces = detector.detect(gray);
+  const double detect_ms = ms_since(t0);
+  std::vector<LocateResult> out(faces.size());
+  for (size_t k = 0; k < faces.size(); ++k) {
+    LocateResult& r = out[k];
+    r.box = faces[k];
+    r.n_faces = int(faces.size());
+    r.detect_ms = detect_ms / double(faces.size());  // the one search, shared out
+    fit_from_box(model, gray, BoxSource::kDetector, options, r);
+  }
+  return out;
+}
+
+LocateResult locate_in_box(const AsmModel& model, const cv::Mat& gray, const FaceBox& box,
+                           BoxSource source, const FitOptions& options) {
+  LocateResult r;
+  r.box = box;
+  fit_from_box(model, gray, source, options, r);
   return r;
 }
 

@@ -92,7 +92,7 @@ Collected collect_one(const ListEntry& e, const Scheme& scheme, const TrainOptio
   }
   if (!options.learn_detector_box) return c;
   if (!detector) detector = std::make_unique<FaceDetector>(options.detector);
-  const std::vector<cv::Rect2d> faces = detector->detect(gray);
+  const std::vector<FaceBox> faces = detector->detect(gray);
   const int match = match_detection(faces, c.sample.shape);
   if (match >= 0) {
     c.sample.in_detector_box = normalise_to_box(c.sample.shape, faces[match]);

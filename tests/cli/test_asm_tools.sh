@@ -24,6 +24,34 @@ expect_file "$work/fit/astronaut_overlay.png"
 [ "$(grep -c '^[0-9.-]* [0-9.-]*$' "$work/fit/astronaut.pts")" = 68 ] && passes=$((passes + 1)) ||
   { echo "FAIL astronaut.pts does not hold 68 points"; failures=$((failures + 1)); }
 
+# Faces from a user's boxes and every detected face.
+read -r bx by bw bh <<<"$(awk '/^[0-9.-]+ [0-9.-]+$/ {x=$1-1; y=$2-1; if (n++ == 0) {x0=x1=x; y0=y1=y}
+  if (x<x0) x0=x; if (x>x1) x1=x; if (y<y0) y0=y; if (y>y1) y1=y} END {print x0, y0, x1-x0, y1-y0}' \
+  "$work/fit/astronaut.pts")"
+# A box file's relative paths are taken from its own folder: the sample's path is made absolute.
+abs_sample=$(realpath "$sample")
+printf '# from the fit\n%s %s %s %s %s\n' "$abs_sample" "$bx" "$by" "$bw" "$bh" > "$work/boxes.txt"
+check "fit from --boxes" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fromboxes" --boxes "$work/boxes.txt" "$sample"
+# Started from the tight box of its own fit, the fit lands within 3 px (mean) of it.
+paste "$work/fit/astronaut.pts" "$work/fromboxes/astronaut.pts" | awk 'NF == 4 && $1 ~ /^[0-9.]+$/ {
+  d += sqrt(($1-$3)^2 + ($2-$4)^2); n++} END {exit !(n == 68 && d / n < 3)}' && ok ||
+  fail "the fit from its own box moved more than 3 px"
+printf '%s %s %s %s %s 10\n' "$abs_sample" "$((${bx%.*} + 5))" "${by%.*}" "${bw%.*}" "${bh%.*}" >> "$work/boxes.txt"
+check "two --boxes of one image" 0 "(2 faces)" -- "$tools/mien-asm-fit" --model "$model" --out "$work/twoboxes" --boxes "$work/boxes.txt" "$sample"
+expect_file "$work/twoboxes/astronaut_0.pts"
+expect_file "$work/twoboxes/astronaut_1.pts"
+check "an image --boxes does not name" 3 "--boxes gives no box for this image" -- "$tools/mien-asm-fit" --model "$model" --out "$work/nobox" --boxes "$work/boxes.txt" "$src/data/samples/london_010_neutral.jpg"
+printf '%s 1 2 0 4\n' "$abs_sample" > "$work/badboxes.txt"
+check "a malformed box file" 1 "$work/badboxes.txt:1: the box's width and height must be > 0" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/badboxes.txt" "$sample"
+check "--boxes with --match-truth" 2 "give one of" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/boxes.txt" --match-truth "$sample"
+check "a bad --box-convention" 2 "--box-convention must be points or detector" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/boxes.txt" --box-convention corners "$sample"
+check "--all-faces" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/all" --all-faces "$sample"
+expect_file "$work/all/astronaut_0.pts"
+# astronaut's first face would be astronaut_0.pts: the annotation of the input astronaut_0.png.
+mkdir -p "$work/numbered" && cp "$sample" "$work/numbered/" && cp "$sample" "$work/numbered/astronaut_0.png" &&
+  cp "$work/fit/astronaut.pts" "$work/numbered/astronaut_0.pts"
+check "--all-faces onto a numbered input" 2 "would replace the input" -- "$tools/mien-asm-fit" --model "$model" --out "$work/numbered" --all-faces "$work/numbered/astronaut.png" "$work/numbered/astronaut_0.png"
+
 # Bad images: the batch goes on, names each failure, exits 3.
 printf 'not an image' > "$work/text.jpg"
 head -c 3000 "$src/data/samples/astronaut.png" > "$work/cut.png"

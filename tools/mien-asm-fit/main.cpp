@@ -15,6 +15,7 @@
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
+#include "mien/shape/box_io.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
 
@@ -29,35 +30,76 @@ struct ItemResult {
   bool ok = false;
   std::string error;
   double detect_ms = 0.0, fit_ms = 0.0;
-  int iterations = 0;
+  int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
   std::string status;
 };
 
-// One image: located, written as <stem>.pts (and the overlay); failures are kept, not thrown.
-ItemResult fit_one(const ListEntry& e, const AsmModel& model, const LocateOptions& lo,
+// Where each image's start boxes come from.
+struct StartRule {
+  LocateOptions locate;
+  bool all_faces = false;  // every detected face, <stem>_<k>.pts
+  const std::map<std::string, std::vector<FaceBox>>* boxes = nullptr;  // --boxes
+  BoxSource box_convention = BoxSource::kPoints;
+  bool numbered = false;  // outputs <stem>_<k>.pts
+};
+
+// The fits of one image by the rule; a failure to find a face is thrown.
+std::vector<LocateResult> locate_faces(const ListEntry& e, const AsmModel& model,
+                                       const StartRule& rule, const cv::Mat& gray,
+                                       std::unique_ptr<FaceDetector>& detector) {
+  const LocateOptions& lo = rule.locate;
+  if (rule.boxes) {
+    const auto found = rule.boxes->find(box_key(e.image));
+    if (found == rule.boxes->end() || found->second.empty())
+      throw mien::IoError(e.image + ": --boxes gives no box for this image");
+    std::vector<LocateResult> out;
+    for (const FaceBox& b : found->second)
+      out.push_back(locate_in_box(model, gray, b, rule.box_convention, lo.fit));
+    return out;
+  }
+  if (!detector) detector = std::make_unique<FaceDetector>(model.detector);
+  if (rule.all_faces) {
+    std::vector<LocateResult> out = locate_every_face(model, *detector, gray, lo.fit);
+    if (out.empty()) throw mien::IoError(e.image + ": no face found");
+    return out;
+  }
+  std::optional<Shape> truth;
+  if (lo.start != StartBox::kLargestDetection) truth = load_landmarks(e, model.n_points());
+  if (lo.start == StartBox::kTruthBox && !truth)
+    throw mien::IoError(e.image + ": --box-from-pts: no .pts beside the image");
+  LocateResult located = locate_landmarks(model, *detector, gray, lo, truth);
+  if (!located.fit) throw mien::IoError(e.image + ": " + located.failure);
+  return {std::move(located)};
+}
+
+std::string output_stem(const std::string& image, const StartRule& rule, size_t k) {
+  return file_stem(image) + (rule.numbered ? "_" + std::to_string(k) : "");
+}
+
+// One image: located, written as <stem>.pts or <stem>_<k>.pts (and the overlays); failures are
+// kept, not thrown.
+ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& rule,
                    std::unique_ptr<FaceDetector>& detector, const std::string& out, bool overlay) {
   ItemResult r;
   try {
     const cv::Mat colour = mien::read_image(e.image, cv::IMREAD_COLOR);
     cv::Mat gray;
     cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
-    std::optional<Shape> truth;
-    if (lo.start != StartBox::kLargestDetection) truth = load_landmarks(e, model.n_points());
-    if (lo.start == StartBox::kTruthBox && !truth)
-      throw mien::IoError(e.image + ": --box-from-pts: no .pts beside the image");
-    if (!detector) detector = std::make_unique<FaceDetector>(model.detector);
-    const LocateResult located = locate_landmarks(model, *detector, gray, lo, truth);
-    r.detect_ms = located.detect_ms;
-    if (!located.fit) throw mien::IoError(e.image + ": " + located.failure);
-    r.fit_ms = located.fit_ms;
-    r.iterations = located.fit->iterations;
-    r.status = to_string(located.fit->status);
-    const std::string stem = file_stem(e.image);
-    write_pts(out + "/" + stem + ".pts", located.fit->shape);
-    if (overlay) {
-      cli::write_png(out + "/" + stem + "_overlay.png",
-                     cli::draw_landmarks(colour, located.fit->shape, model.scheme));
+    const std::vector<LocateResult> faces = locate_faces(e, model, rule, gray, detector);
+    for (size_t k = 0; k < faces.size(); ++k) {
+      const LocateResult& located = faces[k];
+      r.detect_ms += located.detect_ms;
+      r.fit_ms += located.fit_ms;
+      r.iterations += located.fit->iterations;
+      if (k == 0) r.status = to_string(located.fit->status);
+      const std::string stem = output_stem(e.image, rule, k);
+      write_pts(out + "/" + stem + ".pts", located.fit->shape);
+      if (overlay) {
+        cli::write_png(out + "/" + stem + "_overlay.png",
+                       cli::draw_landmarks(colour, located.fit->shape, model.scheme));
+      }
     }
+    r.faces = int(faces.size());
     r.ok = true;
   } catch (const std::exception& ex) {
     r.error = ex.what();
@@ -67,10 +109,12 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const LocateOption
 
 // Before any work: no prediction may land on an input (the image, its landmarks, or the .pts
 // beside it, which the evaluation reads), nor the report; two inputs may not share a stem (their
-// predictions would be one file).
+// predictions would be one file). Numbered outputs (<stem>_<k>.pts) may not land on an input
+// either, whatever k.
 void check_outputs(const std::string& out, const std::string& report,
-                   const std::vector<ListEntry>& entries, const std::string& model_path) {
-  std::vector<std::string> inputs = {model_path}, images;
+                   const std::vector<ListEntry>& entries, const std::vector<std::string>& others,
+                   bool numbered) {
+  std::vector<std::string> inputs = others, images;
   for (const auto& e : entries) {
     const std::string beside = fs::path(e.image).replace_extension(".pts").string();
     inputs.insert(inputs.end(), {e.image, e.landmarks, beside});
@@ -78,14 +122,34 @@ void check_outputs(const std::string& out, const std::string& report,
   }
   cli::check_unique_stems(images);
   const cli::InputFiles files(inputs);
-  for (const auto& image : images) files.check(out + "/" + file_stem(image) + ".pts");
   if (!report.empty()) files.check(report);
+  if (!numbered) {
+    for (const auto& image : images) files.check(out + "/" + file_stem(image) + ".pts");
+    return;
+  }
+  std::error_code ec;
+  for (const auto& input : inputs) {
+    if (input.empty() ||
+        !fs::equivalent(
+            fs::path(input).parent_path().empty() ? fs::path(".") : fs::path(input).parent_path(),
+            out, ec))
+      continue;
+    const std::string name = fs::path(input).filename().string();
+    for (const auto& image : images) {
+      const std::string stem = file_stem(image) + "_";
+      if (name.size() > stem.size() + 4 && name.compare(0, stem.size(), stem) == 0 &&
+          name.compare(name.size() - 4, 4, ".pts") == 0 &&
+          name.find_first_not_of("0123456789", stem.size()) == name.size() - 4)
+        throw cli::UsageError("the prediction " + out + "/" + name + " would replace the input " +
+                              input);
+    }
+  }
 }
 
 // Prints every failure and the counts and mean times; returns the number of failures.
 int print_summary(const std::string& tool, const std::vector<ItemResult>& results,
                   const std::string& out, bool detected_faces) {
-  int failed = 0, fitted = 0, detected = 0;
+  int failed = 0, fitted = 0, detected = 0, faces = 0;
   double det = 0, fitms = 0;
   for (const ItemResult& r : results) {
     if (!r.ok) {
@@ -94,11 +158,13 @@ int print_summary(const std::string& tool, const std::vector<ItemResult>& result
       continue;
     }
     ++fitted;
-    fitms += r.fit_ms;
+    faces += r.faces;
+    fitms += r.fit_ms / r.faces;
     if (detected_faces) ++detected, det += r.detect_ms;
   }
   std::cout << "fitted " << fitted << " of " << results.size() << " images into " << out;
-  if (fitted > 0) std::cout << "; mean fit " << fitms / fitted << " ms";
+  if (faces != fitted) std::cout << " (" << faces << " faces)";
+  if (fitted > 0) std::cout << "; mean fit " << fitms / fitted << " ms a face";
   if (detected > 0) std::cout << ", mean detection " << det / detected << " ms";
   std::cout << "\n";
   if (failed > 0) std::cout << "failed: " << failed << "\n";
@@ -115,6 +181,7 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
                  {"error", r.error},
                  {"status", r.status},
                  {"iterations", r.iterations},
+                 {"faces", r.faces},
                  {"detect_ms", r.detect_ms},
                  {"fit_ms", r.fit_ms}});
   }
@@ -128,8 +195,9 @@ int main(int argc, char** argv) {
                  "mien-asm-fit [--model MODEL.yml] --out DIR (IMAGE... | --list LIST) [options]");
   cli::FitOptionGroup fit_group;
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
+  std::string boxes_path, box_convention = "points";
   std::vector<std::string> images;
-  bool overlay = false, box_from_pts = false, match_truth = false;
+  bool overlay = false, box_from_pts = false, match_truth = false, all_faces = false;
   double variance = 0.0;
   tool.options().add_options()("model,m", cli::defaulted(&model_path), "the ASM model")(
       "out,o", po::value(&out), "output folder: <stem>.pts per fitted image")(
@@ -140,8 +208,17 @@ int main(int argc, char** argv) {
       "start from the bounding box of each image's .pts instead of the detector (search alone)")(
       "match-truth", po::bool_switch(&match_truth),
       "evaluation protocol: of the detected faces, fit the one that matches the image's .pts (else "
-      "the largest)")("report", po::value(&report_path),
-                      "write per-image status and timings as JSON here")(
+      "the largest)")("all-faces", po::bool_switch(&all_faces),
+                      "fit every detected face, not only the largest: <stem>_<k>.pts, k = 0, 1, "
+                      "... largest first")(
+      "boxes", po::value(&boxes_path),
+      "start from the boxes of this file instead of the detector (a user's detector: lines "
+      "'IMAGE X Y W H [ROLL]', or an imglab .xml; docs/formats.md); an image with more than one "
+      "box gives <stem>_<k>.pts for all")(
+      "box-convention", cli::defaulted(&box_convention),
+      "what the --boxes are: points (tight boxes around the landmarks, the 300-W ground-truth "
+      "boxes) or detector (boxes like this model's Haar detector's)")(
+      "report", po::value(&report_path), "write per-image status and timings as JSON here")(
       "variance", cli::defaulted(&variance),
       "keep only the model's first shape modes, those that hold this share of the variance (as "
       "if trained with --variance; 0: all the model keeps)")(
@@ -154,11 +231,26 @@ int main(int argc, char** argv) {
     cli::require(vm, "out");
     if (images.empty() && list.empty()) throw cli::UsageError("give images or --list");
     if (!images.empty() && !list.empty()) throw cli::UsageError("give images or --list, not both");
-    LocateOptions lo;
+    if (int(box_from_pts) + int(match_truth) + int(all_faces) + int(!boxes_path.empty()) > 1)
+      throw cli::UsageError("give one of --box-from-pts, --match-truth, --all-faces and --boxes");
+    StartRule rule;
+    LocateOptions& lo = rule.locate;
     lo.fit = fit_group.resolve();
     lo.start = box_from_pts  ? StartBox::kTruthBox
                : match_truth ? StartBox::kMatchingDetection
                              : StartBox::kLargestDetection;
+    if (box_convention != "points" && box_convention != "detector")
+      throw cli::UsageError("--box-convention must be points or detector, got '" + box_convention +
+                            "'");
+    rule.box_convention = box_convention == "points" ? BoxSource::kPoints : BoxSource::kDetector;
+    rule.all_faces = all_faces;
+    std::map<std::string, std::vector<FaceBox>> boxes;
+    if (!boxes_path.empty()) {
+      boxes = read_boxes(boxes_path);
+      rule.boxes = &boxes;
+      for (const auto& [image, list] : boxes) rule.numbered |= list.size() > 1;
+    }
+    rule.numbered |= all_faces;
     std::vector<ListEntry> entries;
     if (!list.empty()) {
       entries = read_dataset(list);
@@ -172,7 +264,7 @@ int main(int argc, char** argv) {
         throw cli::UsageError("--variance must be in (0, 1] (or 0: the model's own)");
       model.shape_model = mien::shape::keep_variance(model.shape_model, variance);
     }
-    check_outputs(out, report_path, entries, model_path);
+    check_outputs(out, report_path, entries, {model_path, boxes_path}, rule.numbered);
     {  // after the checks, which see every input whatever the part
       std::vector<std::string> paths;
       for (const auto& e : entries) paths.push_back(e.image);
@@ -187,9 +279,10 @@ int main(int argc, char** argv) {
     cli::Progress progress(tool.name(), tool.common().quiet);
     mien::parallel_for_progress(
         int(entries.size()), threads, "fitting", std::ref(progress), [&](int i, int w) {
-          results[i] = fit_one(entries[i], model, lo, detectors[w], out, overlay);
+          results[i] = fit_one(entries[i], model, rule, detectors[w], out, overlay);
         });
-    const int failed = print_summary(tool.name(), results, out, !box_from_pts);
+    const int failed =
+        print_summary(tool.name(), results, out, !box_from_pts && boxes_path.empty());
     if (!report_path.empty()) write_report(report_path, entries, results);
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });

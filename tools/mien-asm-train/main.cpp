@@ -160,6 +160,15 @@ int main(int argc, char** argv) {
       "sample the descriptors unrotated (default: in a frame where the eye line is level)")(
       "cascade", cli::defaulted(&opt.detector.cascade),
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
+      "detector-side", cli::defaulted(&opt.detector.max_side_px),
+      "the detector searches a copy of the photo whose longer side is at most this (pixels)")(
+      "detector-min-face", cli::defaulted(&opt.detector.min_size_px),
+      "smallest face the detector looks for, in pixels of that copy")(
+      "detector-border", cli::defaulted(&opt.detector.border),
+      "share of each side added around that copy (edge replicated) so that faces cut by the "
+      "frame are found")(
+      "detector-roll", cli::defaulted(&opt.detector.roll_deg),
+      "when no face is found upright, search again turned by +- this many degrees (0: not)")(
       "report", po::value(&report_path), "also write the training report as JSON here")(
       "cascade-stages", cli::defaulted(&opt.cascade.stages),
       "supervised descent stages learned after the profile models (0: none; Xiong and De la "

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "mien/core/error.hpp"
 #include "mien/shape/detector.hpp"
@@ -13,25 +14,88 @@ namespace {
 
 const std::string kSample = std::string(MIEN_SOURCE_DIR) + "/data/samples/astronaut.png";
 
+cv::Point2d centre(const FaceBox& f) {
+  return {f.box.x + f.box.width / 2, f.box.y + f.box.height / 2};
+}
+
 TEST(Detector, FindsTheSampleFaceAndNothingOnAFlatImage) {
   FaceDetector detector{DetectorConfig{}};
   const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
   const auto faces = detector.detect(gray);
   ASSERT_GE(faces.size(), 1u);
-  for (size_t i = 1; i < faces.size(); ++i) EXPECT_GE(faces[i - 1].area(), faces[i].area());
-  // The astronaut's face is in the upper middle of the 512x512 photo.
-  const cv::Point2d c(faces[0].x + faces[0].width / 2, faces[0].y + faces[0].height / 2);
+  for (size_t i = 1; i < faces.size(); ++i) EXPECT_GE(faces[i - 1].box.area(), faces[i].box.area());
+  // The astronaut's face is in the upper middle of the 512x512 photo, upright.
+  const cv::Point2d c = centre(faces[0]);
   EXPECT_GT(c.x, 120);
   EXPECT_LT(c.x, 320);
   EXPECT_LT(c.y, 260);
+  EXPECT_EQ(faces[0].roll_deg, 0.0);
   EXPECT_TRUE(detector.detect(cv::Mat(300, 300, CV_8U, cv::Scalar(128))).empty());
+}
+
+// The photo turned about the face's centre by `deg` (counter-clockwise on screen).
+cv::Mat turned(const cv::Mat& gray, cv::Point2d about, double deg) {
+  cv::Mat out;
+  cv::warpAffine(gray, out, cv::getRotationMatrix2D(cv::Point2f(about), deg, 1.0), gray.size(),
+                 cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  return out;
+}
+
+TEST(Detector, ATiltedFaceIsFoundTurnedWithItsRoll) {
+  const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  DetectorConfig upright_only;
+  upright_only.roll_deg = 0.0;
+  const auto upright = FaceDetector(upright_only).detect(gray);
+  ASSERT_FALSE(upright.empty());
+  const cv::Point2d face = centre(upright[0]);
+  FaceDetector detector{DetectorConfig{}};
+  for (const double deg : {30.0, -30.0}) {
+    const cv::Mat tilted = turned(gray, face, deg);
+    // Beyond what the cascade was trained on: upright, the face is not found where it is.
+    for (const FaceBox& f : FaceDetector(upright_only).detect(tilted))
+      EXPECT_GT(cv::norm(centre(f) - face), 0.25 * upright[0].box.width) << deg;
+    const auto faces = detector.detect(tilted);
+    ASSERT_FALSE(faces.empty()) << deg;
+    EXPECT_LT(cv::norm(centre(faces[0]) - face), 0.15 * upright[0].box.width) << deg;
+    // Found in the image turned back by the configured roll: the face's own turn has its sign.
+    EXPECT_EQ(faces[0].roll_deg, deg > 0 ? 20.0 : -20.0);
+  }
+}
+
+TEST(Detector, AFaceCutByTheFrameIsFoundInThePaddedImage) {
+  const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
+  DetectorConfig plain;
+  plain.border = 0.0;
+  plain.roll_deg = 0.0;
+  const auto whole = FaceDetector(plain).detect(gray);
+  ASSERT_FALSE(whole.empty());
+  // The photo cut inside the face's box, 0.12 of it on each side: forehead, cheeks and chin
+  // touch the frame. Without the border the cascade finds nothing there; padded, the face.
+  const cv::Rect2d b = whole[0].box;
+  const cv::Rect cut(int(b.x + 0.12 * b.width), int(b.y + 0.12 * b.height), int(0.76 * b.width),
+                     int(0.76 * b.height));
+  const cv::Mat face_only = gray(cut).clone();
+  EXPECT_TRUE(FaceDetector(plain).detect(face_only).empty());
+  const auto faces = FaceDetector(DetectorConfig{}).detect(face_only);
+  ASSERT_FALSE(faces.empty());
+  const cv::Point2d expected = centre(whole[0]) - cv::Point2d(cut.x, cut.y);
+  EXPECT_LT(cv::norm(centre(faces[0]) - expected), 0.15 * b.width);
+  EXPECT_NEAR(faces[0].box.width, b.width, 0.25 * b.width);
+  EXPECT_EQ(faces[0].roll_deg, 0.0);
 }
 
 TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
   DetectorConfig c;
   c.scale_factor = 3.0;
   EXPECT_THROW(c.validate(), mien::InvalidArgument);
+  DetectorConfig border;
+  border.border = -0.1;
+  EXPECT_THROW(border.validate(), mien::InvalidArgument);
+  DetectorConfig roll;
+  roll.roll_deg = std::nan("");
+  EXPECT_THROW(roll.validate(), mien::InvalidArgument);
   DetectorConfig missing;
   missing.cascade = "no_such_cascade.xml";
   EXPECT_THROW(FaceDetector{missing}, std::exception);
@@ -40,18 +104,29 @@ TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
 TEST(Detector, MatchDetectionPicksTheBoxOfTheAnnotatedFace) {
   const Shape face = mien::test::face68(200, 200);
   const cv::Rect2d own = points_box(face);
-  const std::vector<cv::Rect2d> boxes = {{500, 500, 80, 80}, own, {own.x + 10, own.y, 20, 20}};
+  const std::vector<FaceBox> boxes = {cv::Rect2d(500, 500, 80, 80), own,
+                                      cv::Rect2d(own.x + 10, own.y, 20, 20)};
   EXPECT_EQ(match_detection(boxes, face), 1);
-  EXPECT_EQ(match_detection({{500, 500, 80, 80}}, face), -1);
+  EXPECT_EQ(match_detection({cv::Rect2d(500, 500, 80, 80)}, face), -1);
 }
 
-TEST(Detector, BoxMappingPlacesTheMeanShapeBack) {
+TEST(Detector, BoxMappingPlacesTheMeanShapeBackAtAnyRoll) {
   const Shape face = mien::test::face68(200, 200);
-  const cv::Rect2d box(120, 110, 160, 170);
-  BoxMapping m;
-  m.mean_in_box = normalise_to_box(face, box);
-  m.n_samples = 1;
-  EXPECT_LT(mean_point_distance(place_in_box(m, box), face), 1e-9);
+  for (const double roll : {0.0, 20.0, -35.0}) {
+    const FaceBox box(cv::Rect2d(120, 110, 160, 170), roll);
+    BoxMapping m;
+    m.mean_in_box = normalise_to_box(face, box);
+    m.n_samples = 1;
+    EXPECT_LT(mean_point_distance(place_in_box(m, box), face), 1e-9) << roll;
+  }
+  // A point a tenth of the box right of the centre, in a box turned 90 degrees counter-clockwise
+  // on screen, lands a tenth of the box above the centre (image y points down).
+  BoxMapping one;
+  one.mean_in_box = Shape(Points((Points(1, 2) << 0.1, 0.0).finished()));
+  one.n_samples = 1;
+  const Shape placed = place_in_box(one, FaceBox(cv::Rect2d(0, 0, 100, 100), 90.0));
+  EXPECT_NEAR(placed.x(0), 50.0, 1e-9);
+  EXPECT_NEAR(placed.y(0), 40.0, 1e-9);
 }
 
 }  // namespace

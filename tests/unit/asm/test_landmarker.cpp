@@ -29,7 +29,7 @@ TEST(Landmarker, LargestDetectionFitsAFaceInsideItsBox) {
   EXPECT_GE(r.n_faces, 1);
   EXPECT_EQ(r.fit->shape.size(), 68);
   const cv::Point2d c(r.fit->shape.centroid()(0), r.fit->shape.centroid()(1));
-  EXPECT_TRUE(r.box.contains(c));
+  EXPECT_TRUE(r.box.box.contains(c));
 }
 
 TEST(Landmarker, TruthBoxNeedsTheTruthAndStartsFromIt) {
@@ -44,7 +44,7 @@ TEST(Landmarker, TruthBoxNeedsTheTruthAndStartsFromIt) {
   const LocateResult from_truth = locate_landmarks(f.model, detector, f.gray, o, fitted);
   ASSERT_TRUE(from_truth.fit);
   EXPECT_EQ(from_truth.n_faces, 0);  // the detector was not run
-  EXPECT_EQ(from_truth.box, points_box(fitted));
+  EXPECT_EQ(from_truth.box.box, points_box(fitted));
   EXPECT_LT(mean_point_distance(from_truth.fit->shape, fitted), 5.0);
 }
 

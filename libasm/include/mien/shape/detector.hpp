@@ -17,9 +17,29 @@ struct DetectorConfig {
       "haarcascade_frontalface_alt2.xml";  // a name in the cascade folder or a path
   double scale_factor = 1.1;
   int min_neighbors = 3;
-  int min_size_px = 40;   // in the (possibly downscaled) detection image
-  int max_side_px = 640;  // larger images are downscaled to this for detection
+  // The search runs on a copy whose longer side is at most max_side_px: the cascade's cost is
+  // mostly that copy's (about 20 ms at 240 px on one core, whatever the photo's size). Faces
+  // smaller than min_size_px there (an eighth of the longer side) are not looked for.
+  int min_size_px = 30;
+  int max_side_px = 240;
+  // When the copy holds no face: it is searched again padded by this share of each side (its
+  // edge replicated), for a face that fills the photo, its forehead or chin cut by the frame.
+  double border = 0.15;
+  // When that finds none either, the padded copy is searched turned by +roll_deg, then by
+  // -roll_deg (0: not): faces tilted beyond what the cascade was trained on.
+  double roll_deg = 20.0;
   void validate() const;
+};
+
+// A detected face: its box in the face's own upright frame (the box is axis-aligned there; its
+// centre is the face's centre in the image) and the angle by which the face is turned in the image,
+// in degrees, positive counter-clockwise on screen (cv::getRotationMatrix2D's sense).
+struct FaceBox {
+  FaceBox() = default;
+  FaceBox(const cv::Rect2d& upright_box, double roll = 0.0)  // NOLINT: a plain box is upright
+      : box(upright_box), roll_deg(roll) {}
+  cv::Rect2d box;
+  double roll_deg = 0.0;
 };
 
 // The folder of OpenCV's cascades ($MIEN_CASCADE_DIR, else the opencv-data folder).
@@ -32,10 +52,11 @@ class FaceDetector {
  public:
   explicit FaceDetector(const DetectorConfig& config);
   // Faces in image coordinates, largest first. `gray` is 8-bit single channel.
-  std::vector<cv::Rect2d> detect(const cv::Mat& gray);
+  std::vector<FaceBox> detect(const cv::Mat& gray);
   const DetectorConfig& config() const { return config_; }
 
  private:
+  std::vector<cv::Rect> run_cascade(const cv::Mat& image);
   DetectorConfig config_;
   cv::CascadeClassifier cascade_;
 };
@@ -49,13 +70,15 @@ struct BoxMapping {
 };
 enum class BoxSource { kDetector, kPoints };
 
-Shape place_in_box(const BoxMapping& mapping, const cv::Rect2d& box);
-Shape normalise_to_box(const Shape& s, const cv::Rect2d& box);
+// The mapping's mean shape in a box (turned with the box's roll), and a shape expressed in a box's
+// upright frame, in box widths from its centre: place_in_box(m, b) inverts normalise_to_box(., b).
+Shape place_in_box(const BoxMapping& mapping, const FaceBox& box);
+Shape normalise_to_box(const Shape& s, const FaceBox& box);
 // The box a .pts-derived start uses: the points' bounding box.
 cv::Rect2d points_box(const Shape& s);
 // The detection that belongs to the annotated face, if any: its centre within a quarter of the
 // shape's box from the shape's centroid, its width within a factor 2 of the box's, and an
 // intersection over union of at least 0.25; the best overlapping one. -1 if none.
-int match_detection(const std::vector<cv::Rect2d>& detections, const Shape& truth);
+int match_detection(const std::vector<FaceBox>& detections, const Shape& truth);
 
 }  // namespace mien::shape

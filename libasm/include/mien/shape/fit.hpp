@@ -70,7 +70,7 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
               const FitOptions& options = {});
 
 // The initial shape for a box of the given convention.
-Shape initial_shape(const AsmModel& model, const cv::Rect2d& box, BoxSource source);
+Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source);
 
 // The constrained fit alone (exposed for tests): pose and b with pose(mean + P b) ~ target, b
 // bounded by `limits`, starting from (pose, b).

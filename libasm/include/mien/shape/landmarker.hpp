@@ -26,7 +26,7 @@ struct LocateOptions {
 struct LocateResult {
   std::optional<FitResult> fit;  // empty when no start box was found: `failure` says why
   std::string failure;
-  cv::Rect2d box;   // the start box used
+  FaceBox box;      // the start box used
   int n_faces = 0;  // faces detected (0 with kTruthBox)
   double detect_ms = 0, fit_ms = 0;
 };
@@ -37,5 +37,15 @@ struct LocateResult {
 LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
                               const LocateOptions& options = {},
                               const std::optional<Shape>& truth = std::nullopt);
+
+// Every face the detector finds, each fitted from its own box (largest first; empty when none).
+std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector& detector,
+                                            const cv::Mat& gray, const FitOptions& options = {});
+
+// The fit from a box the caller brings (a user's detector), in the convention of `source`: the
+// model's detector's boxes (kDetector) or tight boxes around the landmarks (kPoints, the 300-W
+// ground-truth boxes).
+LocateResult locate_in_box(const AsmModel& model, const cv::Mat& gray, const FaceBox& box,
+                           BoxSource source, const FitOptions& options = {});
 
 }  // namespace mien::shape
