@@ -5,12 +5,17 @@ target_include_directories(mien_test_support PUBLIC support)
 target_link_libraries(mien_test_support PUBLIC mien::asm mien::fap GTest::gtest opencv_imgcodecs)
 target_compile_definitions(mien_test_support PUBLIC MIEN_SOURCE_DIR="${MIEN_SOURCE_DIR}")
 
-# One unit-test program per library (tests/unit/<lib>/test_<source>.cpp), linking that library.
+# One unit-test program per library (tests/unit/<lib>/test_<source>.cpp), linking that library,
+# and one ctest test per program (unit.<lib>): run whole, the 190 unit tests take 9 s of one core
+# in Release, where one process per test (gtest_discover_tests) took 98 s, nearly all of it
+# starting processes (loading OpenCV's image codecs and their libraries) and loading the same
+# fixtures again; under the sanitizers twice that. One test alone: the program's --gtest_filter.
 function(mien_unit_tests name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/test_*.cpp)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE mien_test_support GTest::gtest_main ${ARGN})
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  add_test(NAME unit.${folder} COMMAND ${name} --gtest_brief=1)
+  set_tests_properties(unit.${folder} PROPERTIES LABELS unit TIMEOUT 600)
 endfunction()
 
 # zlib: the image tests make PNG files by hand (checksums, compressed image data).

@@ -80,14 +80,45 @@ std::vector<ImglabImage> read_imglab(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// Text as an XML attribute value or element text: file names may hold & < > ' ".
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void write_imglab(const std::string& path, const std::vector<ImglabImage>& images,
                   const std::string& name) {
   std::ostringstream out;
   out.imbue(std::locale::classic());
-  out << "<?xml version='1.0' encoding='ISO-8859-1'?>\n<dataset>\n<name>" << name
+  out << "<?xml version='1.0' encoding='ISO-8859-1'?>\n<dataset>\n<name>" << xml_escaped(name)
       << "</name>\n<images>\n";
   for (const auto& im : images) {
-    out << "  <image file='" << im.file << "'>\n";
+    out << "  <image file='" << xml_escaped(im.file) << "'>\n";
     for (const auto& b : im.boxes) {
       out << "    <box top='" << std::lround(b.box.y) << "' left='" << std::lround(b.box.x)
           << "' width='" << std::lround(b.box.width) << "' height='" << std::lround(b.box.height)

@@ -66,7 +66,7 @@ LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
       continue;
     }
     if (!t) continue;  // an image without truth is not part of the evaluation
-    ev.faces.push_back(face_error(file_stem(e.image), *t, pred_dirs, scheme, norm));
+    ev.faces.push_back(face_error(entry_name(e), *t, pred_dirs, scheme, norm));
   }
   if (ev.faces.empty()) return ev;
   std::map<std::string, std::vector<double>> region_errors;

@@ -20,6 +20,8 @@ bool is_image_path(const std::string& path) {
 
 std::string file_stem(const std::string& path) { return fs::path(path).stem().string(); }
 
+std::string entry_name(const ListEntry& e) { return e.name.empty() ? file_stem(e.image) : e.name; }
+
 std::vector<ListEntry> read_list(const std::string& path) {
   const std::string base = parent_dir(path);
   std::vector<ListEntry> out;
@@ -65,15 +67,16 @@ std::vector<ListEntry> read_dataset(const std::string& path) {
     const std::string base = parent_dir(path);
     std::vector<ListEntry> out;
     for (const auto& im : read_imglab(path)) {
-      ListEntry e;
-      e.image = resolve_path(base, im.file);
-      for (const auto& b : im.boxes) {
-        if (!b.ignore && !b.parts.empty()) {
-          e.shape = b.parts;
-          break;
-        }
+      const std::string image = resolve_path(base, im.file);
+      std::vector<const ImglabBox*> faces;
+      for (const auto& b : im.boxes)
+        if (!b.ignore && !b.parts.empty()) faces.push_back(&b);
+      if (faces.empty()) out.push_back({image, "", std::nullopt, ""});
+      for (size_t k = 0; k < faces.size(); ++k) {
+        const std::string name =
+            faces.size() > 1 ? file_stem(image) + "_" + std::to_string(k) : std::string();
+        out.push_back({image, "", faces[k]->parts, name});
       }
-      out.push_back(std::move(e));
     }
     return out;
   }

@@ -52,6 +52,26 @@ mkdir -p "$work/numbered" && cp "$sample" "$work/numbered/" && cp "$sample" "$wo
   cp "$work/fit/astronaut.pts" "$work/numbered/astronaut_0.pts"
 check "--all-faces onto a numbered input" 2 "would replace the input" -- "$tools/mien-asm-fit" --model "$model" --out "$work/numbered" --all-faces "$work/numbered/astronaut.png" "$work/numbered/astronaut_0.png"
 
+# An imglab set with two annotated faces in one image: both are fitted, named by their index,
+# evaluated, and written back as imglab.
+python3 - "$work/fit/astronaut.pts" "$abs_sample" "$work/two.xml" <<'PY'
+import sys
+pts = [l.split() for l in open(sys.argv[1])]
+pts = [(float(x) - 1, float(y) - 1) for x, y in (p for p in pts if len(p) == 2 and p[0][0] in '0123456789')]
+def box(dx):
+    xs = [x + dx for x, _ in pts]; ys = [y for _, y in pts]
+    parts = ''.join("<part name='%02d' x='%d' y='%d'/>" % (i, round(x + dx), round(y)) for i, (x, y) in enumerate(pts))
+    return "<box top='%d' left='%d' width='%d' height='%d'>%s</box>" % (min(ys), min(xs), max(xs) - min(xs), max(ys) - min(ys), parts)
+open(sys.argv[3], 'w').write("<dataset><images><image file='%s'>%s%s</image></images></dataset>" % (sys.argv[2], box(0), box(40)))
+PY
+check "fit an imglab set's every face" 0 "fitted 2 of 2" -- "$tools/mien-asm-fit" --model "$model" --out "$work/xmlfit" --list "$work/two.xml" --box-from-pts --imglab "$work/xmlfit.xml"
+expect_file "$work/xmlfit/astronaut_0.pts"
+expect_file "$work/xmlfit/astronaut_1.pts"
+[ "$(grep -c '<box ' "$work/xmlfit.xml")" = 2 ] && [ "$(grep -c '<image ' "$work/xmlfit.xml")" = 1 ] && ok ||
+  fail "the predictions' imglab XML does not hold one image with two boxes"
+check "evaluate an imglab set's every face" 0 "faces: 2" -- "$tools/mien-eval" landmarks --truth "$work/two.xml" --pred "$work/xmlfit" --out "$work/xmleval"
+check "the predictions' imglab XML is a dataset" 0 "fitted 2 of 2" -- "$tools/mien-asm-fit" --model "$model" --out "$work/xmlfit2" --list "$work/xmlfit.xml" --box-from-pts
+
 # Bad images: the batch goes on, names each failure, exits 3.
 printf 'not an image' > "$work/text.jpg"
 head -c 3000 "$src/data/samples/astronaut.png" > "$work/cut.png"
@@ -129,7 +149,7 @@ cmp -s "$work/annotated/x.pts" "$work/x.pts.orig" && ok || fail "the annotation 
 check "fit refuses a report onto its input" 2 "refusing to overwrite" -- \
   "$tools/mien-asm-fit" --out "$work/o9" --report "$work/annotated/x.png" "$work/annotated/x.png"
 cp "$sample" "$work/a/same.png" && cp "$sample" "$work/b/same.png"
-check "fit refuses two inputs of one stem" 2 "share the stem 'same'" -- \
+check "fit refuses two inputs of one stem" 2 "share the name 'same'" -- \
   "$tools/mien-asm-fit" --out "$work/o10" "$work/a/same.png" "$work/b/same.png"
 # Values that pass a naive check but make garbage.
 check "fit with an infinite prior" 2 "prior_px out of range: inf" -- \

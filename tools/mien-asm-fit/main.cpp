@@ -32,6 +32,7 @@ struct ItemResult {
   double detect_ms = 0.0, fit_ms = 0.0;
   int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
   std::string status;
+  std::vector<ImglabBox> fitted;  // each face's start box and points (for --imglab)
 };
 
 // Where each image's start boxes come from.
@@ -72,8 +73,8 @@ std::vector<LocateResult> locate_faces(const ListEntry& e, const AsmModel& model
   return {std::move(located)};
 }
 
-std::string output_stem(const std::string& image, const StartRule& rule, size_t k) {
-  return file_stem(image) + (rule.numbered ? "_" + std::to_string(k) : "");
+std::string output_stem(const ListEntry& e, const StartRule& rule, size_t k) {
+  return entry_name(e) + (rule.numbered ? "_" + std::to_string(k) : "");
 }
 
 // One image: located, written as <stem>.pts or <stem>_<k>.pts (and the overlays); failures are
@@ -91,8 +92,9 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
       r.detect_ms += located.detect_ms;
       r.fit_ms += located.fit_ms;
       r.iterations += located.fit->iterations;
+      r.fitted.push_back({located.box.box, located.fit->shape, false});
       if (k == 0) r.status = to_string(located.fit->status);
-      const std::string stem = output_stem(e.image, rule, k);
+      const std::string stem = output_stem(e, rule, k);
       write_pts(out + "/" + stem + ".pts", located.fit->shape);
       if (overlay) {
         cli::write_png(out + "/" + stem + "_overlay.png",
@@ -114,17 +116,22 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
 void check_outputs(const std::string& out, const std::string& report,
                    const std::vector<ListEntry>& entries, const std::vector<std::string>& others,
                    bool numbered) {
-  std::vector<std::string> inputs = others, images;
+  std::vector<std::string> inputs = others, names;
+  std::map<std::string, std::string> image_of;  // output name -> its image
   for (const auto& e : entries) {
     const std::string beside = fs::path(e.image).replace_extension(".pts").string();
     inputs.insert(inputs.end(), {e.image, e.landmarks, beside});
-    images.push_back(e.image);
+    const auto [it, fresh] = image_of.emplace(entry_name(e), e.image);
+    if (!fresh) {
+      throw cli::UsageError("inputs " + it->second + " and " + e.image + " share the name '" +
+                            it->first + "': their predictions would be one file");
+    }
+    names.push_back(entry_name(e));
   }
-  cli::check_unique_stems(images);
   const cli::InputFiles files(inputs);
   if (!report.empty()) files.check(report);
   if (!numbered) {
-    for (const auto& image : images) files.check(out + "/" + file_stem(image) + ".pts");
+    for (const auto& name : names) files.check(out + "/" + name + ".pts");
     return;
   }
   std::error_code ec;
@@ -135,8 +142,8 @@ void check_outputs(const std::string& out, const std::string& report,
             out, ec))
       continue;
     const std::string name = fs::path(input).filename().string();
-    for (const auto& image : images) {
-      const std::string stem = file_stem(image) + "_";
+    for (const auto& entry_stem : names) {
+      const std::string stem = entry_stem + "_";
       if (name.size() > stem.size() + 4 && name.compare(0, stem.size(), stem) == 0 &&
           name.compare(name.size() - 4, 4, ".pts") == 0 &&
           name.find_first_not_of("0123456789", stem.size()) == name.size() - 4)
@@ -171,12 +178,32 @@ int print_summary(const std::string& tool, const std::vector<ItemResult>& result
   return failed;
 }
 
+// Every fitted face as an imglab dataset: the box it started from and its points; image paths
+// relative to the XML's folder.
+void write_predictions_xml(const std::string& path, const std::vector<ListEntry>& entries,
+                           const std::vector<ItemResult>& results) {
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  std::vector<ImglabImage> images;
+  std::map<std::string, size_t> index;  // the faces of one image (imglab entries) go together
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (!results[i].ok) continue;
+    const std::string file =
+        fs::absolute(entries[i].image).lexically_normal().lexically_relative(base).string();
+    const auto [it, fresh] = index.emplace(file, images.size());
+    if (fresh) images.push_back({file, {}});
+    auto& boxes = images[it->second].boxes;
+    boxes.insert(boxes.end(), results[i].fitted.begin(), results[i].fitted.end());
+  }
+  write_imglab(path, images, "mien-asm-fit predictions");
+}
+
 void write_report(const std::string& path, const std::vector<ListEntry>& entries,
                   const std::vector<ItemResult>& results) {
   nlohmann::json j = nlohmann::json::array();
   for (size_t i = 0; i < entries.size(); ++i) {
     const ItemResult& r = results[i];
     j.push_back({{"image", entries[i].image},
+                 {"name", entry_name(entries[i])},
                  {"ok", r.ok},
                  {"error", r.error},
                  {"status", r.status},
@@ -195,7 +222,7 @@ int main(int argc, char** argv) {
                  "mien-asm-fit [--model MODEL.yml] --out DIR (IMAGE... | --list LIST) [options]");
   cli::FitOptionGroup fit_group;
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
-  std::string boxes_path, box_convention = "points";
+  std::string boxes_path, box_convention = "points", imglab_path;
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false, all_faces = false;
   double variance = 0.0;
@@ -215,6 +242,8 @@ int main(int argc, char** argv) {
       "start from the boxes of this file instead of the detector (a user's detector: lines "
       "'IMAGE X Y W H [ROLL]', or an imglab .xml; docs/formats.md); an image with more than one "
       "box gives <stem>_<k>.pts for all")(
+      "imglab", po::value(&imglab_path),
+      "also write every fitted face (its start box and points) into this imglab .xml")(
       "box-convention", cli::defaulted(&box_convention),
       "what the --boxes are: points (tight boxes around the landmarks, the 300-W ground-truth "
       "boxes) or detector (boxes like this model's Haar detector's)")(
@@ -265,6 +294,11 @@ int main(int argc, char** argv) {
       model.shape_model = mien::shape::keep_variance(model.shape_model, variance);
     }
     check_outputs(out, report_path, entries, {model_path, boxes_path}, rule.numbered);
+    if (!imglab_path.empty()) {
+      cli::check_not_input(imglab_path, {model_path, boxes_path, list});
+      for (const auto& e : entries) cli::check_not_input(imglab_path, {e.image, e.landmarks});
+      cli::check_output_file(imglab_path);
+    }
     {  // after the checks, which see every input whatever the part
       std::vector<std::string> paths;
       for (const auto& e : entries) paths.push_back(e.image);
@@ -284,6 +318,7 @@ int main(int argc, char** argv) {
     const int failed =
         print_summary(tool.name(), results, out, !box_from_pts && boxes_path.empty());
     if (!report_path.empty()) write_report(report_path, entries, results);
+    if (!imglab_path.empty()) write_predictions_xml(imglab_path, entries, results);
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });
 }

@@ -104,6 +104,34 @@ TEST(Imglab, RoundTripBoxesAndParts) {
   EXPECT_THROW(read_imglab(dir + "/broken.xml"), mien::FormatError);
 }
 
+TEST(Imglab, EveryAnnotatedFaceIsAnEntryNamedByItsIndex) {
+  const std::string dir = mien::test::temp_dir("imglab_faces");
+  ImglabBox a, b, ignored, bare;
+  a.box = {10, 20, 30, 40};
+  a.parts = mien::test::ellipse(5, 25, 40, 10, 12);
+  b.box = {100, 20, 30, 40};
+  b.parts = mien::test::ellipse(5, 115, 40, 10, 12);
+  ignored = b;
+  ignored.ignore = true;
+  bare.box = {200, 20, 30, 40};  // a box without parts is no face to learn from
+  // A file name that needs escaping in XML survives the round trip.
+  const std::vector<ImglabImage> images = {
+      {"group & co's.jpg", {a, ignored, bare, b}}, {"one.jpg", {b}}, {"none.jpg", {bare}}};
+  write_imglab(dir + "/set.xml", images);
+  const auto entries = read_dataset(dir + "/set.xml");
+  ASSERT_EQ(entries.size(), 4u);
+  EXPECT_EQ(entries[0].image, dir + "/group & co's.jpg");
+  EXPECT_EQ(entry_name(entries[0]), "group & co's_0");
+  EXPECT_EQ(entry_name(entries[1]), "group & co's_1");
+  ASSERT_TRUE(entries[0].shape && entries[1].shape);
+  EXPECT_NEAR(entries[0].shape->x(0), std::round(a.parts.x(0)), 1e-9);
+  EXPECT_NEAR(entries[1].shape->x(0), std::round(b.parts.x(0)), 1e-9);
+  EXPECT_EQ(entry_name(entries[2]), "one");  // one face: the image's own stem
+  EXPECT_TRUE(entries[2].shape.has_value());
+  EXPECT_EQ(entry_name(entries[3]), "none");  // no face: an entry without landmarks
+  EXPECT_FALSE(entries[3].shape.has_value());
+}
+
 TEST(ListFile, ResolvesRelativePathsAndSkipsComments) {
   const std::string dir = mien::test::temp_dir("list");
   write(dir + "/l.txt", "# a comment\nimg/a.jpg\n\n/abs/b.png marks/b.pts\n");

@@ -41,15 +41,20 @@ struct ListEntry {
   std::string image;
   std::string landmarks;       // a .pts path; empty: none given
   std::optional<Shape> shape;  // landmarks given inline (imglab XML)
+  std::string name;            // the name of its outputs; empty: the image's file stem
 };
+// The name an entry's outputs (predictions, reports) take: `name`, else the image's file stem.
+std::string entry_name(const ListEntry& e);
 // Reads a list file: one image path per line, optionally followed by a landmarks path; blank lines
 // and lines starting with '#' are skipped; relative paths are taken from the list's folder.
 std::vector<ListEntry> read_list(const std::string& path);
 // Every image in `dir` (jpg, jpeg, png, bmp, ppm, pgm, tif, tiff) with its same-stem .pts when
 // present, sorted by file name.
 std::vector<ListEntry> scan_image_dir(const std::string& dir);
-// A DIR, a list file or an imglab .xml, whichever `path` is (imglab entries carry the parts of
-// their first box inline).
+// A DIR, a list file or an imglab .xml, whichever `path` is. An imglab image gives one entry per
+// box that has parts and is not ignored, its parts inline; an image with several such boxes
+// names them <stem>_<k> (k = 0, 1, ... in the file's order); one without any, one entry without
+// landmarks.
 std::vector<ListEntry> read_dataset(const std::string& path);
 
 // The landmarks of one entry: inline, its .pts, or the same-stem .pts beside the image; nullopt
