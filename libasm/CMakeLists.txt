@@ -9,6 +9,7 @@ add_library(mien_asm
   src/descriptor_table.cpp
   src/detector.cpp
   src/fit.cpp
+  src/fit_score.cpp
   src/imglab_io.cpp
   src/list_io.cpp
   src/landmark_evaluation.cpp

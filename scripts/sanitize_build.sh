@@ -20,12 +20,15 @@ if command -v clang++ >/dev/null; then
 else
   compiler=g++ cc=gcc flags=(-DMIEN_SANITIZE=ON) debug=-g1
 fi
+# lld links the static, instrumented programs (400 MB of them) in a fraction of ld's time.
+linker=()
+command -v ld.lld >/dev/null && linker=(-DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld)
 # A tree configured with the other compiler cannot be switched: it is made anew.
 if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*$compiler\$" "$build/CMakeCache.txt"; then
   rm -rf "$build"
 fi
 CXX=$compiler CC=$cc cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 -DBUILD_SHARED_LIBS=OFF \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 -DBUILD_SHARED_LIBS=OFF "${linker[@]}" \
   -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_DATA_TESTS="${MIEN_SANITIZE_DATA_TESTS:-OFF}" -DMIEN_BUILD_TOOLS=ON \
   -DMIEN_BUILD_BENCHMARKS=OFF "${flags[@]}" >/dev/null
 if [ $# -gt 0 ]; then

@@ -44,6 +44,17 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
                   const FitOptions& options, LocateResult& r) {
   const auto t0 = std::chrono::steady_clock::now();
   r.fit = fit(model, gray, initial_shape(model, r.box, source), options);
+  // A face found only in the turned image may be an upright face the upright search missed: its
+  // start is then turned the wrong way. The start upright in the same box is fitted too, and the
+  // fit whose points look more like the training faces' is kept (profile_cost).
+  if (r.box.roll_deg != 0.0) {
+    const FitResult upright =
+        fit(model, gray, initial_shape(model, FaceBox(r.box.box, 0.0), source), options);
+    if (profile_cost(model, gray, upright.shape) < profile_cost(model, gray, r.fit->shape)) {
+      r.fit = upright;
+      r.box.roll_deg = 0.0;
+    }
+  }
   r.fit_ms = ms_since(t0);
 }
 

@@ -30,7 +30,7 @@ bool given_landmarks(LoadedSample& l, const shape::Scheme& scheme) {
     return true;
   }
   try {
-    const shape::ListEntry e{l.sample.image, l.sample.landmarks, std::nullopt};
+    const shape::ListEntry e{l.sample.image, l.sample.landmarks, std::nullopt, ""};
     if (auto found = shape::load_landmarks(e, scheme.n_points)) {
       l.shape = found;
       l.source = "pts";

@@ -9,10 +9,10 @@
 #include "mien/fap/evaluation.hpp"
 #include "mien/fap/expression_set.hpp"
 #include "mien/fap/face_frame.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "mien/fap/image_similarity.hpp"
 #include "mien/fap/synthesis.hpp"
 #include "mien/shape/landmark_io.hpp"
-#include "mien/fap/fap_learn.hpp"
 #include "synthetic.hpp"
 
 using namespace mien;
@@ -29,7 +29,7 @@ struct LoadedSet {
 LoadedSet load(const std::vector<ExpressionSample>& samples) {
   LoadedSet s;
   for (const auto& e : samples) {
-    const auto pts = shape::load_landmarks({e.image, e.landmarks, std::nullopt}, 68);
+    const auto pts = shape::load_landmarks({e.image, e.landmarks, std::nullopt, ""}, 68);
     if (!pts) continue;
     s.shapes.push_back({e.subject, e.expression, *pts});
     s.images.push_back(e.image);

@@ -35,7 +35,8 @@ TEST(MuData, TheMoveGrowsWithMuAndNothingFoldsOnLondonFaces) {
   int faces = 0, cases = 0;
   for (const auto& sample : read_expression_set(root + "/london")) {
     if (sample.expression != "neutral") continue;
-    const auto neutral = shape::load_landmarks({sample.image, sample.landmarks, std::nullopt}, 68);
+    const auto neutral =
+        shape::load_landmarks({sample.image, sample.landmarks, std::nullopt, ""}, 68);
     if (!neutral) continue;
     ++faces;
     const cv::Size size(1350, 1350);  // London's photos

@@ -45,7 +45,7 @@ StarSet make_star_set(const std::string& name, int count, unsigned seed) {
     const std::string img = set.dir + "/star" + std::to_string(i) + ".png";
     cv::imwrite(img, draw_star(s));
     write_pts(set.dir + "/star" + std::to_string(i) + ".pts", s);
-    set.entries.push_back({img, "", std::nullopt});
+    set.entries.push_back({img, "", std::nullopt, ""});
     set.truths.push_back(s);
   }
   return set;

@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
     if (!list.empty()) {
       entries = read_dataset(list);
     } else {
-      for (const auto& i : images) entries.push_back({i, "", std::nullopt});
+      for (const auto& i : images) entries.push_back({i, "", std::nullopt, ""});
     }
     const cli::Shard shard = cli::parse_shard(shard_text);
     AsmModel model = load_model(model_path);

@@ -21,7 +21,7 @@ TEST(LandmarkEvaluation, PerfectShiftedMissingAndBadTruth) {
   for (const char* stem : {"a", "b", "c", "d"}) {
     cv::imwrite(dir + "/" + stem + ".png", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
     write_pts(dir + "/" + stem + ".pts", face);
-    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt});
+    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt, ""});
   }
   std::ofstream(dir + "/d.pts") << "broken\n";
   write_pts(dir + "/pred/a.pts", face);
@@ -57,7 +57,7 @@ TEST(LandmarkEvaluation, SeveralFoldersAreOneRun) {
   for (const char* stem : {"a", "b", "c"}) {
     cv::imwrite(dir + "/" + stem + ".png", cv::Mat(8, 8, CV_8U, cv::Scalar(0)));
     write_pts(dir + "/" + stem + ".pts", face);
-    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt});
+    truth.push_back({dir + "/" + stem + ".png", "", std::nullopt, ""});
     Shape moved = face;
     for (int i = 0; i < moved.size(); ++i) moved.set(i, face.x(i) + k, face.y(i));
     write_pts(dir + "/one/" + stem + ".pts", moved);

@@ -62,3 +62,41 @@ TEST(Landmarker, MatchingDetectionFailsForAFaceNoDetectionCovers) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Landmarker, TheProfileCostIsLowestOnTheFace) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const Shape fitted = locate_landmarks(f.model, detector, f.gray).fit.value().shape;
+  const double on_face = profile_cost(f.model, f.gray, fitted);
+  const double eyes = cv::norm(fitted.point(36) - fitted.point(45));
+  // The same shape a third of the eye distance off in any direction looks less like a face.
+  for (const cv::Point2d d :
+       {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
+    Points moved = fitted.points();
+    moved.col(0).array() += d.x * eyes / 3;
+    moved.col(1).array() += d.y * eyes / 3;
+    EXPECT_GT(profile_cost(f.model, f.gray, Shape(moved)), 1.2 * on_face) << d;
+  }
+}
+
+TEST(Landmarker, AFaceBoxTurnedTheWrongWayEndsOnTheUprightFace) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const LocateResult upright = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(upright.fit);
+  // As if the turned pass had found the upright astronaut.
+  const LocateResult turned =
+      locate_in_box(f.model, f.gray, FaceBox(upright.box.box, 20.0), BoxSource::kDetector);
+  ASSERT_TRUE(turned.fit);
+  const FitResult turned_only =
+      fit(f.model, f.gray,
+          initial_shape(f.model, FaceBox(upright.box.box, 20.0), BoxSource::kDetector));
+  EXPECT_LE(profile_cost(f.model, f.gray, turned.fit->shape),
+            profile_cost(f.model, f.gray, turned_only.shape));
+  const double eyes = cv::norm(upright.fit->shape.point(36) - upright.fit->shape.point(45));
+  EXPECT_LT(mean_point_distance(turned.fit->shape, upright.fit->shape), 0.05 * eyes);
+}
+
+}  // namespace

@@ -69,6 +69,11 @@ struct FitResult {
 FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
               const FitOptions& options = {});
 
+// How unlike its training faces the image is at the shape's points: the median over points of the
+// finest level's profile Mahalanobis distance, per descriptor value (lower: a better fit). It
+// tells two fits of one face apart (a start turned the wrong way, a box on part of the face).
+double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape);
+
 // The initial shape for a box of the given convention.
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source);
 
