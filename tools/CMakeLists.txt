@@ -1,7 +1,7 @@
 add_library(mien_cli STATIC common/cli.cpp common/option_groups.cpp common/plot.cpp common/draw.cpp
-  common/shard.cpp common/sheet.cpp)
+  common/shard.cpp common/sheet.cpp common/report_header.cpp)
 target_include_directories(mien_cli PUBLIC common)
-target_link_libraries(mien_cli PUBLIC mien::asm mien::fap mien::stylize mien::portrait Boost::program_options opencv_imgcodecs opencv_imgproc)
+target_link_libraries(mien_cli PUBLIC mien::asm mien::fap mien::stylize mien::portrait Boost::program_options nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 
 function(mien_tool name)
   add_executable(${name} ${ARGN})

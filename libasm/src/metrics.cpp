@@ -30,6 +30,10 @@ double reference_distance(const Shape& t, const Scheme& scheme, NmeNormalisation
       const cv::Rect2d b = t.bounding_box();
       return std::hypot(b.width, b.height);
     }
+    case NmeNormalisation::kBoxArea: {
+      const cv::Rect2d b = t.bounding_box();
+      return std::sqrt(b.width * b.height);
+    }
   }
   return 0.0;
 }
@@ -71,9 +75,43 @@ double ced_auc(const std::vector<double>& errors, double limit) {
   return area / (limit * errors.size());
 }
 
-ErrorSummary summarise_errors(const std::vector<double>& errors) {
+const ThresholdSummary& ErrorSummary::at_threshold(double threshold) const {
+  for (const auto& t : at)
+    if (std::abs(t.threshold - threshold) < 1e-12) return t;
+  throw InvalidArgument("error summary: no figures at threshold " + format_number(threshold));
+}
+
+std::vector<double> parse_thresholds(const std::string& list) {
+  std::vector<double> out;
+  size_t begin = 0;
+  while (true) {  // every item, an empty one (",," or a trailing comma) too
+    const size_t end = std::min(list.find(',', begin), list.size());
+    const std::string item = list.substr(begin, end - begin);
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(v > 0.0 && v <= 1.0))
+      throw InvalidArgument("threshold '" + item + "': must be a number in (0, 1]");
+    out.push_back(v);
+    if (end == list.size()) break;
+    begin = end + 1;
+  }
+  return out;
+}
+
+ErrorSummary summarise_errors(const std::vector<double>& errors,
+                              const std::vector<double>& thresholds) {
+  for (double t : thresholds)
+    if (!(t > 0.0 && t <= 1.0))
+      throw InvalidArgument("summarise_errors: threshold " + format_number(t) +
+                            " is not in (0, 1]");
   ErrorSummary s;
   s.n = static_cast<int>(errors.size());
+  for (double t : thresholds) s.at.push_back({t, 0.0, 0.0});
   if (errors.empty()) return s;
   std::vector<double> fitted;
   for (double e : errors) {
@@ -107,10 +145,10 @@ ErrorSummary summarise_errors(const std::vector<double>& errors) {
                std::count_if(errors.begin(), errors.end(), [&](double e) { return !(e <= t); })) /
            n;
   };
-  s.failure_rate_008 = rate(0.08);
-  s.failure_rate_010 = rate(0.10);
-  s.auc_008 = ced_auc(errors, 0.08);
-  s.auc_010 = ced_auc(errors, 0.10);
+  for (auto& t : s.at) {
+    t.failure_rate = rate(t.threshold);
+    t.auc = ced_auc(errors, t.threshold);
+  }
   return s;
 }
 

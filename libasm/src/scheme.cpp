@@ -69,6 +69,10 @@ void Scheme::validate(const std::string& src) const {
   }
   for (const auto& c : contours) check(c.points, "contour " + c.name);
   for (const auto& [k, v] : regions) check(v, "region " + k);
+  for (const auto& [k, v] : subsets) {
+    check(v, "subset " + k);
+    if (v.empty()) throw FormatError(src + ": subset " + k + " has no points");
+  }
   check(outer_eye_corners, "outer_eye_corners");
   if (outer_eye_corners.size() != 2) throw FormatError(src + ": outer_eye_corners needs 2 points");
   if (eyes.size() != 2) throw FormatError(src + ": eyes needs 2 point lists");
@@ -118,6 +122,11 @@ Scheme read_scheme(const cv::FileNode& node, const std::string& src) {
   for (auto it = regions.begin(); it != regions.end(); ++it) {
     s.regions[(*it).name()] = ints(*it, src, "regions." + (*it).name());
   }
+  for (const auto& k : node["subsets"]) {
+    const std::string name = str(k, "name", src, true);
+    if (s.subsets.count(name)) throw FormatError(src + ": subset " + name + " is given twice");
+    s.subsets[name] = ints(k["points"], src, "subsets." + name);
+  }
   s.outer_eye_corners = ints(node["outer_eye_corners"], src, "outer_eye_corners");
   for (const auto& e : node["eyes"]) s.eyes.push_back(ints(e, src, "eyes"));
   s.rigid_points = ints(node["rigid_points"], src, "rigid_points");
@@ -159,6 +168,17 @@ void write_scheme(cv::FileStorage& fs, const Scheme& s) {
      << "{";
   for (const auto& [k, v] : s.regions) write_ints(fs, k, v);
   fs << "}";
+  if (!s.subsets.empty()) {  // only where the scheme has them: older files stay byte-identical
+    fs << "subsets"
+       << "[";
+    for (const auto& [k, v] : s.subsets) {
+      fs << "{"
+         << "name" << k;
+      write_ints(fs, "points", v);
+      fs << "}";
+    }
+    fs << "]";
+  }
   write_ints(fs, "outer_eye_corners", s.outer_eye_corners);
   fs << "eyes"
      << "[";

@@ -1,6 +1,9 @@
 #include "mien/fap/warp_evaluation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <random>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -193,16 +196,60 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
   return scored;
 }
 
+double sample_sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  double m = 0.0;
+  for (double x : v) m += x;
+  m /= double(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return std::sqrt(ss / double(v.size() - 1));
+}
+
+Interval bootstrap_ratio_interval(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size())
+    throw InvalidArgument("bootstrap_ratio_interval: " + std::to_string(a.size()) + " values for " +
+                          std::to_string(b.size()));
+  const int n = int(a.size());
+  if (n < 2) return {};
+  constexpr int kResamples = 2000;
+  std::mt19937 random(20131);  // fixed: an interval is reproducible
+  std::vector<double> ratios;
+  ratios.reserve(kResamples);
+  for (int r = 0; r < kResamples; ++r) {
+    double sa = 0.0, sb = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const int k = int(random() % unsigned(n));  // mt19937 is the same everywhere; its distributions are not
+      sa += a[k], sb += b[k];
+    }
+    ratios.push_back(sb > 0 ? sa / sb : 0.0);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  return {ratios[size_t(0.025 * (kResamples - 1))], ratios[size_t(0.975 * (kResamples - 1))]};
+}
+
 std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
                                          const std::vector<std::string>& regions) {
-  std::map<std::tuple<std::string, double, double>, WarpSummary> sums;
+  using Key = std::tuple<std::string, double, double>;
+  std::map<Key, WarpSummary> sums;
+  // Per (expression, mu): each case's error and baseline per region, and lower-face figures.
+  struct Values {
+    std::map<std::string, std::vector<double>> error, baseline;
+    std::vector<double> lower, lower_baseline;
+  };
+  std::map<Key, Values> values;
   for (const auto& s : cases) {
-    WarpSummary& m = sums[{s.c.expression, s.mu.mu_x, s.mu.mu_y}];
+    const Key key{s.c.expression, s.mu.mu_x, s.mu.mu_y};
+    WarpSummary& m = sums[key];
+    Values& v = values[key];
     m.expression = s.c.expression;
     m.mu = s.mu;
     ++m.cases;
-    for (const auto& r : regions)
+    for (const auto& r : regions) {
       m.error[r] += s.c.error.at(r), m.baseline[r] += s.c.baseline.at(r);
+      v.error[r].push_back(s.c.error.at(r));
+      v.baseline[r].push_back(s.c.baseline.at(r));
+    }
     if (!s.error.empty()) continue;
     ++m.scored;
     m.foldovers += s.image.folded;
@@ -211,13 +258,22 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.psnr += s.image.psnr, m.psnr_baseline += s.image.psnr_baseline;
     m.lower_mad += s.image.lower_mad, m.lower_mad_baseline += s.image.lower_mad_baseline;
     m.lower_ssim += s.image.lower_ssim, m.lower_ssim_baseline += s.image.lower_ssim_baseline;
+    v.lower.push_back(s.image.lower_mad);
+    v.lower_baseline.push_back(s.image.lower_mad_baseline);
   }
   std::vector<WarpSummary> out;
-  for (auto& [_, m] : sums) {
-    for (const auto& r : regions) m.error[r] /= m.cases, m.baseline[r] /= m.cases;
+  for (auto& [key, m] : sums) {
+    const Values& v = values[key];
+    for (const auto& r : regions) {
+      m.error[r] /= m.cases, m.baseline[r] /= m.cases;
+      m.error_sd[r] = sample_sd(v.error.at(r));
+      m.ratio_ci[r] = bootstrap_ratio_interval(v.error.at(r), v.baseline.at(r));
+    }
     const double k = std::max(1, m.scored);
     m.ssim /= k, m.ssim_baseline /= k, m.psnr /= k, m.psnr_baseline /= k;
     m.lower_mad /= k, m.lower_mad_baseline /= k, m.lower_ssim /= k, m.lower_ssim_baseline /= k;
+    m.lower_mad_sd = sample_sd(v.lower);
+    m.lower_mad_ratio_ci = bootstrap_ratio_interval(v.lower, v.lower_baseline);
     out.push_back(std::move(m));
   }
   return out;

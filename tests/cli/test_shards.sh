@@ -114,8 +114,8 @@ for task in 0 1; do
     bash "$src/scripts/slurm_portraits.sbatch" "$work/list.txt" "$work/p_slurm" "${portrait[@]}" \
     >/dev/null 2>&1 && ok || fail "slurm task $task"
 done
-untimed() {  # report.json without the timings
-  /usr/bin/python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); r.pop("ms", None); print(json.dumps(r, sort_keys=True))' "$1"
+untimed() {  # report.json without the timings and the time of the run
+  /usr/bin/python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); r.pop("ms", None); r["run"].pop("created"); print(json.dumps(r, sort_keys=True))' "$1"
 }
 for merged in p_parallel p_slurm; do
   same=1

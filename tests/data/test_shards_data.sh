@@ -42,7 +42,7 @@ else
 fi
 "$tools/mien-eval" warp -q --merge "$work/warp_part_3" --merge "$work/warp_part_1" \
   --merge "$work/warp_part_2" --out "$work/warp_merged" >/dev/null && ok || fail "warp merge"
-for f in report.json cases.csv summary.csv sheet.png mu.png; do
+for f in report.json cases.csv summary.csv sheet.png mu.png mu.svg; do
   cmp "$work/warp_one/$f" "$work/warp_merged/$f" && ok || fail "merged $f differs from one run's"
 done
 check "a warp part missing" 1 "part 2 of 3 is not given" -- "$tools/mien-eval" warp \

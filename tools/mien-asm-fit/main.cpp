@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../common/cli.hpp"
+#include "../common/report_header.hpp"
 #include "../common/draw.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
@@ -198,11 +199,11 @@ void write_predictions_xml(const std::string& path, const std::vector<ListEntry>
 }
 
 void write_report(const std::string& path, const std::vector<ListEntry>& entries,
-                  const std::vector<ItemResult>& results) {
-  nlohmann::json j = nlohmann::json::array();
+                  const std::vector<ItemResult>& results, nlohmann::json run) {
+  nlohmann::json images = nlohmann::json::array();
   for (size_t i = 0; i < entries.size(); ++i) {
     const ItemResult& r = results[i];
-    j.push_back({{"image", entries[i].image},
+    images.push_back({{"image", entries[i].image},
                  {"name", entry_name(entries[i])},
                  {"ok", r.ok},
                  {"error", r.error},
@@ -212,6 +213,7 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
                  {"detect_ms", r.detect_ms},
                  {"fit_ms", r.fit_ms}});
   }
+  const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
 }
 
@@ -317,7 +319,10 @@ int main(int argc, char** argv) {
         });
     const int failed =
         print_summary(tool.name(), results, out, !box_from_pts && boxes_path.empty());
-    if (!report_path.empty()) write_report(report_path, entries, results);
+    if (!report_path.empty())
+      write_report(report_path, entries, results,
+                   cli::report_header(tool.name(), vm, {"model", "list", "boxes", "config"},
+                                      {"image"}));
     if (!imglab_path.empty()) write_predictions_xml(imglab_path, entries, results);
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
+#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/shard.hpp"
 #include "mien/core/atomic_file.hpp"
@@ -50,10 +51,12 @@ void print_result(const std::string& out, const TrainResult& result, const Train
   for (const auto& s : rep.skipped) std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
 }
 
-void write_report(const std::string& path, const std::string& out, const TrainResult& result) {
+void write_report(const std::string& path, const std::string& out, const TrainResult& result,
+                  nlohmann::json run) {
   const TrainReport& rep = result.report;
   const ShapeModel& sm = result.model.shape_model;
   nlohmann::json j;
+  j["run"] = std::move(run);
   j["model"] = out;
   j["listed"] = rep.n_listed;
   j["used"] = rep.n_used;
@@ -227,7 +230,9 @@ int main(int argc, char** argv) {
     }
     save_model(out, result.model);
     print_result(out, result, opt);
-    if (!report_path.empty()) write_report(report_path, out, result);
+    if (!report_path.empty())
+      write_report(report_path, out, result,
+                   cli::report_header(tool.name(), vm, {"data", "merge", "config"}));
     // A batch that skipped images finished, but not with all of them (docs/cli.md, exit 3).
     return result.report.skipped.empty() ? cli::kExitOk : cli::kExitSomeFailed;
   });

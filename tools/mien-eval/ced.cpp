@@ -51,12 +51,14 @@ int eval_ced(int argc, char** argv) {
   double x_max = 0.15;
   tool.options().add_options()("curve", po::value(&curves)->composing(),
                                "LABEL=FILE: a ced.csv written by mien-eval landmarks (repeatable)")(
-      "out,o", po::value(&out), "the PNG to write")("title", cli::defaulted(&title), "plot title")(
+      "out,o", po::value(&out), "the PNG to write (and the same plot as SVG beside it)")("title", cli::defaulted(&title), "plot title")(
       "x-max", cli::defaulted(&x_max), "largest NME on the axis");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (curves.empty()) throw cli::UsageError("give at least one --curve LABEL=FILE");
     cli::require(vm, "out");
     if (!(x_max > 0)) throw cli::UsageError("--x-max must be > 0");
+    if (out.size() < 4 || out.compare(out.size() - 4, 4, ".png") != 0)
+      throw cli::UsageError("--out " + out + ": the plot is written as .png (and .svg beside it)");
     std::vector<cli::Curve> list;
     for (const auto& c : curves) {
       const auto eq = c.find('=');
@@ -70,7 +72,7 @@ int eval_ced(int argc, char** argv) {
     spec.x_label = "NME (normalised by outer eye corners)";
     spec.y_label = "fraction of faces";
     spec.x_max = x_max;
-    cli::write_png(out, cli::plot_curves(list, spec));
+    cli::write_plot(out, list, spec);
     if (!tool.common().quiet) std::cout << "wrote " << out << "\n";
     return cli::kExitOk;
   });

@@ -14,6 +14,7 @@
 #include "../common/cli.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/report_header.hpp"
 #include "../common/shard.hpp"
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
@@ -62,7 +63,9 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
   out << "expression,mu_x,mu_y,cases";
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r << ",ratio_" << r;
   out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_mad_ratio,"
-         "lower_ssim,lower_ssim_baseline,foldovers\n";
+         "lower_ssim,lower_ssim_baseline,foldovers";
+  for (const auto& r : kRegions) out << ",error_sd_" << r << ",ratio_" << r << "_ci_low,ratio_" << r << "_ci_high";
+  out << ",lower_mad_sd,lower_mad_ratio_ci_low,lower_mad_ratio_ci_high\n";
   for (const auto& m : summary) {
     out << m.expression << "," << m.mu.mu_x << "," << m.mu.mu_y << "," << m.cases;
     for (const auto& r : kRegions) {
@@ -71,7 +74,11 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
     }
     out << "," << m.ssim << "," << m.ssim_baseline << "," << m.psnr << "," << m.psnr_baseline << ","
         << m.lower_mad << "," << m.lower_mad_baseline << "," << lower_mad_ratio(m) << ","
-        << m.lower_ssim << "," << m.lower_ssim_baseline << "," << m.foldovers << "\n";
+        << m.lower_ssim << "," << m.lower_ssim_baseline << "," << m.foldovers;
+    for (const auto& r : kRegions)
+      out << "," << m.error_sd.at(r) << "," << m.ratio_ci.at(r).low << "," << m.ratio_ci.at(r).high;
+    out << "," << m.lower_mad_sd << "," << m.lower_mad_ratio_ci.low << ","
+        << m.lower_mad_ratio_ci.high << "\n";
   }
   return out.str();
 }
@@ -84,6 +91,8 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     for (const auto& r : kRegions) {
       row["error_" + r] = m.error.at(r);
       row["baseline_" + r] = m.baseline.at(r);
+      row["error_sd_" + r] = m.error_sd.at(r);
+      row["ratio_" + r + "_ci95"] = {m.ratio_ci.at(r).low, m.ratio_ci.at(r).high};
     }
     row["ssim"] = m.ssim;
     row["ssim_baseline"] = m.ssim_baseline;
@@ -92,6 +101,8 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     row["lower_mad"] = m.lower_mad;
     row["lower_mad_baseline"] = m.lower_mad_baseline;
     row["lower_mad_ratio"] = lower_mad_ratio(m);
+    row["lower_mad_sd"] = m.lower_mad_sd;
+    row["lower_mad_ratio_ci95"] = {m.lower_mad_ratio_ci.low, m.lower_mad_ratio_ci.high};
     row["lower_ssim"] = m.lower_ssim;
     row["lower_ssim_baseline"] = m.lower_ssim_baseline;
     row["foldovers"] = m.foldovers;
@@ -126,12 +137,12 @@ void print_summary(const std::vector<WarpSummary>& summary) {
 }
 
 // The error against the real expression (all points, over the no-change error) as a function of
-// mu, one curve per expression.
-cv::Mat mu_plot(const std::vector<WarpSummary>& summary) {
+// mu, one curve per expression (for mu_x = mu_y).
+void write_mu_plot(const std::string& path, const std::vector<WarpSummary>& summary) {
   std::map<std::string, cli::Curve> curves;
   double y_max = 1.0, x_min = 1e9, x_max = -1e9;
   for (const auto& m : summary) {
-    const double x = m.mu.mu_x;  // mu_x (mu_y differs only with --mu-x/--mu-y pairs)
+    const double x = m.mu.mu_x;
     const double ratio = m.error.at("all") / std::max(1e-12, m.baseline.at("all"));
     cli::Curve& c = curves[m.expression];
     c.label = m.expression;
@@ -144,13 +155,79 @@ cv::Mat mu_plot(const std::vector<WarpSummary>& summary) {
   for (auto& [_, c] : curves) list.push_back(c);
   cli::PlotSpec spec;
   spec.title = "synthesised vs real expression, leave one subject out";
-  spec.x_label = "exaggeration mu (mu_x)";
+  spec.x_label = "exaggeration mu";
   spec.y_label = "landmark error / no-change error (all points)";
   spec.x_min = x_min;
   spec.x_max = x_max > x_min ? x_max : x_min + 1;
   spec.y_min = 0.0;
   spec.y_max = std::ceil(y_max * 5) / 5;
-  return cli::plot_curves(list, spec);
+  cli::write_plot(path, list, spec);
+}
+
+// (mu_x, mu_y) pairs as a grid per expression: each cell the error over the no-change error,
+// white at 1, greener below (closer to the real expression than no change), redder above; a pair
+// that was not asked for is an empty cell.
+cv::Mat mu_grid(const std::vector<WarpSummary>& summary) {
+  std::set<double> xs, ys;
+  std::map<std::string, std::map<std::pair<double, double>, double>> ratio;
+  for (const auto& m : summary) {
+    xs.insert(m.mu.mu_x), ys.insert(m.mu.mu_y);
+    ratio[m.expression][{m.mu.mu_x, m.mu.mu_y}] =
+        m.error.at("all") / std::max(1e-12, m.baseline.at("all"));
+  }
+  const int cw = 70, ch = 34, left = 100, top = 56, gap = 30;
+  const auto font = cv::FONT_HERSHEY_SIMPLEX;
+  auto title_of = [](const std::string& e) {
+    return e + ": error / no-change error (all points)";
+  };
+  int width = left + cw * int(xs.size()) + 20;
+  for (const auto& [expression, _] : ratio) {
+    int base = 0;
+    width = std::max(width, 20 + cv::getTextSize(title_of(expression), font, 0.5, 1, &base).width);
+  }
+  const int panel_h = top + ch * int(ys.size());
+  cv::Mat img((panel_h + gap) * int(ratio.size()) + 10, width, CV_8UC3, cv::Scalar::all(255));
+  auto put = [&](const std::string& t, cv::Point at, double scale = 0.45) {
+    cv::putText(img, t, at, font, scale, cv::Scalar::all(0), 1, cv::LINE_AA);
+  };
+  auto number = [](double v, int digits) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(digits) << v;
+    return o.str();
+  };
+  // White at 1 (no better than no change), green towards 0.5 and below, red towards 1.5 and above.
+  auto colour = [](double r) {
+    const double t = std::clamp((r - 1.0) / 0.5, -1.0, 1.0);
+    const cv::Vec3d white(255, 255, 255), green(90, 190, 60), red(70, 70, 220);
+    const cv::Vec3d c = t < 0 ? white * (1 + t) + green * -t : white * (1 - t) + red * t;
+    return cv::Scalar(c[0], c[1], c[2]);
+  };
+  int y0 = 10;
+  for (const auto& [expression, cells] : ratio) {
+    put(title_of(expression), {10, y0 + 18}, 0.5);
+    put("mu_y \\ mu_x", {4, y0 + top - 8}, 0.4);
+    int c = 0;
+    for (double x : xs) put(number(x, 2), {left + c++ * cw + 18, y0 + top - 8});
+    int r = 0;
+    for (double y : ys) {
+      put(number(y, 2), {40, y0 + top + r * ch + 22});
+      c = 0;
+      for (double x : xs) {
+        const cv::Rect cell(left + c * cw, y0 + top + r * ch, cw - 2, ch - 2);
+        const auto it = cells.find({x, y});
+        if (it != cells.end()) {
+          cv::rectangle(img, cell, colour(it->second), cv::FILLED);
+          put(number(it->second, 3), {cell.x + 10, cell.y + 22});
+        } else {
+          cv::rectangle(img, cell, cv::Scalar::all(235), 1);
+        }
+        ++c;
+      }
+      ++r;
+    }
+    y0 += panel_h + gap;
+  }
+  return img;
 }
 
 cv::Mat tile(const cv::Mat& m, int h) {
@@ -226,12 +303,18 @@ void write_outputs(const std::string& out, const std::vector<ScoredCase>& scored
   mien::write_text_atomically(out + "/summary.csv", summary_csv(summary));
   mien::write_text_atomically(out + "/report.json", report.dump(2) + "\n");
   std::set<std::pair<double, double>> mus;
-  for (const auto& m : summary) mus.insert({m.mu.mu_x, m.mu.mu_y});
-  if (mus.size() > 1) cli::write_png(out + "/mu.png", mu_plot(summary));
+  bool pairs = false;  // mu_x and mu_y differ somewhere: a grid, not a curve
+  for (const auto& m : summary) {
+    mus.insert({m.mu.mu_x, m.mu.mu_y});
+    pairs = pairs || m.mu.mu_x != m.mu.mu_y;
+  }
+  if (mus.size() > 1 && pairs) cli::write_png(out + "/mu.png", mu_grid(summary));
+  if (mus.size() > 1 && !pairs) write_mu_plot(out + "/mu.png", summary);
   const auto rows = sheet_rows_of(scored, sheet_rows);
   if (!rows.empty()) cli::write_png(out + "/sheet.png", contact_sheet(rows));
   std::cout << "wrote " << out << "/{report.json,cases.csv,summary.csv"
-            << (rows.empty() ? "" : ",sheet.png") << (mus.size() > 1 ? ",mu.png" : "") << "}\n";
+            << (rows.empty() ? "" : ",sheet.png")
+            << (mus.size() > 1 ? (pairs ? ",mu.png" : ",mu.png,mu.svg") : "") << "}\n";
 }
 
 // The samples with landmarks, as the evaluation takes them; the skipped ones named on stderr.
@@ -350,6 +433,7 @@ int eval_warp(int argc, char** argv) {
     const auto scored =
         evaluate_warps(scheme, set, images, learn ? nullptr : &table, options, std::ref(progress));
     nlohmann::json j;
+    j["run"] = cli::report_header(tool.name(), vm, {"set", "fap", "model", "scheme", "config"});
     j["mode"] = learn ? "leave-one-subject-out" : "given table";
     j["rule"] = learn ? learn_group.rule : to_string(table.rule);
     j["fapu"] = learn ? learn_group.fapu : to_string(table.fapu_mode);

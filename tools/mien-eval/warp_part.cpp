@@ -173,10 +173,15 @@ std::vector<ScoredCase> merge_warp_parts(const std::vector<WarpPart>& parts,
                                          const std::vector<std::string>& dirs, int sheet_rows,
                                          json& header) {
   if (parts.empty()) throw InvalidArgument("merge_warp_parts: no parts");
+  // The parts of one evaluation have one header but for the time each was made.
+  auto undated = [](json h) {
+    if (h.contains("run")) h["run"].erase("created");
+    return h;
+  };
   std::map<int, std::string> seen;
   for (size_t i = 0; i < parts.size(); ++i) {
     const WarpPart& p = parts[i];
-    if (p.shard.n != parts[0].shard.n || p.header != parts[0].header)
+    if (p.shard.n != parts[0].shard.n || undated(p.header) != undated(parts[0].header))
       throw FormatError(dirs[i] + ": a part of another evaluation than " + dirs[0]);
     if (p.sheet_rows < sheet_rows)
       throw FormatError(dirs[i] + ": keeps the crops of " + std::to_string(p.sheet_rows) +

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
+#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "mien/core/atomic_file.hpp"
@@ -179,15 +180,17 @@ void print_textures(const TextureModel& textures) {
               << " open mouths" << (t.interior.empty() ? ", 3 needed)\n" : "\n");
 }
 
-void write_report(const std::string& path, const std::vector<LoadedSample>& samples) {
-  nlohmann::json j = nlohmann::json::array();
+void write_report(const std::string& path, const std::vector<LoadedSample>& samples,
+                  nlohmann::json run) {
+  nlohmann::json images = nlohmann::json::array();
   for (const auto& s : samples) {
-    j.push_back({{"image", s.sample.image},
+    images.push_back({{"image", s.sample.image},
                  {"subject", s.sample.subject},
                  {"expression", s.sample.expression},
                  {"source", s.source},
                  {"skipped", s.skipped}});
   }
+  const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
 }
 
@@ -264,7 +267,9 @@ int main(int argc, char** argv) {
     if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
     if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
     std::cout << "wrote " << out << "\n";
-    if (!report_path.empty()) write_report(report_path, samples);
+    if (!report_path.empty())
+      write_report(report_path, samples,
+                   cli::report_header(tool.name(), vm, {"set", "model", "scheme", "config"}));
     if (!texture_sheet_path.empty() && !table.textures.empty()) {
       cli::write_image(texture_sheet_path, texture_sheet(table.textures));
       std::cout << "wrote " << texture_sheet_path << "\n";

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
+#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
 #include "../common/shard.hpp"
@@ -48,7 +49,8 @@ struct Figure {
 
 // One input: read, run, write, report. Throws StageError or IoError.
 void process(const std::string& tool, const std::string& input, const std::string& pts,
-             const std::string& dir, Pipeline& pipeline, bool quiet, const Figure& figure) {
+             const std::string& dir, Pipeline& pipeline, bool quiet, const Figure& figure,
+             const nlohmann::json& run) {
   const auto t0 = std::chrono::steady_clock::now();
   cv::Mat photo;
   std::optional<Shape> landmarks;
@@ -69,7 +71,7 @@ void process(const std::string& tool, const std::string& input, const std::strin
   for (const auto& w : r.warnings) std::cerr << tool << ": " << input << ": " << w << "\n";
   if (!r.solver_failures.empty()) throw StageError("stylize", r.solver_failures.front());
   const std::string source = pts.empty() ? r.landmarks : "from " + pts;
-  const double writing_ms = portrait_tool::write_input_folder(dir, {input, source}, r, o);
+  const double writing_ms = portrait_tool::write_input_folder(dir, {input, source, run}, r, o);
   if (!figure.path.empty())
     cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   if (quiet) return;
@@ -137,12 +139,12 @@ void load_models(const std::string& fap_path, const std::string& model_path, boo
 // the number of failed inputs.
 int run_batch(const std::string& tool, const std::vector<std::string>& inputs,
               const std::vector<std::string>& pts, const std::string& out, Pipeline& pipeline,
-              bool quiet, const Figure& figure) {
+              bool quiet, const Figure& figure, const nlohmann::json& run) {
   int failed = 0;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const std::string dir = out + "/" + mien::shape::file_stem(inputs[i]);
     try {
-      process(tool, inputs[i], pts.empty() ? "" : pts[i], dir, pipeline, quiet, figure);
+      process(tool, inputs[i], pts.empty() ? "" : pts[i], dir, pipeline, quiet, figure, run);
     } catch (const StageError& e) {
       ++failed;
       std::cerr << tool << ": " << inputs[i] << ": " << e.what() << "\n";
@@ -237,7 +239,9 @@ int main(int argc, char** argv) {
     }
     cli::ensure_output_dir(out);
     const int failed =
-        run_batch(tool.name(), inputs, pts, out, pipeline, tool.common().quiet, figure);
+        run_batch(tool.name(), inputs, pts, out, pipeline, tool.common().quiet, figure,
+                  cli::report_header(tool.name(), vm, {"model", "fap", "config"},
+                                     {"input", "pts", "figure"}));
     if (failed > 0)
       std::cerr << tool.name() << ": " << failed << " of " << inputs.size() << " inputs failed\n";
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;

@@ -8,6 +8,7 @@
 
 #include "../common/cli.hpp"
 #include "../common/plot.hpp"
+#include "../common/report_header.hpp"
 #include "../common/sheet.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
@@ -27,7 +28,13 @@ using portrait::StageError;
 std::string report_json(const RunFacts& facts, const PipelineResult& r, const PipelineOptions& o,
                         const std::vector<std::string>& files, double writing_ms) {
   nlohmann::json j;
+  j["run"] = facts.run;
   j["input"] = facts.input;
+  try {
+    j["input_digest"] = cli::path_digest(facts.input);
+  } catch (const std::exception&) {
+    j["input_digest"] = nullptr;
+  }
   j["landmarks"] = facts.landmarks;
   j["mu_x"] = o.mu.mu_x;
   j["mu_y"] = o.mu.mu_y;

@@ -2,6 +2,7 @@
 // <name>_portrait.png per frame, sheet.png and report.json, staged and renamed whole (docs/cli.md).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ void check_replaceable(const std::string& dir, const std::vector<std::string>& n
 struct RunFacts {
   std::string input;
   std::string landmarks;
+  nlohmann::json run;  // cli::report_header of the run
 };
 
 // Writes the frames, the sheet and report.json into a staging folder beside `dir`, then renames

@@ -44,6 +44,9 @@ struct Scheme {
   std::vector<int> mirror;  // mirror[i]: the point i becomes in a horizontally flipped image
   std::vector<Contour> contours;
   std::map<std::string, std::vector<int>> regions;  // for per-region errors
+  // Point subsets an evaluation can be restricted to (iBUG's "51": without the jaw; "49": also
+  // without the inner mouth corners); optional, key `subsets`.
+  std::map<std::string, std::vector<int>> subsets;
   std::vector<int> outer_eye_corners;               // NME reference "corners" (2 points)
   std::vector<std::vector<int>> eyes;               // NME reference "pupils": eye centres
   std::vector<int> rigid_points;                    // little moved by expressions

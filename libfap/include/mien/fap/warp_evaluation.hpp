@@ -73,15 +73,33 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
                                        const ProgressFn& progress = nullptr);
 
 // Means per (expression, mu): landmark errors over every case, image figures over the scored ones.
+// A 95% interval.
+struct Interval {
+  double low = 0, high = 0;
+};
+
+// The figures of one (expression, mu): means over the cases, their spread (sample standard
+// deviation over the cases) and 95% intervals of the ratios to no change (percentile bootstrap
+// over the cases, 2000 resamples from a fixed seed: the same cases give the same interval).
 struct WarpSummary {
   std::string expression;
   ApplyOptions mu;
   int cases = 0, scored = 0, foldovers = 0;
   int limited_cases = 0;  // cases in which the fold limit held points back
   std::map<std::string, double> error, baseline;
+  std::map<std::string, double> error_sd;        // per region
+  std::map<std::string, Interval> ratio_ci;      // of mean error / mean baseline, per region
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;
   double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
+  double lower_mad_sd = 0;
+  Interval lower_mad_ratio_ci;  // of mean lower_mad / mean lower_mad_baseline
 };
+
+// The 95% percentile-bootstrap interval of sum(a) / sum(b) over resampled indices (pairs kept
+// together); {0, 0} for fewer than 2 pairs. Deterministic.
+Interval bootstrap_ratio_interval(const std::vector<double>& a, const std::vector<double>& b);
+// The sample standard deviation (0 for fewer than 2 values).
+double sample_sd(const std::vector<double>& v);
 // Sorted by expression, then mu_x, then mu_y.
 std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
                                          const std::vector<std::string>& regions);
