@@ -113,7 +113,16 @@ check "refuse to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-
 # Evaluation: a perfect prediction has NME 0; a bad truth file is named.
 mkdir -p "$work/truth" && cp "$sample" "$work/truth/" && cp "$work/fit/astronaut.pts" "$work/truth/"
 check "eval perfect" 0 "mean 0.0000" -- "$tools/mien-eval" landmarks --truth "$work/truth" --pred "$work/fit" --out "$work/eval"
-for f in report.json per_image.csv ced.csv ced.png; do expect_file "$work/eval/$f"; done
+for f in report.json summary.csv per_image.csv per_point.csv ced.csv ced.png ced.svg; do expect_file "$work/eval/$f"; done
+grep -q '"commit"' "$work/eval/report.json" && grep -q '"inputs"' "$work/eval/report.json" && ok || fail "eval report.json has no run header"
+[ "$(wc -l < "$work/eval/per_point.csv")" = 69 ] && ok || fail "per_point.csv: not a row per point"
+check "eval 51 points, other thresholds" 0 "failure rate: 0.0000 at 0.03, 0.0000 at 0.05" -- "$tools/mien-eval" landmarks \
+  --truth "$work/truth" --pred "$work/fit" --points 51 --norm box-area --thresholds 0.03,0.05 --out "$work/eval51"
+grep -q '"auc_0.03"' "$work/eval51/report.json" && ok || fail "eval report.json lacks the asked threshold"
+check "eval an unknown subset" 2 "has no point subset '50' (it has: all, 49, 51)" -- "$tools/mien-eval" landmarks \
+  --truth "$work/truth" --pred "$work/fit" --points 50
+check "eval a bad threshold" 2 "threshold '0.1x'" -- "$tools/mien-eval" landmarks \
+  --truth "$work/truth" --pred "$work/fit" --thresholds 0.08,0.1x
 mkdir -p "$work/truth67" && cp "$sample" "$work/truth67/"
 head -n 70 "$work/fit/astronaut.pts" | sed 's/^n_points: 68/n_points: 67/' > "$work/truth67/astronaut.pts"; echo "}" >> "$work/truth67/astronaut.pts"
 check "eval 67-point truth" 1 "has 67 points, expected 68" -- "$tools/mien-eval" landmarks --truth "$work/truth67" --pred "$work/fit"

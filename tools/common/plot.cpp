@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
@@ -60,8 +60,8 @@ namespace {
 // Where everything of a plot goes, in pixels: shared by the PNG and the SVG.
 struct Layout {
   cv::Size size;
-  cv::Rect area;              // the curves' frame
-  int legend_x = 0;           // the legend's left edge, right of the frame
+  cv::Rect area;     // the curves' frame
+  int legend_x = 0;  // the legend's left edge, right of the frame
   static constexpr int kLegendRow = 22, kLegendLine = 30;
 };
 
@@ -92,11 +92,20 @@ std::string xml_escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -172,8 +181,8 @@ std::string plot_curves_svg(const std::vector<Curve>& curves, const PlotSpec& sp
   o.precision(2);
   auto text = [&](double x, double y, const std::string& s, const char* anchor, int size,
                   const std::string& extra = "") {
-    o << "<text x=\"" << x << "\" y=\"" << y << "\" text-anchor=\"" << anchor
-      << "\" font-size=\"" << size << "\"" << extra << ">" << xml_escaped(s) << "</text>\n";
+    o << "<text x=\"" << x << "\" y=\"" << y << "\" text-anchor=\"" << anchor << "\" font-size=\""
+      << size << "\"" << extra << ">" << xml_escaped(s) << "</text>\n";
   };
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << l.size.width << "\" height=\""
     << l.size.height << "\" viewBox=\"0 0 " << l.size.width << " " << l.size.height
@@ -196,7 +205,8 @@ std::string plot_curves_svg(const std::vector<Curve>& curves, const PlotSpec& sp
   text(l.size.width / 2.0, 28, spec.title, "middle", 17, " font-weight=\"bold\"");
   text(a.x + a.width / 2.0, spec.height - 20, spec.x_label, "middle", 15);
   const double yc = a.y + a.height / 2.0;
-  text(24, yc, spec.y_label, "middle", 15, " transform=\"rotate(-90 24 " + std::to_string(yc) + ")\"");
+  text(24, yc, spec.y_label, "middle", 15,
+       " transform=\"rotate(-90 24 " + std::to_string(yc) + ")\"");
   o << "<clipPath id=\"frame\"><rect x=\"" << a.x << "\" y=\"" << a.y << "\" width=\"" << a.width
     << "\" height=\"" << a.height << "\"/></clipPath>\n";
   for (size_t c = 0; c < curves.size(); ++c) {

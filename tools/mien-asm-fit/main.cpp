@@ -7,10 +7,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../common/cli.hpp"
-#include "../common/report_header.hpp"
 #include "../common/draw.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/report_header.hpp"
 #include "../common/shard.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
@@ -204,14 +204,14 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
   for (size_t i = 0; i < entries.size(); ++i) {
     const ItemResult& r = results[i];
     images.push_back({{"image", entries[i].image},
-                 {"name", entry_name(entries[i])},
-                 {"ok", r.ok},
-                 {"error", r.error},
-                 {"status", r.status},
-                 {"iterations", r.iterations},
-                 {"faces", r.faces},
-                 {"detect_ms", r.detect_ms},
-                 {"fit_ms", r.fit_ms}});
+                      {"name", entry_name(entries[i])},
+                      {"ok", r.ok},
+                      {"error", r.error},
+                      {"status", r.status},
+                      {"iterations", r.iterations},
+                      {"faces", r.faces},
+                      {"detect_ms", r.detect_ms},
+                      {"fit_ms", r.fit_ms}});
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
@@ -320,9 +320,9 @@ int main(int argc, char** argv) {
     const int failed =
         print_summary(tool.name(), results, out, !box_from_pts && boxes_path.empty());
     if (!report_path.empty())
-      write_report(report_path, entries, results,
-                   cli::report_header(tool.name(), vm, {"model", "list", "boxes", "config"},
-                                      {"image"}));
+      write_report(
+          report_path, entries, results,
+          cli::report_header(tool.name(), vm, {"model", "list", "boxes", "config"}, {"image"}));
     if (!imglab_path.empty()) write_predictions_xml(imglab_path, entries, results);
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;
   });

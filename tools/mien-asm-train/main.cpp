@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
-#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
+#include "../common/report_header.hpp"
 #include "../common/shard.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"

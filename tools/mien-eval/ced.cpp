@@ -51,8 +51,9 @@ int eval_ced(int argc, char** argv) {
   double x_max = 0.15;
   tool.options().add_options()("curve", po::value(&curves)->composing(),
                                "LABEL=FILE: a ced.csv written by mien-eval landmarks (repeatable)")(
-      "out,o", po::value(&out), "the PNG to write (and the same plot as SVG beside it)")("title", cli::defaulted(&title), "plot title")(
-      "x-max", cli::defaulted(&x_max), "largest NME on the axis");
+      "out,o", po::value(&out), "the PNG to write (and the same plot as SVG beside it)")(
+      "title", cli::defaulted(&title), "plot title")("x-max", cli::defaulted(&x_max),
+                                                     "largest NME on the axis");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (curves.empty()) throw cli::UsageError("give at least one --curve LABEL=FILE");
     cli::require(vm, "out");

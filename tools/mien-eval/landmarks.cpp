@@ -28,7 +28,8 @@ std::string threshold_name(double t) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(4) << t;
   std::string s = o.str();
-  while (s.size() > 4 && s.back() == '0') s.pop_back();  // 0.08 -> "0.08", 0.1 -> "0.10", 0.035 -> "0.035"
+  while (s.size() > 4 && s.back() == '0')
+    s.pop_back();  // 0.08 -> "0.08", 0.1 -> "0.10", 0.035 -> "0.035"
   return s;
 }
 
@@ -36,7 +37,7 @@ nlohmann::json summary_json(const ErrorSummary& s) {
   auto num = [](double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   };
-  nlohmann::json j = {{"faces", s.n},     {"missing", s.missing}, {"mean", num(s.mean)},
+  nlohmann::json j = {{"faces", s.n},      {"missing", s.missing},    {"mean", num(s.mean)},
                       {"std", num(s.std)}, {"median", num(s.median)}, {"mad", num(s.mad)},
                       {"max", num(s.max)}};
   for (const auto& t : s.at) {
@@ -85,14 +86,13 @@ void write_report(const std::string& out, const LandmarkEvaluation& ev,
   j["overall"] = summary_json(s);
   for (const auto& [k, v] : ev.regions) j["regions"][k] = summary_json(v);
   mien::write_text_atomically(out + "/report.json", j.dump(2) + "\n");
-  mien::write_text_atomically(out + "/summary.csv",
-                              "set," + summary_header(s) + "\noverall," + summary_row(s) + "\n" +
-                                  [&] {
-                                    std::string rows;
-                                    for (const auto& [k, v] : ev.regions)
-                                      rows += k + "," + summary_row(v) + "\n";
-                                    return rows;
-                                  }());
+  mien::write_text_atomically(
+      out + "/summary.csv",
+      "set," + summary_header(s) + "\noverall," + summary_row(s) + "\n" + [&] {
+        std::string rows;
+        for (const auto& [k, v] : ev.regions) rows += k + "," + summary_row(v) + "\n";
+        return rows;
+      }());
   std::ostringstream per;
   per << "image,nme";
   for (const auto& [k, v] : ev.regions) per << ',' << k;
@@ -105,7 +105,8 @@ void write_report(const std::string& out, const LandmarkEvaluation& ev,
   mien::write_text_atomically(out + "/per_image.csv", per.str());
   std::ostringstream points;
   points << "point," << summary_header(s) << "\n";
-  for (size_t i = 0; i < ev.points.size(); ++i) points << i << ',' << summary_row(ev.points[i]) << "\n";
+  for (size_t i = 0; i < ev.points.size(); ++i)
+    points << i << ',' << summary_row(ev.points[i]) << "\n";
   mien::write_text_atomically(out + "/per_point.csv", points.str());
   std::vector<double> th;
   for (int i = 0; i <= 300; ++i) th.push_back(ced_max * i / 300.0);
@@ -155,8 +156,7 @@ int eval_landmarks(int argc, char** argv) {
       "scheme", cli::defaulted(&scheme_name), "landmark scheme")(
       "out,o", po::value(&out),
       "write report.json, summary.csv, per_image.csv, per_point.csv, ced.csv, ced.png and ced.svg "
-      "here")(
-      "label", cli::defaulted(&label), "the curve's name in the CED plot")(
+      "here")("label", cli::defaulted(&label), "the curve's name in the CED plot")(
       "ced-max", cli::defaulted(&ced_max), "largest NME on the CED plot's axis");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     cli::require(vm, "truth");
@@ -165,9 +165,13 @@ int eval_landmarks(int argc, char** argv) {
     EvaluationOptions options;
     options.norm = nme_normalisation_from_string(norm_name);
     options.subset = points == "all" ? "" : points;
-    options.thresholds = parse_thresholds(thresholds);
     const Scheme scheme = find_scheme(scheme_name);
-    evaluated_points(scheme, options.subset);  // an unknown subset is refused before reading
+    try {  // bad values of options are usage errors, refused before any reading
+      options.thresholds = parse_thresholds(thresholds);
+      evaluated_points(scheme, options.subset);
+    } catch (const mien::InvalidArgument& e) {
+      throw cli::UsageError(std::string(e.what()));
+    }
     const LandmarkEvaluation ev = evaluate_predictions(read_dataset(truth), pred, scheme, options);
     for (const auto& why : ev.skipped) std::cerr << tool.name() << ": " << why << "\n";
     if (ev.faces.empty()) throw mien::IoError(truth + ": no faces with true landmarks");
@@ -191,8 +195,8 @@ int eval_landmarks(int argc, char** argv) {
       std::cout << "  " << std::left << std::setw(6) << k << " mean " << v.mean << "\n";
     if (!out.empty())
       write_report(out, ev, options,
-                   cli::report_header(tool.name(), vm, {"truth", "pred", "scheme", "config"}), label,
-                   ced_max);
+                   cli::report_header(tool.name(), vm, {"truth", "pred", "scheme", "config"}),
+                   label, ced_max);
     return ev.skipped.empty() ? cli::kExitOk : cli::kExitSomeFailed;
   });
 }

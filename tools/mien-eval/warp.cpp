@@ -64,7 +64,8 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r << ",ratio_" << r;
   out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_mad_ratio,"
          "lower_ssim,lower_ssim_baseline,foldovers";
-  for (const auto& r : kRegions) out << ",error_sd_" << r << ",ratio_" << r << "_ci_low,ratio_" << r << "_ci_high";
+  for (const auto& r : kRegions)
+    out << ",error_sd_" << r << ",ratio_" << r << "_ci_low,ratio_" << r << "_ci_high";
   out << ",lower_mad_sd,lower_mad_ratio_ci_low,lower_mad_ratio_ci_high\n";
   for (const auto& m : summary) {
     out << m.expression << "," << m.mu.mu_x << "," << m.mu.mu_y << "," << m.cases;
@@ -177,9 +178,7 @@ cv::Mat mu_grid(const std::vector<WarpSummary>& summary) {
   }
   const int cw = 70, ch = 34, left = 100, top = 56, gap = 30;
   const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  auto title_of = [](const std::string& e) {
-    return e + ": error / no-change error (all points)";
-  };
+  auto title_of = [](const std::string& e) { return e + ": error / no-change error (all points)"; };
   int width = left + cw * int(xs.size()) + 20;
   for (const auto& [expression, _] : ratio) {
     int base = 0;

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
-#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/report_header.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
@@ -107,7 +107,7 @@ std::string groups_csv(const FapTable& t) {
 // Where each image's landmarks came from: counts, skips on stderr, and (with --sources) a line
 // per image. Returns the number skipped.
 int print_sources(const std::string& tool, const std::vector<LoadedSample>& samples,
-                   const std::string& model_path, bool per_image) {
+                  const std::string& model_path, bool per_image) {
   int from_pts = 0, fitted = 0, skipped = 0;
   for (const auto& s : samples) {
     if (!s.skipped.empty()) {
@@ -185,10 +185,10 @@ void write_report(const std::string& path, const std::vector<LoadedSample>& samp
   nlohmann::json images = nlohmann::json::array();
   for (const auto& s : samples) {
     images.push_back({{"image", s.sample.image},
-                 {"subject", s.sample.subject},
-                 {"expression", s.sample.expression},
-                 {"source", s.source},
-                 {"skipped", s.skipped}});
+                      {"subject", s.sample.subject},
+                      {"expression", s.sample.expression},
+                      {"source", s.source},
+                      {"skipped", s.skipped}});
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "../common/cli.hpp"
-#include "../common/report_header.hpp"
 #include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/report_header.hpp"
 #include "../common/shard.hpp"
 #include "../common/sheet.hpp"
 #include "mien/core/error.hpp"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -117,6 +118,39 @@ TEST(WarpEvaluation, UnreadablePhotosAreReportedPerCase) {
   EXPECT_EQ(summary[0].cases, 3);
   EXPECT_EQ(summary[0].scored, 2);
   EXPECT_THROW(evaluate_warps(scheme(), set.shapes, {}, &table, {}), mien::InvalidArgument);
+}
+
+// The spread and the 95% interval of a ratio of means: computed, reproducible, around the
+// estimate, and narrower with more cases of the same spread.
+TEST(WarpEvaluation, BootstrapIntervalsOfRatios) {
+  EXPECT_NEAR(sample_sd({1.0, 2.0, 3.0, 4.0}), std::sqrt(5.0 / 3.0), 1e-12);
+  EXPECT_EQ(sample_sd({7.0}), 0.0);
+  std::vector<double> a, b;
+  for (int i = 0; i < 20; ++i) {
+    a.push_back(0.5 + 0.1 * ((i * 7) % 5));  // ratios between 0.5 and 0.9 of b
+    b.push_back(1.0);
+  }
+  const double estimate = std::accumulate(a.begin(), a.end(), 0.0) / 20.0;
+  const Interval i20 = bootstrap_ratio_interval(a, b);
+  EXPECT_LT(i20.low, estimate);
+  EXPECT_GT(i20.high, estimate);
+  EXPECT_GT(i20.low, 0.5);
+  EXPECT_LT(i20.high, 0.9);
+  const Interval again = bootstrap_ratio_interval(a, b);
+  EXPECT_EQ(again.low, i20.low);
+  EXPECT_EQ(again.high, i20.high);
+  std::vector<double> a4(a), b4(b);
+  for (int k = 0; k < 3; ++k)
+    a4.insert(a4.end(), a.begin(), a.end()), b4.insert(b4.end(), b.begin(), b.end());
+  const Interval i80 = bootstrap_ratio_interval(a4, b4);
+  EXPECT_LT(i80.high - i80.low, 0.7 * (i20.high - i20.low));  // about half, by sqrt(4)
+  const Interval same = bootstrap_ratio_interval({2.0, 2.0, 2.0}, {4.0, 4.0, 4.0});
+  EXPECT_DOUBLE_EQ(same.low, 0.5);
+  EXPECT_DOUBLE_EQ(same.high, 0.5);
+  const Interval one = bootstrap_ratio_interval({1.0}, {2.0});
+  EXPECT_EQ(one.low, 0.0);
+  EXPECT_EQ(one.high, 0.0);
+  EXPECT_THROW(bootstrap_ratio_interval({1.0}, {}), mien::InvalidArgument);
 }
 
 }  // namespace

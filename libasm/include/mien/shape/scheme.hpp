@@ -47,9 +47,9 @@ struct Scheme {
   // Point subsets an evaluation can be restricted to (iBUG's "51": without the jaw; "49": also
   // without the inner mouth corners); optional, key `subsets`.
   std::map<std::string, std::vector<int>> subsets;
-  std::vector<int> outer_eye_corners;               // NME reference "corners" (2 points)
-  std::vector<std::vector<int>> eyes;               // NME reference "pupils": eye centres
-  std::vector<int> rigid_points;                    // little moved by expressions
+  std::vector<int> outer_eye_corners;  // NME reference "corners" (2 points)
+  std::vector<std::vector<int>> eyes;  // NME reference "pupils": eye centres
+  std::vector<int> rigid_points;       // little moved by expressions
   std::vector<FapuDefinition> fapu;
   std::vector<FapGroup> fap_groups;
 

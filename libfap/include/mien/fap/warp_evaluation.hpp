@@ -87,8 +87,8 @@ struct WarpSummary {
   int cases = 0, scored = 0, foldovers = 0;
   int limited_cases = 0;  // cases in which the fold limit held points back
   std::map<std::string, double> error, baseline;
-  std::map<std::string, double> error_sd;        // per region
-  std::map<std::string, Interval> ratio_ci;      // of mean error / mean baseline, per region
+  std::map<std::string, double> error_sd;    // per region
+  std::map<std::string, Interval> ratio_ci;  // of mean error / mean baseline, per region
   double ssim = 0, ssim_baseline = 0, psnr = 0, psnr_baseline = 0;
   double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
   double lower_mad_sd = 0;
