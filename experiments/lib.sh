@@ -9,17 +9,42 @@ mkdir -p "$out" && : >"$out/commands.txt"
 tools=${MIEN_TOOLS:-$root/build/tools}
 reduced=${MIEN_REDUCED:-0}  # 1: a small configuration for the data test
 
-# Runs a command and records it (relative to the output folder) in commands.txt.
+experiment=$(basename "$(dirname "$0")")
+step=0
+
+# Runs a command, says on stderr which step of which experiment it is, and records it (relative
+# to the output folder) in commands.txt.
 run() {
-  echo "$*" | sed -e "s|$root/||g" -e "s|\.partial/|/|g" >>"$out/commands.txt"
+  step=$((step + 1))
+  local what
+  what=$(echo "$*" | sed -e "s|$root/||g" -e "s|\.partial/|/|g")
+  echo "$what" >>"$out/commands.txt"
+  local shown=${what#build/tools/}
+  echo "reproduce: $experiment: step $step: ${shown:0:110}" >&2
   "$@"
 }
 
-# A CSV file (no quoted fields) as an HTML table.
+# A CSV file (no quoted fields) as an HTML table, for reading: headers in words (underscores as
+# spaces, abbreviations spelled as the field writes them) and numbers rounded (4 decimals below
+# 100, 1 above; integers and text as they are).
 csv_table() {
-  awk -F, 'BEGIN { print "<table>" }
-    NR == 1 { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<th>%s</th>", $i; print "</tr>"; next }
-    { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<td>%s</td>", $i; print "</tr>" }
+  awk -F, 'function header(h) {
+      gsub(/_/, " ", h)
+      gsub(/mean abs t/, "mean |T|", h); gsub(/(^| )nme( |$)/, " NME ", h); gsub(/auc/, "AUC", h)
+      gsub(/ssim/, "SSIM", h); gsub(/psnr/, "PSNR", h); gsub(/fapu/, "FAPU", h); gsub(/ mu x\/mu y/, " mu_x/mu_y", h)
+      gsub(/failure /, "failures > ", h); gsub(/^ +| +$/, "", h)
+      return h
+    }
+    function cell(v,  a) {
+      if (v ~ /^-?[0-9]+$/ || v !~ /^-?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$/) return v
+      a = v < 0 ? -v : v
+      v = sprintf(a >= 100 ? "%.1f" : "%.4f", v)
+      if (v ~ /^-0\.0+$/) v = substr(v, 2)
+      return v
+    }
+    BEGIN { print "<table>" }
+    NR == 1 { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<th>%s</th>", header($i); print "</tr>"; next }
+    { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<td>%s</td>", cell($i); print "</tr>" }
     END { print "</table>" }' "$1"
 }
 

@@ -44,27 +44,27 @@ evaluate() {  # evaluate NAME MODEL START FIT-OPTIONS...
   echo "$name,$start,$fitted,$mean,$median,$fr8,$fr10,$auc" >>"$out/nme.csv"
 }
 # The paper's profile search in every variant, then the cascade alone and before the search.
-evaluate "98%_robust_detector" "$model" detector --search profile --variance 0.98
-evaluate "98%_robust_truebox" "$model" true --search profile --variance 0.98
-evaluate "98%_classic_detector" "$model" detector --search profile --method classic --variance 0.98
-evaluate "98%_classic_truebox" "$model" true --search profile --method classic --variance 0.98
-evaluate "98%_robust_paperbound_detector" "$model" detector --search profile --bound paper --variance 0.98
-evaluate "98%_robust_noprior_detector" "$model" detector --search profile --prior 0 --variance 0.98
+evaluate "v98_robust_detector" "$model" detector --search profile --variance 0.98
+evaluate "v98_robust_truebox" "$model" true --search profile --variance 0.98
+evaluate "v98_classic_detector" "$model" detector --search profile --method classic --variance 0.98
+evaluate "v98_classic_truebox" "$model" true --search profile --method classic --variance 0.98
+evaluate "v98_robust_paperbound_detector" "$model" detector --search profile --bound paper --variance 0.98
+evaluate "v98_robust_noprior_detector" "$model" detector --search profile --prior 0 --variance 0.98
 for v in "${variances[@]:1}"; do
-  evaluate "${v#0.}%_robust_detector" "$model" detector --search profile --variance "$v"
+  evaluate "v${v#0.}_robust_detector" "$model" detector --search profile --variance "$v"
 done
-evaluate "98%_cascade_detector" "$model" detector --search cascade --variance 0.98
-evaluate "98%_cascade_truebox" "$model" true --search cascade --variance 0.98
-evaluate "98%_both_detector" "$model" detector --search both --variance 0.98
+evaluate "v98_cascade_detector" "$model" detector --search cascade --variance 0.98
+evaluate "v98_cascade_truebox" "$model" true --search cascade --variance 0.98
+evaluate "v98_both_detector" "$model" detector --search both --variance 0.98
 curves=()
-for name in 98%_robust_detector 98%_robust_truebox 98%_classic_detector 98%_robust_noprior_detector \
-  98%_cascade_detector 98%_both_detector; do
+for name in v98_robust_detector v98_robust_truebox v98_classic_detector v98_robust_noprior_detector \
+  v98_cascade_detector v98_both_detector; do
   curves+=(--curve "$name=$out/eval/$name/ced.csv")
 done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: CED" --out "$out/ced.png" -q
 curves=()
 for v in "${variances[@]}"; do
-  name="${v#0.}%_robust_detector"
+  name="v${v#0.}_robust_detector"
   curves+=(--curve "variance $v=$out/eval/$name/ced.csv")
 done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: shape variance kept" \
