@@ -12,7 +12,7 @@ mien_tool(mien-asm-train mien-asm-train/main.cpp)
 mien_tool(mien-asm-fit mien-asm-fit/main.cpp)
 mien_tool(mien-eval mien-eval/main.cpp mien-eval/landmarks.cpp mien-eval/warp.cpp
   mien-eval/warp_part.cpp mien-eval/ced.cpp)
-mien_tool(mien-fap-learn mien-fap-learn/main.cpp)
+mien_tool(mien-fap-learn mien-fap-learn/main.cpp mien-fap-learn/saved_landmarks.cpp)
 mien_tool(mien-stylize mien-stylize/main.cpp)
 mien_tool(mien-portrait mien-portrait/main.cpp mien-portrait/outputs.cpp)
 

@@ -55,6 +55,23 @@ grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 su
 grep -qF "smiling/a.png" "$work/out.txt" && ok || fail "learn --sources lists the images"
 [ -s "$work/t.yml" ] && ok || fail "learn wrote no table"
 
+# The landmarks a table was learned from, saved with a manifest that --set reads back, and drawn.
+check "learn, saving the landmarks and their overlays" 0 "wrote 6 overlays" -- "$tools/mien-fap-learn" \
+  --set "$work/set" --out "$work/t_saved.yml" --save-landmarks "$work/saved" --overlay "$work/overlays" \
+  --groups "$work/g_saved.csv" --report "$work/learn_report.json"
+[ "$(ls "$work/saved/"*.pts | wc -l)" = 6 ] && [ "$(ls "$work/overlays/"*.jpg | wc -l)" = 6 ] && ok ||
+  fail "--save-landmarks/--overlay: not one file per image"
+[ -s "$work/saved/a_happy_a.pts" ] && ok || fail "--save-landmarks: no <subject>_<expression>_<stem>.pts"
+check "learn again from the saved manifest" 0 "happy" -- "$tools/mien-fap-learn" --set "$work/saved/landmarks.csv" \
+  --out "$work/t_again.yml" --groups "$work/g_again.csv"
+cmp -s "$work/g_saved.csv" "$work/g_again.csv" && ok || fail "the saved landmarks teach another table"
+grep -q '"run"' "$work/learn_report.json" && grep -q '"images"' "$work/learn_report.json" && ok ||
+  fail "learn --report: no run header or images"
+cp "$work/saved/landmarks.csv" "$work/manifest.before"
+check "learn refuses to save landmarks over the ones it reads" 2 "refusing to overwrite" -- \
+  "$tools/mien-fap-learn" --set "$work/saved/landmarks.csv" --out "$work/t_x.yml" --save-landmarks "$work/saved"
+cmp -s "$work/saved/landmarks.csv" "$work/manifest.before" && ok || fail "the manifest read was changed"
+
 mkdir -p "$work/noneutral/smiling" && cp "$work/set/smiling/"* "$work/noneutral/smiling/"
 check "set without neutral" 2 "no neutral faces" -- "$tools/mien-fap-learn" --set "$work/noneutral" --out "$work/t2.yml"
 [ ! -e "$work/t2.yml" ] && ok || fail "a failed learn left $work/t2.yml"
@@ -87,6 +104,11 @@ cmp -s "$sample" "$work/in.png" && ok || fail "stylize changed its input"
 
 # mien-portrait: the main job on the sample.
 check "portrait of the sample" 0 "3 expressions and portraits" -- "$tools/mien-portrait" --out "$work/p" "$sample"
+check "portrait with overlays" 0 "" -- "$tools/mien-portrait" -q --no-stylize --expressions happy --overlay \
+  --out "$work/p_overlay" "$sample"
+for f in neutral_landmarks.png happy_landmarks.png; do expect_png "$work/p_overlay/astronaut/$f" 512x512; done
+grep -q '"effective_mu"' "$work/p_overlay/astronaut/report.json" && grep -q '"commit"' "$work/p_overlay/astronaut/report.json" &&
+  ok || fail "portrait report.json lacks effective_mu or the run header"
 grep -q "libpng\|warning" "$work/err.txt" && fail "a library spoke on stderr: $(head -1 "$work/err.txt")" || ok
 neutral="$src/data/samples/london_010_neutral.jpg"
 check "portrait of the neutral demo face, with its figure" 0 "3 expressions and portraits" -- \

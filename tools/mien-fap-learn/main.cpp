@@ -17,6 +17,7 @@
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/labelled_set.hpp"
+#include "saved_landmarks.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;
@@ -203,7 +204,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
               scheme_name = mien::shape::kDefaultScheme, out, expressions, report_path, table1_path,
-              groups_path, texture_sheet_path;
+              groups_path, texture_sheet_path, save_landmarks_dir, overlay_dir;
   cli::LearnOptionGroup learn;
   bool show_sources = false, no_textures = false;
   tool.options().add_options()("set", po::value(&sets)->composing(),
@@ -226,7 +227,12 @@ int main(int argc, char** argv) {
       "no-textures", po::bool_switch(&no_textures),
       "learn the landmark moves only, not the expressions' ratio images and mouth interiors")(
       "texture-sheet", po::value(&texture_sheet_path),
-      "draw the learned ratio images and mouth interiors into this image (.png or .jpg)");
+      "draw the learned ratio images and mouth interiors into this image (.png or .jpg)")(
+      "save-landmarks", po::value(&save_landmarks_dir),
+      "write the landmarks learned from (given or fitted) into this folder: "
+      "<subject>_<expression>_<stem>.pts and landmarks.csv, a manifest --set reads back")(
+      "overlay", po::value(&overlay_dir),
+      "draw each image's landmarks on it into this folder (<subject>_<expression>_<stem>.jpg)");
   cli::add_learn_options(tool.options(), learn);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (sets.empty() && !table1_path.empty() && out.empty()) {
@@ -250,6 +256,7 @@ int main(int argc, char** argv) {
     const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
                                               tool.common().threads, std::ref(progress));
     const int skipped = print_sources(tool.name(), samples, model_path, show_sources);
+    mien::fap_learn::check_saved_outputs(save_landmarks_dir, overlay_dir, samples, sets);
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
@@ -270,6 +277,15 @@ int main(int argc, char** argv) {
     if (!report_path.empty())
       write_report(report_path, samples,
                    cli::report_header(tool.name(), vm, {"set", "model", "scheme", "config"}));
+    if (!save_landmarks_dir.empty()) {
+      mien::fap_learn::save_landmarks(save_landmarks_dir, samples);
+      std::cout << "wrote " << save_landmarks_dir << "/landmarks.csv and its .pts\n";
+    }
+    if (!overlay_dir.empty()) {
+      const int n =
+          mien::fap_learn::write_overlays(overlay_dir, samples, scheme, tool.common().threads);
+      std::cout << "wrote " << n << " overlays into " << overlay_dir << "\n";
+    }
     if (!texture_sheet_path.empty() && !table.textures.empty()) {
       cli::write_image(texture_sheet_path, texture_sheet(table.textures));
       std::cout << "wrote " << texture_sheet_path << "\n";

@@ -47,10 +47,17 @@ struct Figure {
   int width = 0;
 };
 
+// What every input's outputs share beyond the pipeline: the figure, --overlay, the run header.
+struct RunExtras {
+  Figure figure;
+  bool overlay = false;
+  nlohmann::json run;
+};
+
 // One input: read, run, write, report. Throws StageError or IoError.
 void process(const std::string& tool, const std::string& input, const std::string& pts,
-             const std::string& dir, Pipeline& pipeline, bool quiet, const Figure& figure,
-             const nlohmann::json& run) {
+             const std::string& dir, Pipeline& pipeline, bool quiet, const RunExtras& extras) {
+  const Figure& figure = extras.figure;
   const auto t0 = std::chrono::steady_clock::now();
   cv::Mat photo;
   std::optional<Shape> landmarks;
@@ -71,7 +78,8 @@ void process(const std::string& tool, const std::string& input, const std::strin
   for (const auto& w : r.warnings) std::cerr << tool << ": " << input << ": " << w << "\n";
   if (!r.solver_failures.empty()) throw StageError("stylize", r.solver_failures.front());
   const std::string source = pts.empty() ? r.landmarks : "from " + pts;
-  const double writing_ms = portrait_tool::write_input_folder(dir, {input, source, run}, r, o);
+  const double writing_ms = portrait_tool::write_input_folder(
+      dir, {input, source, extras.run, extras.overlay ? &pipeline.table().scheme : nullptr}, r, o);
   if (!figure.path.empty())
     cli::write_image(figure.path, cli::figure_at_width(cli::figure4_sheet(r), figure.width));
   if (quiet) return;
@@ -87,8 +95,9 @@ void process(const std::string& tool, const std::string& input, const std::strin
 // No output may land on any input, two inputs may not share a folder, and a folder an earlier
 // run wrote is replaced only if it holds nothing else: checked for the whole batch before any work.
 void check_outputs(const std::string& out, const std::vector<std::string>& inputs,
-                   const std::vector<std::string>& all_inputs, const PipelineOptions& options) {
-  const auto names = portrait_tool::output_names(options.expressions, options.stylize);
+                   const std::vector<std::string>& all_inputs, const PipelineOptions& options,
+                   bool overlay) {
+  const auto names = portrait_tool::output_names(options.expressions, options.stylize, overlay);
   const cli::InputFiles files(all_inputs);
   cli::check_unique_stems(inputs);
   for (const auto& input : inputs) {
@@ -139,12 +148,12 @@ void load_models(const std::string& fap_path, const std::string& model_path, boo
 // the number of failed inputs.
 int run_batch(const std::string& tool, const std::vector<std::string>& inputs,
               const std::vector<std::string>& pts, const std::string& out, Pipeline& pipeline,
-              bool quiet, const Figure& figure, const nlohmann::json& run) {
+              bool quiet, const RunExtras& extras) {
   int failed = 0;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const std::string dir = out + "/" + mien::shape::file_stem(inputs[i]);
     try {
-      process(tool, inputs[i], pts.empty() ? "" : pts[i], dir, pipeline, quiet, figure, run);
+      process(tool, inputs[i], pts.empty() ? "" : pts[i], dir, pipeline, quiet, extras);
     } catch (const StageError& e) {
       ++failed;
       std::cerr << tool << ": " << inputs[i] << ": " << e.what() << "\n";
@@ -173,7 +182,8 @@ int main(int argc, char** argv) {
                    shard_text = "1/1";
   for (const auto& e : defaults.expressions) expressions += (expressions.empty() ? "" : ",") + e;
   bool no_stylize = false;
-  Figure figure;
+  RunExtras extras;
+  Figure& figure = extras.figure;
   cli::MuOptionGroup mu;
   cli::PortraitOptionGroup portrait;
   tool.options().add_options()("input,i", po::value(&inputs)->composing(),
@@ -192,6 +202,10 @@ int main(int argc, char** argv) {
       "figure", po::value(&figure.path),
       "also write the Figure 4 sheet of the one input here (.png or .jpg), e.g. for a paper")(
       "figure-width", cli::defaulted(&figure.width), "--figure: scaled to this width (0: as made)")(
+      "overlay", po::bool_switch(&extras.overlay),
+      "also write <name>_landmarks.png per frame: its photo with the landmarks drawn (the "
+      "neutral's "
+      "fitted or given, each expression's moved)")(
       "shard", cli::defaulted(&shard_text),
       "make part K of N of the inputs only (K/N, by the digest of each file stem: the parts' "
       "outputs together are one run's; docs/cli.md, \"Batches on a cluster\")");
@@ -223,7 +237,7 @@ int main(int argc, char** argv) {
     all_inputs.insert(all_inputs.end(), pts.begin(), pts.end());
     all_inputs.push_back(fap_path);
     all_inputs.push_back(model_path);
-    check_outputs(out, inputs, all_inputs, options);
+    check_outputs(out, inputs, all_inputs, options, extras.overlay);
     if (!figure.path.empty()) {
       cli::check_image_path(figure.path);
       cli::check_not_input(figure.path, all_inputs);
@@ -238,10 +252,10 @@ int main(int argc, char** argv) {
       pts = std::move(part_pts);
     }
     cli::ensure_output_dir(out);
+    extras.run =
+        cli::report_header(tool.name(), vm, {"model", "fap", "config"}, {"input", "pts", "figure"});
     const int failed =
-        run_batch(tool.name(), inputs, pts, out, pipeline, tool.common().quiet, figure,
-                  cli::report_header(tool.name(), vm, {"model", "fap", "config"},
-                                     {"input", "pts", "figure"}));
+        run_batch(tool.name(), inputs, pts, out, pipeline, tool.common().quiet, extras);
     if (failed > 0)
       std::cerr << tool.name() << ": " << failed << " of " << inputs.size() << " inputs failed\n";
     return failed > 0 ? cli::kExitSomeFailed : cli::kExitOk;

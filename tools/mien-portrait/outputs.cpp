@@ -1,5 +1,6 @@
 #include "outputs.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <set>
 
 #include "../common/cli.hpp"
+#include "../common/draw.hpp"
 #include "../common/plot.hpp"
 #include "../common/report_header.hpp"
 #include "../common/sheet.hpp"
@@ -43,11 +45,19 @@ std::string report_json(const RunFacts& facts, const PipelineResult& r, const Pi
   for (size_t i = 1; i < r.frames.size(); ++i) {
     const auto& f = r.frames[i];
     nlohmann::json limited = nlohmann::json::array();
-    for (const auto& [point, fraction] : f.limited)
+    double least = 1.0;  // the smallest share of its move any point kept
+    for (const auto& [point, fraction] : f.limited) {
       limited.push_back({{"point", point}, {"fraction", fraction}});
+      least = std::min(least, fraction);
+    }
     j["expressions"].push_back({{"name", f.name},
                                 {"folding_triangles", f.folded},
                                 {"held_back_points", limited},
+                                {"effective_mu",
+                                 {{"x", o.mu.mu_x},
+                                  {"y", o.mu.mu_y},
+                                  {"least_x", o.mu.mu_x * least},
+                                  {"least_y", o.mu.mu_y * least}}},
                                 {"ratio_image_pixels", f.ratio_pixels},
                                 {"mouth",
                                  {{"filled", f.mouth.applied},
@@ -76,7 +86,8 @@ std::set<std::string> files_listed_in(const std::string& report) {
 
 }  // namespace
 
-std::vector<std::string> output_names(const std::vector<std::string>& expressions, bool stylize) {
+std::vector<std::string> output_names(const std::vector<std::string>& expressions, bool stylize,
+                                      bool overlay) {
   std::vector<std::string> frames = {"neutral"};
   frames.insert(frames.end(), expressions.begin(), expressions.end());
   std::vector<std::string> names;
@@ -84,6 +95,7 @@ std::vector<std::string> output_names(const std::vector<std::string>& expression
     names.push_back(f + ".pts");
     names.push_back(f + ".png");
     if (stylize) names.push_back(f + "_portrait.png");
+    if (overlay) names.push_back(f + "_landmarks.png");
   }
   names.push_back("sheet.png");
   names.push_back("report.json");
@@ -128,6 +140,9 @@ double write_input_folder(const std::string& dir, const RunFacts& facts, const P
     files.push_back(f.name + ".pts");
     pngs.push_back({f.name + ".png", f.photo});
     if (options.stylize) pngs.push_back({f.name + "_portrait.png", f.portrait});
+    if (facts.overlay_scheme)
+      pngs.push_back({f.name + "_landmarks.png",
+                      cli::draw_landmarks(f.photo, f.shape, *facts.overlay_scheme)});
   }
   pngs.push_back({"sheet.png", sheet});
   // PNG encoding is the slowest part of writing: spread over the threads.

@@ -14,7 +14,9 @@ using portrait::PipelineOptions;
 using portrait::PipelineResult;
 
 // The file names the run writes into each input's folder, for the given expressions.
-std::vector<std::string> output_names(const std::vector<std::string>& expressions, bool stylize);
+// With `overlay`, also <frame>_landmarks.png.
+std::vector<std::string> output_names(const std::vector<std::string>& expressions, bool stylize,
+                                      bool overlay = false);
 
 // Throws cli::UsageError unless the input's folder `dir` is absent or holds only files a run of
 // mien-portrait writes (this run's names, or those the folder's report.json lists): the commit
@@ -26,6 +28,8 @@ struct RunFacts {
   std::string input;
   std::string landmarks;
   nlohmann::json run;  // cli::report_header of the run
+  // Where set (--overlay), each frame's photo with its landmarks drawn is written as well.
+  const shape::Scheme* overlay_scheme = nullptr;
 };
 
 // Writes the frames, the sheet and report.json into a staging folder beside `dir`, then renames
