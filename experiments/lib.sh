@@ -11,6 +11,7 @@ reduced=${MIEN_REDUCED:-0}  # 1: a small configuration for the data test
 
 experiment=$(basename "$(dirname "$0")")
 step=0
+exec 3>&2  # the run's stderr: step lines stay out of the files a command's stderr goes to
 
 # Runs a command, says on stderr which step of which experiment it is, and records it (relative
 # to the output folder) in commands.txt.
@@ -20,7 +21,7 @@ run() {
   what=$(echo "$*" | sed -e "s|$root/||g" -e "s|\.partial/|/|g")
   echo "$what" >>"$out/commands.txt"
   local shown=${what#build/tools/}
-  echo "reproduce: $experiment: step $step: ${shown:0:110}" >&2
+  echo "reproduce: $experiment: step $step: ${shown:0:110}" >&3
   "$@"
 }
 
@@ -30,21 +31,23 @@ run() {
 csv_table() {
   awk -F, 'function header(h) {
       gsub(/_/, " ", h)
-      gsub(/mean abs t/, "mean |T|", h); gsub(/(^| )nme( |$)/, " NME ", h); gsub(/auc/, "AUC", h)
+      gsub(/mean abs t/, "mean |T|", h); gsub(/(^| )nme( |$)/, " NME ", h); gsub(/auc /, "AUC@", h); gsub(/auc/, "AUC", h)
       gsub(/ssim/, "SSIM", h); gsub(/psnr/, "PSNR", h); gsub(/fapu/, "FAPU", h); gsub(/ mu x\/mu y/, " mu_x/mu_y", h)
       gsub(/failure /, "failures > ", h); gsub(/^ +| +$/, "", h)
       return h
     }
-    function cell(v,  a) {
-      if (v ~ /^-?[0-9]+$/ || v !~ /^-?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$/) return v
-      a = v < 0 ? -v : v
-      v = sprintf(a >= 100 ? "%.1f" : "%.4f", v)
-      if (v ~ /^-0\.0+$/) v = substr(v, 2)
-      return v
+    function cell(v,  a) {  # a <td>, numbers right-aligned
+      if (v !~ /^-?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$/) return "<td>" v "</td>"
+      if (v !~ /^-?[0-9]+$/) {
+        a = v < 0 ? -v : v
+        v = sprintf(a >= 100 ? "%.1f" : "%.4f", v)
+        if (v ~ /^-0\.0+$/) v = substr(v, 2)
+      }
+      return "<td class=\"n\">" v "</td>"
     }
     BEGIN { print "<table>" }
     NR == 1 { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<th>%s</th>", header($i); print "</tr>"; next }
-    { printf "<tr>"; for (i = 1; i <= NF; i++) printf "<td>%s</td>", cell($i); print "</tr>" }
+    { printf "<tr>"; for (i = 1; i <= NF; i++) printf "%s", cell($i); print "</tr>" }
     END { print "</table>" }' "$1"
 }
 

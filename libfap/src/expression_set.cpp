@@ -40,9 +40,25 @@ std::vector<ExpressionSample> read_jaffe(const fs::path& dir) {
     const std::string stem = fs::path(image).stem().string();
     std::smatch m;
     if (!std::regex_match(stem, m, name)) {
-      throw FormatError(image + ": not a JAFFE name (SUBJECT.EXPRn.NUMBER, e.g. KA.AN1.39.tiff)");
+      throw FormatError(
+          image +
+          ": not a JAFFE name (SUBJECT.EXPRn.NUMBER with the subject in letters and a "
+          "two-letter code, e.g. KA.AN1.39.tiff); name other sets with --pattern "
+          "'{subject}_{expression}' or list them in a CSV manifest "
+          "(image,subject,expression[,landmarks]; docs/cli.md)");
     }
     out.push_back({image, m[1].str(), normalise_expression(m[2].str()), ""});
+  }
+  return out;
+}
+
+std::vector<ExpressionSample> read_by_pattern(const fs::path& dir, const NamePattern& pattern) {
+  std::vector<ExpressionSample> out;
+  for (const auto& image : sorted_images(dir)) {
+    std::string subject, expression;
+    if (!pattern.match(fs::path(image).stem().string(), subject, expression))
+      throw FormatError(image + ": its name does not match the pattern '" + pattern.text + "'");
+    out.push_back({image, subject, normalise_expression(expression), ""});
   }
   return out;
 }
@@ -130,8 +146,73 @@ SetLayout detect_layout(const std::string& path) {
   return SetLayout::kJaffe;
 }
 
-std::vector<ExpressionSample> read_expression_set(const std::string& path, SetLayout layout) {
-  if (layout == SetLayout::kAuto) layout = detect_layout(path);
+bool NamePattern::match(const std::string& stem, std::string& subject,
+                        std::string& expression) const {
+  // The pattern as a regex, made again per call: patterns are short and sets small.
+  std::string regex;
+  int subject_group = 0, expression_group = 0, group = 0;
+  for (size_t i = 0; i < text.size();) {
+    if (text[i] == '{') {
+      const size_t close = text.find('}', i);
+      const std::string name = text.substr(i + 1, close - i - 1);
+      ++group;
+      if (name == "subject") subject_group = group;
+      if (name == "expression") expression_group = group;
+      regex += name == "*" ? "(.*?)" : "(.+?)";
+      i = close + 1;
+      continue;
+    }
+    static const std::string special = R"(\^$.|?*+()[]{})";
+    if (special.find(text[i]) != std::string::npos) regex += '\\';
+    regex += text[i++];
+  }
+  std::smatch m;
+  if (!std::regex_match(stem, m, std::regex(regex))) return false;
+  subject = m[subject_group].str();
+  expression = m[expression_group].str();
+  return true;
+}
+
+NamePattern compile_name_pattern(const std::string& pattern) {
+  const std::string what = "name pattern '" + pattern + "': ";
+  int subjects = 0, expressions = 0;
+  bool last_was_placeholder = false;
+  for (size_t i = 0; i < pattern.size();) {
+    if (pattern[i] == '}') throw InvalidArgument(what + "a '}' without its '{'");
+    if (pattern[i] != '{') {
+      last_was_placeholder = false;
+      ++i;
+      continue;
+    }
+    const size_t close = pattern.find('}', i);
+    if (close == std::string::npos) throw InvalidArgument(what + "a '{' without its '}'");
+    const std::string name = pattern.substr(i + 1, close - i - 1);
+    if (name != "subject" && name != "expression" && name != "*")
+      throw InvalidArgument(what + "unknown placeholder {" + name +
+                            "} (known: {subject}, {expression}, {*})");
+    if (last_was_placeholder)
+      throw InvalidArgument(what + "two placeholders side by side: put text between them");
+    subjects += name == "subject";
+    expressions += name == "expression";
+    last_was_placeholder = true;
+    i = close + 1;
+  }
+  if (subjects != 1 || expressions != 1)
+    throw InvalidArgument(what + "needs {subject} and {expression}, each once");
+  return NamePattern{pattern};
+}
+
+std::vector<ExpressionSample> read_expression_set(const std::string& path, SetLayout layout,
+                                                  const std::string& pattern) {
+  if (layout == SetLayout::kAuto)
+    layout = pattern.empty() ? detect_layout(path) : SetLayout::kPattern;
+  if (layout == SetLayout::kPattern && pattern.empty())
+    throw InvalidArgument(path + ": the pattern layout needs a name pattern (--pattern)");
+  if (layout != SetLayout::kPattern && !pattern.empty())
+    throw InvalidArgument(path + ": a name pattern is for the pattern layout, not " +
+                          std::string(to_string(layout)));
+  const NamePattern compiled =
+      layout == SetLayout::kPattern ? compile_name_pattern(pattern) : NamePattern{};
   std::error_code ec;
   const bool is_dir = fs::is_directory(path, ec);
   if (!fs::exists(path, ec)) throw IoError(path + ": cannot open expression set: no such file");
@@ -146,6 +227,9 @@ std::vector<ExpressionSample> read_expression_set(const std::string& path, SetLa
       break;
     case SetLayout::kFolders:
       out = read_folders(path);
+      break;
+    case SetLayout::kPattern:
+      out = read_by_pattern(path, compiled);
       break;
     default:
       out = read_manifest(path);

@@ -80,10 +80,11 @@ void fit_landmarks(std::vector<LoadedSample>& out, const std::vector<int>& to_fi
 std::vector<LoadedSample> load_expression_sets(const std::vector<std::string>& sets,
                                                SetLayout layout, const shape::Scheme& scheme,
                                                const std::string& model_path, int threads,
-                                               const ProgressFn& progress) {
+                                               const ProgressFn& progress,
+                                               const std::string& pattern) {
   std::vector<LoadedSample> out;
   for (size_t s = 0; s < sets.size(); ++s) {
-    for (auto& sample : read_expression_set(sets[s], layout)) {
+    for (auto& sample : read_expression_set(sets[s], layout, pattern)) {
       if (sets.size() > 1) sample.subject = std::to_string(s + 1) + ":" + sample.subject;
       out.push_back({sample, std::nullopt, "", ""});
     }

@@ -25,6 +25,18 @@ grep -q '^1,mouth,48-65,MNSO,Y$' "$work/out/table1/table1_xm2vts68.csv" && ok ||
 grep -q '^5,eyelids,28; 30; 33; 35,IRISDO,Y$' "$work/out/table1/table1_xm2vts68.csv" && ok || fail "Table 1 row 5"
 # The landmark table has a row per configuration, with numbers.
 [ "$(grep -c '_detector,detector,[0-9]*,0\.' "$work/out/landmarks/nme.csv")" -ge 4 ] && ok || fail "landmarks rows"
+# The report reads like a results section: contents, the commit and machine, per experiment its
+# question, the paper's figure and the finding; the paper's Table 1 beside ours, equal row for row.
+[ "$(grep -c '<section id=' "$work/out/report.html")" = 5 ] && ok || fail "report: not a section per experiment"
+grep -q '<h2>Contents</h2>' "$work/out/report.html" && grep -q '^<p>Commit ' "$work/out/report.html" &&
+  grep -q 'cores' "$work/out/report.html" && ok || fail "report: no contents, commit or machine"
+[ "$(grep -c '<b>Question.</b>' "$work/out/report.html")" = 5 ] && [ "$(grep -c '<b>Found.</b>' "$work/out/report.html")" = 5 ] &&
+  [ "$(grep -c '<b>Paper.</b>' "$work/out/report.html")" = 5 ] && ok || fail "report: an experiment lacks its question, paper or finding"
+[ "$(grep -c ',yes$' "$work/out/table1/table1_paper_vs_ours.csv")" = 5 ] && ok || fail "Table 1 differs from the paper's"
+grep -q 'reproduce: landmarks: step 2: ' "$work/log1.txt" && ok || fail "reproduce.sh does not say which step runs"
+! grep -q 'reproduce: ' "$work/out/figure4/section.html" && ok || fail "step lines landed in an experiment's output"
+[ -z "$(find "$work/out" -name '*%*')" ] && ok || fail "output file names with %"
+! grep -q 'e-0[0-9]<' "$work/out/report.html" && ok || fail "report: unrounded numbers"
 # Every image the report shows exists.
 for img in $(grep -o 'src="[^"]*"' "$work/out/report.html" | sed 's/src="//; s/"$//'); do
   [ -s "$work/out/$img" ] && ok || fail "report image $img missing"

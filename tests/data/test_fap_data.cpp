@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
+#include <tuple>
 
 #include "mien/fap/evaluation.hpp"
 #include "mien/fap/expression_set.hpp"
@@ -103,6 +105,32 @@ TEST(FapData, YaleExpressionsAndTheirMovements) {
     if (c.expression == "surprised") surprised.push_back(c);
   ASSERT_GE(surprised.size(), 10u);
   EXPECT_LT(mean_of(surprised, "mouth", false), 0.6 * mean_of(surprised, "mouth", true));
+}
+
+// Yale's folder read by its names ('{subject}_{expression}') is the set the manifest lists, plus
+// the lighting and glasses variants as "expressions" of their own.
+TEST(FapData, YaleByNamePatternIsTheManifestsSet) {
+  const std::string root = test::data_root();
+  if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
+  const auto by_pattern =
+      read_expression_set(root + "/yale", SetLayout::kAuto, "{subject}_{expression}");
+  std::vector<ExpressionSample> expressions;
+  std::set<std::string> others;
+  for (const auto& e : by_pattern) {
+    if (e.expression == "neutral" || e.expression == "happy" || e.expression == "sad" ||
+        e.expression == "surprised" || e.expression == "sleepy" || e.expression == "wink")
+      expressions.push_back(e);
+    else
+      others.insert(e.expression);
+  }
+  const auto listed = yale(root);
+  ASSERT_EQ(expressions.size(), listed.size());
+  std::set<std::tuple<std::string, std::string, std::string>> a, b;
+  for (const auto& e : expressions) a.insert({e.image, e.subject, e.expression});
+  for (const auto& e : listed) b.insert({e.image, e.subject, e.expression});
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(others, (std::set<std::string>{"centerlight", "glasses", "leftlight", "noglasses",
+                                           "rightlight"}));
 }
 
 TEST(FapData, WarpOnRealPhotosMovesTowardsTheRealSmile) {

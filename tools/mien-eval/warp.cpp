@@ -361,7 +361,7 @@ int eval_warp(int argc, char** argv) {
                  "[--mu LIST | --mu-x LIST --mu-y LIST] [--shard K/N] [options]\n"
                  "       mien-eval warp --merge PART_DIR [--merge ...] --out DIR");
   std::vector<std::string> sets;
-  std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
+  std::string layout = to_string(SetLayout::kAuto), pattern, model_path = cli::default_asm_model(),
               scheme_name = mien::shape::kDefaultScheme, fap_path, out, shard_text;
   std::vector<std::string> merge;
   bool learn = false;
@@ -373,6 +373,8 @@ int eval_warp(int argc, char** argv) {
       "set", po::value(&sets)->composing(),
       "expression set(s) with subjects both neutral and expressed (repeatable)")(
       "layout", cli::defaulted(&layout), mien::enum_choices(kSetLayoutNames).c_str())(
+      "pattern", po::value(&pattern),
+      "read a folder's file names by this pattern ('{subject}_{expression}'; as mien-fap-learn)")(
       "model,m", cli::defaulted(&model_path), "ASM model for images without a .pts")(
       "scheme", cli::defaulted(&scheme_name), "landmark scheme (--learn)")(
       "fap", po::value(&fap_path), "evaluate this FAP table on every subject")(
@@ -425,7 +427,7 @@ int eval_warp(int argc, char** argv) {
     cli::Progress progress(tool.name(), tool.common().quiet);
     const auto samples =
         load_expression_sets(sets, mien::fap::set_layout_from_string(layout), scheme, model_path,
-                             options.threads, std::ref(progress));
+                             options.threads, std::ref(progress), pattern);
     std::vector<LabelledShape> set;
     std::vector<std::string> images;
     usable_samples(samples, set, images);

@@ -131,12 +131,12 @@ int print_sources(const std::string& tool, const std::vector<LoadedSample>& samp
 // Before any work: no output (the table, --report, --groups, --table1) may land on an input: a
 // set or manifest, an image, its landmarks or the .pts beside it, the model, the scheme file.
 void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& sets,
-                   SetLayout layout, const std::string& model_path,
+                   SetLayout layout, const std::string& pattern, const std::string& model_path,
                    const std::string& scheme_name) {
   std::vector<std::string> inputs = sets;
   inputs.insert(inputs.end(), {model_path, scheme_name});
   for (const auto& set : sets) {
-    for (const auto& e : read_expression_set(set, layout)) {
+    for (const auto& e : read_expression_set(set, layout, pattern)) {
       inputs.insert(inputs.end(),
                     {e.image, e.landmarks,
                      std::filesystem::path(e.image).replace_extension(".pts").string()});
@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
                                        mien::enum_choices(kSetLayoutNames, "|") +
                                        "] [--model ASM.yml] --out TABLE.yml [options]");
   std::vector<std::string> sets;
-  std::string layout = to_string(SetLayout::kAuto), model_path = cli::default_asm_model(),
+  std::string layout = to_string(SetLayout::kAuto), pattern, model_path = cli::default_asm_model(),
               scheme_name = mien::shape::kDefaultScheme, out, expressions, report_path, table1_path,
               groups_path, texture_sheet_path, save_landmarks_dir, overlay_dir;
   cli::LearnOptionGroup learn;
@@ -212,6 +212,9 @@ int main(int argc, char** argv) {
                                "per expression) or a CSV manifest (repeatable: the sets are "
                                "pooled)")("layout", cli::defaulted(&layout),
                                           mien::enum_choices(kSetLayoutNames).c_str())(
+      "pattern", po::value(&pattern),
+      "read a folder's file names by this pattern: {subject}, {expression} and {*} (ignored) in "
+      "the stem, e.g. '{subject}_{expression}' for subject01_happy.png (the pattern layout)")(
       "model,m", cli::defaulted(&model_path), "ASM model for images without a .pts")(
       "scheme", cli::defaulted(&scheme_name),
       "landmark scheme (FAPU and FAP groups): a shipped name or a .yml path")(
@@ -236,7 +239,7 @@ int main(int argc, char** argv) {
   cli::add_learn_options(tool.options(), learn);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (sets.empty() && !table1_path.empty() && out.empty()) {
-      check_outputs({table1_path}, {}, SetLayout::kAuto, model_path, scheme_name);
+      check_outputs({table1_path}, {}, SetLayout::kAuto, "", model_path, scheme_name);
       const auto scheme = mien::shape::find_scheme(scheme_name);
       mien::write_text_atomically(table1_path, table1_csv(scheme));
       print_table1(scheme);
@@ -251,10 +254,10 @@ int main(int argc, char** argv) {
     const auto scheme = mien::shape::find_scheme(scheme_name);
     if (!texture_sheet_path.empty()) cli::check_image_path(texture_sheet_path);
     check_outputs({out, report_path, groups_path, table1_path, texture_sheet_path}, sets,
-                  set_layout, model_path, scheme_name);
+                  set_layout, pattern, model_path, scheme_name);
     cli::Progress progress(tool.name(), tool.common().quiet);
     const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
-                                              tool.common().threads, std::ref(progress));
+                                              tool.common().threads, std::ref(progress), pattern);
     const int skipped = print_sources(tool.name(), samples, model_path, show_sources);
     mien::fap_learn::check_saved_outputs(save_landmarks_dir, overlay_dir, samples, sets);
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);

@@ -53,6 +53,55 @@ TEST(ExpressionSet, JaffeNames) {
   }
 }
 
+TEST(ExpressionSet, NamePatterns) {
+  const std::string dir = test::temp_dir("pattern");
+  for (const char* n :
+       {"subject01_happy.png", "subject01_normal.png", "subject02_sad.png", "x_y_z_surprise.png"})
+    touch(dir + "/" + n);
+  const auto set = read_expression_set(dir, SetLayout::kAuto, "{subject}_{expression}");
+  ASSERT_EQ(set.size(), 4u);
+  EXPECT_EQ(set[0].subject, "subject01");
+  EXPECT_EQ(set[0].expression, "happy");
+  EXPECT_EQ(set[1].expression, "neutral");  // normal, normalised
+  EXPECT_EQ(set[3].subject, "x");           // the shortest subject that lets the name match
+  EXPECT_EQ(set[3].expression, "y_z_surprise");
+  const std::string takes = test::temp_dir("pattern_takes");
+  touch(takes + "/a_take1_happy.png");
+  touch(takes + "/b_take2_sad.png");
+  const auto ignored =
+      read_expression_set(takes, SetLayout::kPattern, "{subject}_{*}_{expression}");
+  ASSERT_EQ(ignored.size(), 2u);
+  EXPECT_EQ(ignored[1].subject, "b");
+  EXPECT_EQ(ignored[1].expression, "sad");
+  // The pattern's dots are literal: JAFFE's names by pattern.
+  const std::string jaffe = test::temp_dir("pattern_jaffe");
+  touch(jaffe + "/KA.AN1.39.tiff");
+  touch(jaffe + "/KAxAN1x39.tiff");
+  EXPECT_THROW(read_expression_set(jaffe, SetLayout::kPattern, "{subject}.{expression}1.{*}"),
+               FormatError);  // KAxAN1x39 does not match: the dots are not "any character"
+  std::filesystem::remove(jaffe + "/KAxAN1x39.tiff");
+  const auto ka = read_expression_set(jaffe, SetLayout::kPattern, "{subject}.{expression}1.{*}");
+  ASSERT_EQ(ka.size(), 1u);
+  EXPECT_EQ(ka[0].subject, "KA");
+  EXPECT_EQ(ka[0].expression, "angry");
+  for (const char* bad :
+       {"{subject}", "{expression}", "{subject}{expression}", "{subject}_{who}",
+        "{subject}_{expression", "subject}_{expression}", "{subject}_{expression}_{subject}"})
+    EXPECT_THROW(compile_name_pattern(bad), InvalidArgument) << bad;
+  EXPECT_THROW(read_expression_set(dir, SetLayout::kPattern), InvalidArgument);  // no pattern
+  EXPECT_THROW(read_expression_set(dir, SetLayout::kJaffe, "{subject}_{expression}"),
+               InvalidArgument);
+  touch(dir + "/nounderscore.png");
+  try {
+    read_expression_set(dir, SetLayout::kAuto, "{subject}_{expression}");
+    FAIL();
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("nounderscore.png: its name does not match the pattern"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ExpressionSet, FoldersAndManifest) {
   const std::string dir = test::temp_dir("folders");
   touch(dir + "/neutral/001.jpg");

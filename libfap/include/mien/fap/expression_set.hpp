@@ -15,11 +15,13 @@ enum class SetLayout {
   kJaffe,     // KA.AN1.39.tiff: subject KA, expression AN, take 1, number 39
   kFolders,   // <set>/<expression>/<subject>.<ext>: the same stem is the same person
   kManifest,  // CSV: image,subject,expression[,landmarks]; paths relative to the CSV's folder
+  kPattern,   // one folder, names by a pattern: "{subject}_{expression}" (Yale's subject01_happy)
 };
-inline constexpr EnumNames<SetLayout, 4> kSetLayoutNames{{{SetLayout::kAuto, "auto"},
+inline constexpr EnumNames<SetLayout, 5> kSetLayoutNames{{{SetLayout::kAuto, "auto"},
                                                           {SetLayout::kJaffe, "jaffe"},
                                                           {SetLayout::kFolders, "folders"},
-                                                          {SetLayout::kManifest, "manifest"}}};
+                                                          {SetLayout::kManifest, "manifest"},
+                                                          {SetLayout::kPattern, "pattern"}}};
 MIEN_ENUM_FUNCTIONS(SetLayout, kSetLayoutNames, set_layout_from_string, "layout")
 
 // The canonical name of an expression: neutral, happy, sad, surprised, angry, disgusted,
@@ -34,10 +36,25 @@ struct ExpressionSample {
   std::string landmarks;   // a .pts path, or empty: beside the image if present, else fit
 };
 
-// Reads the set at `path`. Throws IoError/FormatError naming the file or line for an unreadable
-// set, an unparsable name or manifest row, and InvalidArgument for an empty set.
+// A file-name pattern: the file stem with {subject} and {expression} (each once) where they stand
+// and {*} for a part to ignore ("{subject}_{expression}", "{subject}.{expression}{*}"); the rest
+// is literal. Each placeholder matches the shortest text that lets the whole stem match.
+struct NamePattern {
+  std::string text;
+  // The stem's subject and expression (not yet normalised); false when it does not match.
+  bool match(const std::string& stem, std::string& subject, std::string& expression) const;
+};
+// Throws InvalidArgument naming the problem: an unknown or unclosed placeholder, {subject} or
+// {expression} missing or twice, two placeholders side by side (where one ends is undefined).
+NamePattern compile_name_pattern(const std::string& pattern);
+
+// Reads the set at `path`. `pattern` (non-empty) reads a folder's names by it (the kPattern
+// layout; kAuto then means kPattern). Throws IoError/FormatError naming the file or line for an
+// unreadable set, an unparsable name or manifest row, and InvalidArgument for an empty set, a bad
+// pattern or kPattern without one.
 std::vector<ExpressionSample> read_expression_set(const std::string& path,
-                                                  SetLayout layout = SetLayout::kAuto);
+                                                  SetLayout layout = SetLayout::kAuto,
+                                                  const std::string& pattern = "");
 
 // The layout kAuto resolves to for `path`.
 SetLayout detect_layout(const std::string& path);

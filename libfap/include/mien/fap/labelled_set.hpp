@@ -25,10 +25,12 @@ struct LoadedSample {
 // Reads every set (each with `layout`), prefixes subjects with the set's number when several sets
 // are given (so that subject names cannot collide), and finds each image's landmarks. The model is
 // loaded only if some image needs fitting; its scheme must be `scheme` (else InvalidArgument).
+// `pattern`: the name pattern of the kPattern layout (read_expression_set).
 std::vector<LoadedSample> load_expression_sets(const std::vector<std::string>& sets,
                                                SetLayout layout, const shape::Scheme& scheme,
                                                const std::string& model_path, int threads,
-                                               const ProgressFn& progress = nullptr);
+                                               const ProgressFn& progress = nullptr,
+                                               const std::string& pattern = "");
 
 // The usable samples as the learner takes them.
 std::vector<LabelledShape> labelled_shapes(const std::vector<LoadedSample>& samples);
