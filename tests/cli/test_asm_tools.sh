@@ -110,6 +110,13 @@ before=$(md5sum < "$work/inplace/astronaut.pts")
 check "refuse to overwrite input" 2 "refusing to overwrite" -- "$tools/mien-asm-fit" --model "$model" --out "$work/inplace" --list "$work/inplace" --box-from-pts
 [ "$(md5sum < "$work/inplace/astronaut.pts")" = "$before" ] && passes=$((passes + 1)) || { echo "FAIL input .pts changed"; failures=$((failures + 1)); }
 
+# Progress in a log (stderr not a terminal): the stage, then lines with count, rate and ETA.
+MIEN_PROGRESS_SECONDS=0 "$tools/mien-asm-fit" --model "$model" --out "$work/progress" "$sample" \
+  "$src/data/samples/london_010_neutral.jpg" >/dev/null 2>"$work/progress.txt"
+grep -q '^mien-asm-fit: fitting (2)$' "$work/progress.txt" &&
+  grep -Eq '^mien-asm-fit: fitting 2/2, [0-9.]+/s, [0-9]+s elapsed, ETA [0-9]+s$' "$work/progress.txt" && ok ||
+  { fail "progress lines in a log"; cat "$work/progress.txt"; }
+
 # Evaluation: a perfect prediction has NME 0; a bad truth file is named.
 mkdir -p "$work/truth" && cp "$sample" "$work/truth/" && cp "$work/fit/astronaut.pts" "$work/truth/"
 check "eval perfect" 0 "mean 0.0000" -- "$tools/mien-eval" landmarks --truth "$work/truth" --pred "$work/fit" --out "$work/eval"

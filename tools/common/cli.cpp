@@ -114,8 +114,25 @@ void require(const po::variables_map& vm, const char* option) {
   if (!vm.count(option)) throw UsageError(std::string("--") + option + " is required");
 }
 
+namespace {
+
+// The seconds between progress lines in a log: $MIEN_PROGRESS_SECONDS (a number >= 0), else 5.
+std::chrono::duration<double> progress_log_interval() {
+  if (const char* env = std::getenv("MIEN_PROGRESS_SECONDS")) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == '\0' && v >= 0 && v < 1e6) return std::chrono::duration<double>(v);
+  }
+  return std::chrono::duration<double>(5.0);
+}
+
+}  // namespace
+
 Progress::Progress(std::string tool, bool quiet)
-    : tool_(std::move(tool)), quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {}
+    : tool_(std::move(tool)),
+      quiet_(quiet),
+      tty_(isatty(fileno(stderr)) != 0),
+      log_interval_(progress_log_interval()) {}
 
 void Progress::operator()(const std::string& stage, int done, int total) {
   if (quiet_) return;
@@ -127,17 +144,21 @@ void Progress::operator()(const std::string& stage, int done, int total) {
     if (!tty_) std::cerr << tool_ << ": " << stage << " (" << total << ")\n";
   }
   // On a terminal one line redrawn 5 times a second; in a log file or a batch job a whole line
-  // every 10 s while the stage lasts.
-  if (tty_ ? done < total && now - last_print_ < std::chrono::milliseconds(200)
-           : done >= total || now - last_print_ < std::chrono::seconds(10))
+  // every few seconds while the stage lasts ($MIEN_PROGRESS_SECONDS, 5 by default).
+  const bool finished = done >= total;
+  if (tty_ ? !finished && now - last_print_ < std::chrono::milliseconds(200)
+           : !finished && now - last_print_ < log_interval_)
     return;
+  if (!tty_ && finished && finished_stage_ == stage) return;  // the last line once
+  if (finished) finished_stage_ = stage;
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;
   const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
   std::fprintf(stderr,
-               tty_ ? "\r%s: %s %d/%d  %.0fs elapsed, ETA %.0fs   "
-                    : "%s: %s %d/%d, %.0fs elapsed, ETA %.0fs\n",
-               tool_.c_str(), stage.c_str(), done, total, elapsed, eta);
+               tty_ ? "\r%s: %s %d/%d  %.1f/s, %.0fs elapsed, ETA %.0fs   "
+                    : "%s: %s %d/%d, %.1f/s, %.0fs elapsed, ETA %.0fs\n",
+               tool_.c_str(), stage.c_str(), done, total, rate, elapsed, eta);
   if (tty_ && done >= total) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

@@ -66,7 +66,9 @@ class Tool {
 // Throws UsageError "--<option> is required" unless the option was given (or has a default).
 void require(const po::variables_map& vm, const char* option);
 
-// Progress with count and ETA on a terminal, a line per stage otherwise; silent when quiet.
+// Progress with count and ETA: on a terminal one line redrawn; in a log (stderr not a terminal)
+// a line when a stage starts and one every $MIEN_PROGRESS_SECONDS (5 by default) with count,
+// elapsed time and ETA; silent when quiet.
 class Progress {
  public:
   Progress(std::string tool, bool quiet);
@@ -77,6 +79,8 @@ class Progress {
   std::string tool_;
   bool quiet_;
   bool tty_;
+  std::chrono::duration<double> log_interval_;
+  std::string finished_stage_;  // the stage whose last line was printed
   std::string stage_;
   std::chrono::steady_clock::time_point stage_start_;
   std::chrono::steady_clock::time_point last_print_;
