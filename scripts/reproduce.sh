@@ -60,7 +60,7 @@ for e in "${experiments[@]}"; do
   echo "reproduce: $e: done in $(cat "$dir/seconds.txt") s"
 done
 # The paragraphs of an experiment's README that begin with **Question.**, **Paper.** or
-# **Found.**, as HTML (bold, code, links and pipe tables of the markdown they are written in).
+# **Found.**, as HTML (the bold, code and pipe tables of the markdown they are written in).
 readme_html() {
   awk -v want="$2" '
     function inline(t) {

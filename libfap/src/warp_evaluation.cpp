@@ -219,8 +219,8 @@ Interval bootstrap_ratio_interval(const std::vector<double>& a, const std::vecto
   for (int r = 0; r < kResamples; ++r) {
     double sa = 0.0, sb = 0.0;
     for (int i = 0; i < n; ++i) {
-      const int k =
-          int(random() % unsigned(n));  // mt19937 is the same everywhere; its distributions are not
+      // mt19937's numbers are the same in every standard library; its distributions' are not.
+      const int k = int(random() % unsigned(n));
       sa += a[k], sb += b[k];
     }
     ratios.push_back(sb > 0 ? sa / sb : 0.0);

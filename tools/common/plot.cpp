@@ -53,10 +53,6 @@ void centred_text(cv::Mat& img, const std::string& s, cv::Point centre, double s
               cv::Scalar::all(0), thick, cv::LINE_AA);
 }
 
-}  // namespace
-
-namespace {
-
 // Where everything of a plot goes, in pixels: shared by the PNG and the SVG.
 struct Layout {
   cv::Size size;
