@@ -69,6 +69,28 @@ for v in "${variances[@]}"; do
 done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: shape variance kept" \
   --out "$out/ced_variance.png" -q
+# Expressive faces (open mouths, raised brows) against their neutral ones, with the cascade from
+# the detector's box: London smiling and neutral, Yale's expressions and normal faces. Their
+# landmarks are dlib's (data README), not hand-placed: the figures are agreement with dlib.
+ls "$data"/yale/*_{happy,sad,surprised,sleepy,wink}.png >"$out/split/yale_expressions.txt"
+ls "$data"/yale/*_normal.png >"$out/split/yale_normal.txt"
+echo "set,faces,fitted,mean_nme,median_nme,mouth_mean_nme,brows_mean_nme" >"$out/expressive.csv"
+for set in london_smiling london_neutral yale_expressions yale_normal; do
+  case $set in
+    london_*) truth="$data/london/${set#london_}" ;;
+    *) truth="$out/split/$set.txt" ;;
+  esac
+  run "$tools/mien-asm-fit" --model "$model" --out "$out/pred/$set" --list "$truth" --match-truth \
+    --search cascade -q >/dev/null 2>&1 || true
+  run "$tools/mien-eval" landmarks --truth "$truth" --pred "$out/pred/$set" --out "$out/eval/$set" -q \
+    >/dev/null
+  awk -F, -v set="$set" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { row[$1] = $0; f[$1, "mean"] = $c["mean"]; f[$1, "median"] = $c["median"]
+      f[$1, "faces"] = $c["faces"]; f[$1, "missing"] = $c["missing"] }
+    END { printf "%s,%d,%d,%.4f,%.4f,%.4f,%.4f\n", set, f["overall", "faces"],
+      f["overall", "faces"] - f["overall", "missing"], f["overall", "mean"], f["overall", "median"],
+      f["mouth", "mean"], f["brows", "mean"] }' "$out/eval/$set/summary.csv" >>"$out/expressive.csv"
+done
 {
   echo "<h2>Landmarks: the ASM and its cascade on held-out HELEN faces</h2>"
   echo "<p>Trained on $(wc -l <"$train_list") images of helen68/trainset (scripts/split_helen.sh),"
@@ -77,5 +99,10 @@ run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: shape v
   csv_table "$out/nme.csv"
   echo "<p><img src=\"landmarks/ced.png\" width=\"700\" alt=\"CED\">"
   echo "<img src=\"landmarks/ced_variance.png\" width=\"700\" alt=\"CED by variance\"></p>"
+  echo "<h3>Expressive faces</h3>"
+  echo "<p>The same model (the cascade, from the detector's box) on London's smiling and neutral"
+  echo "faces and on Yale's expressions and normal faces. Their landmarks are dlib's, not"
+  echo "hand-placed: the figures measure agreement with dlib's fit.</p>"
+  csv_table "$out/expressive.csv"
   commands_html
 } >"$out/section.html"
