@@ -21,21 +21,10 @@ void detail::sift_normalise(float* values, int n) {
   for (int i = 0; i < n; ++i) values[i] *= inv2;
 }
 
-namespace {
-
-constexpr int kHogLength = kHogCells * kHogCells * kHogBins;
-
-int hog_length(int) { return kHogLength; }
-
-FeatureImage prepare_hog(const cv::Mat& level_image, int k) {
-  FeatureImage f;
-  f.kind = DescriptorKind::kHog;
-  detail::gradients(level_image, f);
-  // Magnitude split linearly between the two nearest of kHogBins signed orientations, written
-  // straight into an interleaved kHogBins-channel image (every bin of every pixel is set).
-  const int h = level_image.rows, w = level_image.cols;
+cv::Mat detail::orientation_bins(const cv::Mat& gx, const cv::Mat& gy) {
+  const int h = gx.rows, w = gx.cols;
   cv::Mat mag, angle;
-  cv::cartToPolar(f.gx, f.gy, mag, angle);  // angle in [0, 2 pi), vectorised
+  cv::cartToPolar(gx, gy, mag, angle);  // angle in [0, 2 pi), vectorised
   cv::Mat binned(h, w * kHogBins, CV_32F);
   const float per_bin = float(kHogBins / (2 * CV_PI));
   for (int y = 0; y < h; ++y) {
@@ -51,6 +40,20 @@ FeatureImage prepare_hog(const cv::Mat& level_image, int k) {
       out[(b0 + 1) % kHogBins] += m[x] * t;
     }
   }
+  return binned;
+}
+
+namespace {
+
+constexpr int kHogLength = kHogCells * kHogCells * kHogBins;
+
+int hog_length(int) { return kHogLength; }
+
+FeatureImage prepare_hog(const cv::Mat& level_image, int k) {
+  FeatureImage f;
+  f.kind = DescriptorKind::kHog;
+  detail::gradients(level_image, f);
+  const cv::Mat binned = detail::orientation_bins(f.gx, f.gy);
   // Sum every cell-sized square (anchor at its top-left; outside the image counts as empty).
   f.cell = hog_cell_size(k);
   cv::Mat cells;

@@ -56,6 +56,10 @@ Shape search_square(const FeatureImage& f, const std::vector<PointProfileModel>&
 // Sobel gradients scaled to grey levels per pixel: what both 2D kinds start from.
 void gradients(const cv::Mat& level_image, FeatureImage& f);
 
+// Each pixel's gradient magnitude split linearly between the two nearest of kHogBins signed
+// orientations: an h x (w * kHogBins) CV_32F image, every bin of every pixel set.
+cv::Mat orientation_bins(const cv::Mat& gx, const cv::Mat& gy);
+
 // SIFT's normalisation of `n` histogram values in place (Lowe 2004, section 6.1: unit length,
 // clip at 0.2, unit length again): the profile models' HOG and the cascade's features.
 void sift_normalise(float* values, int n);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "mien/core/error.hpp"
@@ -100,6 +101,36 @@ TEST(Cascade, OptionsOutOfRangeAreRefused) {
   o = CascadeOptions();
   o.regularisation = 0;
   EXPECT_THROW(o.validate(), mien::InvalidArgument);
+}
+
+}  // namespace
+
+namespace {
+
+// The cascade's features from the frame's pixels (only where the cells lie) equal the ones read
+// off the whole frame's HOG cells, for points inside, at the border of and outside the frame.
+TEST(Cascade, FeaturesFromTheFrameEqualThoseOfTheWholeFramesCells) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> grey(0.f, 255.f);
+  cv::Mat frame(180, 150, CV_32F);
+  for (int y = 0; y < frame.rows; ++y)
+    for (int x = 0; x < frame.cols; ++x) frame.at<float>(y, x) = grey(random);
+  cv::GaussianBlur(frame, frame, cv::Size(), 2.0);
+  cv::circle(frame, {70, 90}, 40, cv::Scalar(250), 3);
+  Shape working(9);
+  const double xs[] = {70, 20.4, 1, 149, 75.6, -3, 160, 0.5, 1e9};
+  const double ys[] = {90, 33.3, 1, 179, 5.5, 50, 190, 179.4, 0};
+  for (int i = 0; i < 9; ++i) working.set(i, xs[i], ys[i]);
+  for (int cell : {3, 8, 16}) {
+    Eigen::VectorXf whole, from_frame;
+    cascade_features(descriptor(DescriptorKind::kHog).prepare(frame, 2 * cell), working, whole);
+    frame_cascade_features(frame, cell, working, from_frame);
+    ASSERT_EQ(whole.size(), from_frame.size());
+    EXPECT_LT((whole - from_frame).cwiseAbs().maxCoeff(), 1e-6f) << "cells of " << cell;
+    EXPECT_GT(from_frame.cwiseAbs().maxCoeff(), 0.1f);  // not all empty
+    // The point far outside reads only empty cells.
+    EXPECT_EQ(from_frame.tail(kCascadePointFeatures).cwiseAbs().maxCoeff(), 0.f);
+  }
 }
 
 }  // namespace

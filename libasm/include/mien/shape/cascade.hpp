@@ -54,6 +54,12 @@ constexpr int kCascadeCells = 2;
 constexpr int kCascadePointFeatures = kCascadeCells * kCascadeCells * kHogBins;
 // The features of `working` (working-frame points) on `f` (a kHog FeatureImage), in `out`.
 void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out);
+// The same features straight from the working frame's pixels (CV_32F) with cells of `cell`
+// pixels, computing gradients and sums only where the points' cells lie: what training and
+// fitting use. Equal to cascade_features on descriptor(kHog).prepare(frame, 2 * cell) up to the
+// rounding of the cell sums to float.
+void frame_cascade_features(const cv::Mat& frame, int cell, const Shape& working,
+                            Eigen::VectorXf& out);
 
 // The cascade of `model` run from `start` (image coordinates) on the 8-bit grey image.
 Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start);
