@@ -15,6 +15,7 @@ add_library(mien_core
   src/staged_folder.cpp
   src/temp_cleanup.cpp
   src/text_lines.cpp
+  src/xml_text.cpp
   src/version.cpp
   src/yaml_file.cpp
   src/yaml_syntax.cpp)

@@ -7,6 +7,7 @@
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/xml_text.hpp"
 #include "mien/shape/landmark_io.hpp"
 
 namespace fs = std::filesystem;
@@ -79,37 +80,6 @@ std::vector<ImglabImage> read_imglab(const std::string& path) {
   }
   return out;
 }
-
-namespace {
-
-// Text as an XML attribute value or element text: file names may hold & < > ' ".
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 void write_imglab(const std::string& path, const std::vector<ImglabImage>& images,
                   const std::string& name) {

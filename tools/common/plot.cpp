@@ -10,6 +10,7 @@
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/xml_text.hpp"
 
 namespace mien::cli {
 namespace {
@@ -82,29 +83,6 @@ cv::Point2d to_pixels(const Layout& l, const PlotSpec& spec, double x, double y)
   const double fx = (x - spec.x_min) / (spec.x_max - spec.x_min);
   const double fy = (y - spec.y_min) / (spec.y_max - spec.y_min);
   return {l.area.x + fx * l.area.width, l.area.y + l.area.height - fy * l.area.height};
-}
-
-std::string xml_escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string svg_colour(const cv::Scalar& bgr) {
