@@ -5,20 +5,12 @@
 
 #include "cli.hpp"
 #include "option_groups.hpp"
+#include "parsed_options.hpp"
 
 namespace cli = mien::cli;
 namespace po = boost::program_options;
 
 namespace {
-
-po::variables_map parse(const po::options_description& desc, std::vector<std::string> args) {
-  std::vector<const char*> argv = {"tool"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  po::variables_map vm;
-  po::store(po::parse_command_line(int(argv.size()), argv.data(), desc), vm);
-  po::notify(vm);
-  return vm;
-}
 
 TEST(OptionGroups, DefaultsArePrintedAsWritten) {
   po::options_description desc;
@@ -38,7 +30,7 @@ TEST(OptionGroups, AStyleSetsTheFilterAndGivenValuesWin) {
   po::options_description desc;
   cli::PortraitOptionGroup portrait;
   cli::add_portrait_options(desc, portrait, true);
-  parse(desc, {"--style", "sketch", "--c2", "1.25"});
+  mien::test::parsed_options(desc, {"--style", "sketch", "--c2", "1.25"});
   const auto& o = portrait.resolve();
   const auto sketch = mien::stylize::portrait_style(mien::stylize::PortraitStyle::kSketch);
   EXPECT_EQ(o.c1, sketch.c1);
@@ -56,7 +48,8 @@ TEST(OptionGroups, FitAndPortraitGroupsFillTheLibraryOptions) {
   cli::PortraitOptionGroup portrait;
   cli::add_fit_options(desc, fit);
   desc.add_options()("c1", cli::defaulted(&portrait.portrait.c1), "");
-  const auto vm = parse(desc, {"--method", "classic", "--bound", "paper", "--prior", "0"});
+  const auto vm =
+      mien::test::parsed_options(desc, {"--method", "classic", "--bound", "paper", "--prior", "0"});
   EXPECT_EQ(fit.resolve().method, mien::shape::ShapeFitMethod::kClassic);
   EXPECT_EQ(fit.fit.bound, mien::shape::BoundRule::kPaperPrinted);
   EXPECT_EQ(fit.fit.prior_px, 0.0);
@@ -70,7 +63,7 @@ std::vector<mien::fap::ApplyOptions> mu_pairs(std::vector<std::string> args) {
   po::options_description desc;
   cli::MuOptionGroup mu;
   cli::add_mu_options(desc, mu, true);
-  return mu.resolve(parse(desc, std::move(args)));
+  return mu.resolve(mien::test::parsed_options(desc, std::move(args)));
 }
 
 TEST(OptionGroups, OneMuRule) {

@@ -8,6 +8,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/core/version.hpp"
+#include "parsed_options.hpp"
 #include "plot.hpp"
 #include "report_header.hpp"
 #include "synthetic.hpp"
@@ -16,16 +17,6 @@ namespace cli = mien::cli;
 namespace po = boost::program_options;
 
 namespace {
-
-po::variables_map parsed_report_options(const po::options_description& desc,
-                                        std::vector<std::string> args) {
-  std::vector<const char*> argv = {"tool"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  po::variables_map vm;
-  po::store(po::parse_command_line(int(argv.size()), argv.data(), desc), vm);
-  po::notify(vm);
-  return vm;
-}
 
 TEST(ReportHeader, RecordsTheOptionsTheDefaultsAndTheInputsDigests) {
   const std::string dir = mien::test::temp_dir("report_header");
@@ -40,8 +31,8 @@ TEST(ReportHeader, RecordsTheOptionsTheDefaultsAndTheInputsDigests) {
       "out", po::value(&out))("mu", po::value(&mu)->default_value(1.0))(
       "threads", po::value(&threads)->default_value(0))("scheme", po::value(&scheme));
   const auto vm =
-      parsed_report_options(desc, {"--list", dir + "/list.txt", "--set", dir + "/set", "--out",
-                                   dir + "/o", "--scheme", "ibug68", "--threads", "2"});
+      mien::test::parsed_options(desc, {"--list", dir + "/list.txt", "--set", dir + "/set", "--out",
+                                        dir + "/o", "--scheme", "ibug68", "--threads", "2"});
   const auto h = cli::report_header("mien-test", vm, {"list", "set", "scheme"});
   EXPECT_EQ(h["tool"], "mien-test");
   EXPECT_EQ(h["version"], mien::version());
