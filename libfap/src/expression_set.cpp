@@ -154,6 +154,7 @@ bool NamePattern::match(const std::string& stem, std::string& subject,
   for (size_t i = 0; i < text.size();) {
     if (text[i] == '{') {
       const size_t close = text.find('}', i);
+      if (close == std::string::npos) compile_name_pattern(text);  // throws, naming the problem
       const std::string name = text.substr(i + 1, close - i - 1);
       ++group;
       if (name == "subject") subject_group = group;
