@@ -1,5 +1,6 @@
 #include "saved_landmarks.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
