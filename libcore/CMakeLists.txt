@@ -14,6 +14,7 @@ add_library(mien_core
   src/shipped_files.cpp
   src/staged_folder.cpp
   src/temp_cleanup.cpp
+  src/statistics.cpp
   src/text_lines.cpp
   src/xml_text.cpp
   src/version.cpp

@@ -85,7 +85,7 @@ for set in london_smiling london_neutral yale_expressions yale_normal; do
   run "$tools/mien-eval" landmarks --truth "$truth" --pred "$out/pred/$set" --out "$out/eval/$set" -q \
     >/dev/null
   awk -F, -v set="$set" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    { row[$1] = $0; f[$1, "mean"] = $c["mean"]; f[$1, "median"] = $c["median"]
+    { f[$1, "mean"] = $c["mean"]; f[$1, "median"] = $c["median"]
       f[$1, "faces"] = $c["faces"]; f[$1, "missing"] = $c["missing"] }
     END { printf "%s,%d,%d,%.4f,%.4f,%.4f,%.4f\n", set, f["overall", "faces"],
       f["overall", "faces"] - f["overall", "missing"], f["overall", "mean"], f["overall", "median"],

@@ -86,7 +86,7 @@ LandmarkEvaluation evaluate_predictions(const std::vector<ListEntry>& truth,
     if (!fs::is_directory(d)) throw IoError(d + ": predictions folder does not exist");
   LandmarkEvaluation ev;
   ev.evaluated = evaluated_points(scheme, options.subset);
-  summarise_errors({}, options.thresholds);  // a bad threshold is refused before any reading
+  check_thresholds(options.thresholds);  // refused before any reading
   for (const auto& e : truth) {
     std::optional<Shape> t;
     try {

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "mien/core/error.hpp"
+#include "mien/core/statistics.hpp"
 
 namespace mien::shape {
 
@@ -81,6 +82,12 @@ const ThresholdSummary& ErrorSummary::at_threshold(double threshold) const {
   throw InvalidArgument("error summary: no figures at threshold " + format_number(threshold));
 }
 
+void check_thresholds(const std::vector<double>& thresholds) {
+  for (double t : thresholds)
+    if (!(t > 0.0 && t <= 1.0))
+      throw InvalidArgument("threshold " + format_number(t) + " is not in (0, 1]");
+}
+
 std::vector<double> parse_thresholds(const std::string& list) {
   std::vector<double> out;
   size_t begin = 0;
@@ -94,8 +101,9 @@ std::vector<double> parse_thresholds(const std::string& list) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != item.size() || !(v > 0.0 && v <= 1.0))
+    if (used == 0 || used != item.size())
       throw InvalidArgument("threshold '" + item + "': must be a number in (0, 1]");
+    check_thresholds({v});
     out.push_back(v);
     if (end == list.size()) break;
     begin = end + 1;
@@ -105,10 +113,7 @@ std::vector<double> parse_thresholds(const std::string& list) {
 
 ErrorSummary summarise_errors(const std::vector<double>& errors,
                               const std::vector<double>& thresholds) {
-  for (double t : thresholds)
-    if (!(t > 0.0 && t <= 1.0))
-      throw InvalidArgument("summarise_errors: threshold " + format_number(t) +
-                            " is not in (0, 1]");
+  check_thresholds(thresholds);
   ErrorSummary s;
   s.n = static_cast<int>(errors.size());
   for (double t : thresholds) s.at.push_back({t, 0.0, 0.0});
@@ -126,9 +131,7 @@ ErrorSummary summarise_errors(const std::vector<double>& errors,
   } else {
     const double m = fitted.size();
     s.mean = std::accumulate(fitted.begin(), fitted.end(), 0.0) / m;
-    double ss = 0.0;
-    for (double e : fitted) ss += (e - s.mean) * (e - s.mean);
-    s.std = fitted.size() > 1 ? std::sqrt(ss / (m - 1)) : 0.0;  // the sample deviation
+    s.std = sample_sd(fitted);
     auto median_of = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
       const size_t k = v.size();

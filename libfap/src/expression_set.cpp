@@ -148,27 +148,8 @@ SetLayout detect_layout(const std::string& path) {
 
 bool NamePattern::match(const std::string& stem, std::string& subject,
                         std::string& expression) const {
-  // The pattern as a regex, made again per call: patterns are short and sets small.
-  std::string regex;
-  int subject_group = 0, expression_group = 0, group = 0;
-  for (size_t i = 0; i < text.size();) {
-    if (text[i] == '{') {
-      const size_t close = text.find('}', i);
-      if (close == std::string::npos) compile_name_pattern(text);  // throws, naming the problem
-      const std::string name = text.substr(i + 1, close - i - 1);
-      ++group;
-      if (name == "subject") subject_group = group;
-      if (name == "expression") expression_group = group;
-      regex += name == "*" ? "(.*?)" : "(.+?)";
-      i = close + 1;
-      continue;
-    }
-    static const std::string special = R"(\^$.|?*+()[]{})";
-    if (special.find(text[i]) != std::string::npos) regex += '\\';
-    regex += text[i++];
-  }
   std::smatch m;
-  if (!std::regex_match(stem, m, std::regex(regex))) return false;
+  if (subject_group == 0 || !std::regex_match(stem, m, regex)) return false;
   subject = m[subject_group].str();
   expression = m[expression_group].str();
   return true;
@@ -176,13 +157,18 @@ bool NamePattern::match(const std::string& stem, std::string& subject,
 
 NamePattern compile_name_pattern(const std::string& pattern) {
   const std::string what = "name pattern '" + pattern + "': ";
-  int subjects = 0, expressions = 0;
+  NamePattern compiled;
+  compiled.text = pattern;
+  std::string regex;
+  int subjects = 0, expressions = 0, group = 0;
   bool last_was_placeholder = false;
   for (size_t i = 0; i < pattern.size();) {
     if (pattern[i] == '}') throw InvalidArgument(what + "a '}' without its '{'");
     if (pattern[i] != '{') {
+      static const std::string special = R"(\^$.|?*+()[]{})";
+      if (special.find(pattern[i]) != std::string::npos) regex += '\\';
+      regex += pattern[i++];
       last_was_placeholder = false;
-      ++i;
       continue;
     }
     const size_t close = pattern.find('}', i);
@@ -195,12 +181,17 @@ NamePattern compile_name_pattern(const std::string& pattern) {
       throw InvalidArgument(what + "two placeholders side by side: put text between them");
     subjects += name == "subject";
     expressions += name == "expression";
+    ++group;
+    if (name == "subject") compiled.subject_group = group;
+    if (name == "expression") compiled.expression_group = group;
+    regex += name == "*" ? "(.*?)" : "(.+?)";  // the shortest text that lets the stem match
     last_was_placeholder = true;
     i = close + 1;
   }
   if (subjects != 1 || expressions != 1)
     throw InvalidArgument(what + "needs {subject} and {expression}, each once");
-  return NamePattern{pattern};
+  compiled.regex = std::regex(regex);
+  return compiled;
 }
 
 std::vector<ExpressionSample> read_expression_set(const std::string& path, SetLayout layout,

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "mien/core/image_io.hpp"
+#include "mien/core/statistics.hpp"
 #include "mien/fap/face_frame.hpp"
 #include "mien/fap/image_similarity.hpp"
 #include "mien/fap/synthesis.hpp"
@@ -194,16 +195,6 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
         }
       });
   return scored;
-}
-
-double sample_sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double m = 0.0;
-  for (double x : v) m += x;
-  m /= double(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / double(v.size() - 1));
 }
 
 Interval bootstrap_ratio_interval(const std::vector<double>& a, const std::vector<double>& b) {

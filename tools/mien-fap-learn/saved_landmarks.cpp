@@ -74,16 +74,17 @@ void check_saved_outputs(const std::string& landmarks_dir, const std::string& ov
 void save_landmarks(const std::string& dir, const std::vector<fap::LoadedSample>& samples) {
   cli::ensure_output_dir(dir);
   const auto names = sample_file_names(samples);
+  // The manifest first: a cell it cannot hold stops the run before any file is written.
   std::string manifest = "image,subject,expression,landmarks\n";
   for (size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
     if (!s.shape) continue;
-    const std::string pts = names[i] + ".pts";
-    shape::write_pts(dir + "/" + pts, *s.shape);
     manifest += manifest_cell(fs::absolute(s.sample.image).lexically_normal().string(), "image") +
                 "," + manifest_cell(s.sample.subject, "subject") + "," +
-                manifest_cell(s.sample.expression, "expression") + "," + pts + "\n";
+                manifest_cell(s.sample.expression, "expression") + "," + names[i] + ".pts\n";
   }
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (samples[i].shape) shape::write_pts(dir + "/" + names[i] + ".pts", *samples[i].shape);
   write_text_atomically(dir + "/landmarks.csv", manifest);
 }
 

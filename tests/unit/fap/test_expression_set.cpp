@@ -89,7 +89,7 @@ TEST(ExpressionSet, NamePatterns) {
         "{subject}_{expression", "subject}_{expression}", "{subject}_{expression}_{subject}"})
     EXPECT_THROW(compile_name_pattern(bad), InvalidArgument) << bad;
   std::string subject, expression;
-  EXPECT_THROW(NamePattern{"{subject"}.match("a", subject, expression), InvalidArgument);
+  EXPECT_FALSE(NamePattern{}.match("", subject, expression));  // not made by compile_name_pattern
   EXPECT_THROW(read_expression_set(dir, SetLayout::kPattern), InvalidArgument);  // no pattern
   EXPECT_THROW(read_expression_set(dir, SetLayout::kJaffe, "{subject}_{expression}"),
                InvalidArgument);

@@ -120,11 +120,9 @@ TEST(WarpEvaluation, UnreadablePhotosAreReportedPerCase) {
   EXPECT_THROW(evaluate_warps(scheme(), set.shapes, {}, &table, {}), mien::InvalidArgument);
 }
 
-// The spread and the 95% interval of a ratio of means: computed, reproducible, around the
+// The 95% interval of a ratio of means: computed, reproducible, around the
 // estimate, and narrower with more cases of the same spread.
 TEST(WarpEvaluation, BootstrapIntervalsOfRatios) {
-  EXPECT_NEAR(sample_sd({1.0, 2.0, 3.0, 4.0}), std::sqrt(5.0 / 3.0), 1e-12);
-  EXPECT_EQ(sample_sd({7.0}), 0.0);
   std::vector<double> a, b;
   for (int i = 0; i < 20; ++i) {
     a.push_back(0.5 + 0.1 * ((i * 7) % 5));  // ratios between 0.5 and 0.9 of b

@@ -61,8 +61,11 @@ struct ErrorSummary {
 ErrorSummary summarise_errors(const std::vector<double>& errors,
                               const std::vector<double>& thresholds = kDefaultThresholds);
 
+// Throws InvalidArgument naming the first threshold that is not in (0, 1].
+void check_thresholds(const std::vector<double>& thresholds);
+
 // Parses a comma-separated threshold list ("0.08,0.1"); throws InvalidArgument naming the bad
-// item, or for an empty list.
+// item (not a number, or not in (0, 1]), or for an empty one.
 std::vector<double> parse_thresholds(const std::string& list);
 
 // Share of faces with error <= each threshold.

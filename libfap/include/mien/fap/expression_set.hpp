@@ -3,6 +3,7 @@
 // Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct ExpressionSample {
 // is literal. Each placeholder matches the shortest text that lets the whole stem match.
 struct NamePattern {
   std::string text;
+  std::regex regex;  // the pattern, literal text escaped, a group per placeholder
+  int subject_group = 0, expression_group = 0;  // 0: not made by compile_name_pattern
   // The stem's subject and expression (not yet normalised); false when it does not match.
   bool match(const std::string& stem, std::string& subject, std::string& expression) const;
 };

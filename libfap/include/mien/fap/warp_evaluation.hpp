@@ -98,8 +98,6 @@ struct WarpSummary {
 // The 95% percentile-bootstrap interval of sum(a) / sum(b) over resampled indices (pairs kept
 // together); {0, 0} for fewer than 2 pairs. Deterministic.
 Interval bootstrap_ratio_interval(const std::vector<double>& a, const std::vector<double>& b);
-// The sample standard deviation (0 for fewer than 2 values).
-double sample_sd(const std::vector<double>& v);
 // Sorted by expression, then mu_x, then mu_y.
 std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
                                          const std::vector<std::string>& regions);

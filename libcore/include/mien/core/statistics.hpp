@@ -1,0 +1,12 @@
+// Summary statistics shared by the landmark metrics and the warp evaluation.
+// Thread-safety: pure functions.
+#pragma once
+
+#include <vector>
+
+namespace mien {
+
+// The sample standard deviation (n - 1 in the denominator); 0 for fewer than 2 values.
+double sample_sd(const std::vector<double>& values);
+
+}  // namespace mien

@@ -1,0 +1,17 @@
+#include "mien/core/statistics.hpp"
+
+#include <cmath>
+
+namespace mien {
+
+double sample_sd(const std::vector<double>& values) {
+  if (values.size() < 2) return 0.0;
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= double(values.size());
+  double ss = 0.0;
+  for (double v : values) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / double(values.size() - 1));
+}
+
+}  // namespace mien
