@@ -6,6 +6,7 @@
 
 int main(int argc, char** argv) {
   mien::keep_freed_memory();
+  mien::use_pooled_image_buffers();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

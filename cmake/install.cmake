@@ -10,6 +10,8 @@ install(TARGETS ${mien_libraries} EXPORT mienTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# OpenCV's codecs for the formats other than PNG and JPEG, opened by libmien_core beside it.
+install(TARGETS mien_opencv_codecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(dir libcore libasm libfap libstylize libportrait)
   install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()

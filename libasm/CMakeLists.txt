@@ -35,5 +35,5 @@ target_include_directories(mien_asm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mien_asm
   PUBLIC mien::core opencv_core opencv_imgproc opencv_objdetect Eigen3::Eigen
-  PRIVATE opencv_imgcodecs Ceres::ceres tinyxml2::tinyxml2)
+  PRIVATE Ceres::ceres tinyxml2::tinyxml2)
 target_compile_definitions(mien_asm PRIVATE MIEN_CASCADE_DIR="${MIEN_CASCADE_DIR}")

@@ -5,8 +5,14 @@ add_library(mien_core
   src/digest.cpp
   src/error.cpp
   src/exact_sum.cpp
+  src/exif_orientation.cpp
+  src/image_buffers.cpp
+  src/image_codecs.cpp
   src/image_header.cpp
   src/image_io.cpp
+  src/jpeg_codec.cpp
+  src/opencv_codecs.cpp
+  src/png_codec.cpp
   src/jpeg_check.cpp
   src/parallel.cpp
   src/png_check.cpp
@@ -38,6 +44,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 # zlib inflates a PNG's image data to check it is whole before libpng sees it (png_check.hpp).
 find_package(ZLIB REQUIRED)
+# PNG and JPEG are read and written with libpng and libjpeg (image_codecs.hpp); OpenCV's
+# imgcodecs, for every other format, is a module opened only when such a file is read: linked,
+# it would cost every process 0.16 s of loading its 140 libraries.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+add_library(mien_opencv_codecs MODULE src/opencv_codecs_module.cpp)
+target_link_libraries(mien_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
+target_compile_definitions(mien_core PRIVATE
+  MIEN_CODECS_MODULE_BUILT="$<TARGET_FILE:mien_opencv_codecs>")
+add_dependencies(mien_core mien_opencv_codecs)
 target_link_libraries(mien_core
   PUBLIC opencv_core Eigen3::Eigen Threads::Threads
-  PRIVATE opencv_imgcodecs PkgConfig::YAML ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::YAML ZLIB::ZLIB ${CMAKE_DL_LIBS})

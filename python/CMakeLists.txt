@@ -13,8 +13,7 @@ endif()
 # NO_EXTRAS: without pybind11's link-time optimisation (a minute more per build, for a thin layer).
 pybind11_add_module(mien_python NO_EXTRAS mien_python.cpp)
 set_target_properties(mien_python PROPERTIES OUTPUT_NAME mien)
-target_link_libraries(mien_python PRIVATE mien::portrait mien::fap mien::asm mien::stylize mien::core
-                      opencv_imgcodecs)
+target_link_libraries(mien_python PRIVATE mien::portrait mien::fap mien::asm mien::stylize mien::core)
 set(MIEN_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE PATH
     "where the Python module is installed, relative to the prefix")
 install(TARGETS mien_python LIBRARY DESTINATION ${MIEN_PYTHON_DIR})

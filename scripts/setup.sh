@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake libopencv-dev libopencv-contrib-dev opencv-data libeigen3-dev
   libceres-dev libboost-program-options-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libtinyxml2-dev libyaml-dev zlib1g-dev pkg-config clang lld help2man
+  nlohmann-json3-dev libtinyxml2-dev libyaml-dev zlib1g-dev libpng-dev libjpeg-dev pkg-config clang lld help2man
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib parallel)
 [ "${1:-}" = "--with-browser" ] && packages+=(chromium)
 missing=()

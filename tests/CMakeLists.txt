@@ -18,9 +18,11 @@ function(mien_unit_tests name folder)
   set_tests_properties(unit.${folder} PROPERTIES LABELS unit TIMEOUT 600)
 endfunction()
 
-# zlib: the image tests make PNG files by hand (checksums, compressed image data).
+# zlib and libpng: the image tests make PNG files by hand (checksums, compressed image data, the
+# layouts OpenCV never writes).
 find_package(ZLIB REQUIRED)
-mien_unit_tests(mien_core_tests core mien::core ZLIB::ZLIB)
+find_package(PNG REQUIRED)
+mien_unit_tests(mien_core_tests core mien::core ZLIB::ZLIB PNG::PNG)
 mien_unit_tests(mien_asm_tests asm mien::asm)
 mien_unit_tests(mien_fap_tests fap mien::fap)
 mien_unit_tests(mien_stylize_tests stylize mien::stylize)

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <opencv2/imgcodecs.hpp>
 #include <vector>
 
 #include "jpeg_check.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/image_codecs.hpp"
 #include "mien/core/image_header.hpp"
 #include "png_check.hpp"
 
@@ -69,8 +69,14 @@ cv::Mat read_image(const std::string& path, int flags, std::int64_t max_pixels) 
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot read image: " + std::strerror(errno));
-  const std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)),
-                                 std::istreambuf_iterator<char>());
+  std::vector<uchar> bytes;
+  if (!ec) {  // one read of the size the file has; a pipe or device is read to its end
+    bytes.resize(file_size);
+    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(file_size));
+    bytes.resize(std::size_t(in.gcount()));
+  } else {
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (bytes.empty()) throw FormatError(path + ": not an image: the file is empty");
   const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
   if (jpeg) {
@@ -85,13 +91,12 @@ cv::Mat read_image(const std::string& path, int flags, std::int64_t max_pixels) 
     if (const auto problem = detail::png_problem(bytes.data(), bytes.size()))
       throw FormatError(path + ": corrupt PNG: " + *problem);
   }
-  cv::Mat img;
-  try {
-    img = cv::imdecode(bytes, flags);
-  } catch (const cv::Exception&) {
-    img.release();
+  std::string why;
+  const cv::Mat img = decode_image(bytes.data(), bytes.size(), flags, &why);
+  if (img.empty()) {
+    throw FormatError(path + ": not a readable image (" +
+                      (why.empty() ? "unknown format or truncated" : why) + ")");
   }
-  if (img.empty()) throw FormatError(path + ": not a readable image (unknown format or truncated)");
   check_pixels(path, img.cols, img.rows, max_pixels);
   return img;
 }

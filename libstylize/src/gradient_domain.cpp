@@ -14,6 +14,8 @@ bool is_constant(const cv::Mat& m) {
   return hi - lo <= 1e-12 * std::max(1.0, std::abs(hi));
 }
 
+constexpr int kRowPadding = 16;  // floats after each row of the DCT's buffer (solve_dct)
+
 double value_of(const cv::Mat& m) { return double(m.at<float>(0, 0)); }
 
 // Right-hand side b = w^d d + D_x^T (w^x g^x) + D_y^T (w^y g^y), the normal equations' A f = b.
@@ -102,9 +104,15 @@ cv::Mat solve_dct(const Constraints& c) {
     cv::vconcat(b, flipped, b);
   }
   // Single precision: the transform's relative error (~1e-6) is far below 8-bit output steps.
-  cv::Mat spectrum = b;
-  cv::dct(spectrum, spectrum);  // 2D, or 1D for a single row
+  // Its rows are 16 floats longer than the image's: cv::dct's column pass reads one float per row,
+  // and rows a power of two apart (4 KiB for 1024 px) fall into the same cache sets: 23 ms a
+  // transform of 1024 x 1024, against 8.4 ms padded (2026-12-17, one core).
   const int h = b.rows, w = b.cols;
+  cv::Mat padded(h, w + kRowPadding, CV_32F);
+  cv::Mat spectrum = padded(cv::Rect(0, 0, w, h));
+  b.copyTo(spectrum);
+  b.release();
+  cv::dct(spectrum, spectrum);  // 2D, or 1D for a single row
   std::vector<double> lx(w), ly(h);
   for (int k = 0; k < w; ++k) lx[k] = wx * (2.0 - 2.0 * std::cos(CV_PI * k / w));
   for (int k = 0; k < h; ++k) ly[k] = wy * (2.0 - 2.0 * std::cos(CV_PI * k / h));

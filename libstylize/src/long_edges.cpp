@@ -1,5 +1,6 @@
 #include "mien/stylize/long_edges.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -10,6 +11,51 @@ namespace {
 
 constexpr double kBrightnessBlur = 8.0;  // px: the local brightness of relative strength
 constexpr double kDarkest = 0.15;        // its floor: noise in black hair is not raised beyond 3.3x
+constexpr int kBrightnessScale = 4;      // the brightness is blurred at a quarter of the size
+
+// The bilinear value of `s` at (x, y), the coordinates clamped to the image: the border
+// replicated, as cv::remap's BORDER_REPLICATE.
+inline float sample(const cv::Mat& s, float x, float y) {
+  x = std::min(std::max(x, 0.f), float(s.cols - 1));
+  y = std::min(std::max(y, 0.f), float(s.rows - 1));
+  const int x0 = std::min(int(x), s.cols - 2 < 0 ? 0 : s.cols - 2);
+  const int y0 = std::min(int(y), s.rows - 2 < 0 ? 0 : s.rows - 2);
+  const int x1 = std::min(x0 + 1, s.cols - 1), y1 = std::min(y0 + 1, s.rows - 1);
+  const float fx = x - float(x0), fy = y - float(y0);
+  const float* r0 = s.ptr<float>(y0);
+  const float* r1 = s.ptr<float>(y1);
+  const float top = r0[x0] + fx * (r0[x1] - r0[x0]);
+  const float bottom = r1[x0] + fx * (r1[x1] - r1[x0]);
+  return top + fy * (bottom - top);
+}
+
+// sample() where (x, y) is known to lie at least a pixel inside the image.
+inline float sample_inside(const cv::Mat& s, float x, float y) {
+  const int x0 = int(x), y0 = int(y);
+  const float fx = x - float(x0), fy = y - float(y0);
+  const float* r0 = s.ptr<float>(y0) + x0;
+  const float* r1 = s.ptr<float>(y0 + 1) + x0;
+  const float top = r0[0] + fx * (r0[1] - r0[0]);
+  const float bottom = r1[0] + fx * (r1[1] - r1[0]);
+  return top + fy * (bottom - top);
+}
+
+// The local brightness: `u` blurred with a Gaussian of kBrightnessBlur px, computed on a copy a
+// quarter the size (area-averaged, blurred by a quarter of the sigma, enlarged bilinearly): the
+// blur is smooth at that scale, and a 49-tap kernel over every pixel cost a fifth of the filter.
+cv::Mat local_brightness(const cv::Mat& u) {
+  const int k = kBrightnessScale;
+  if (u.cols < 4 * k || u.rows < 4 * k) {
+    cv::Mat b;
+    cv::GaussianBlur(u, b, cv::Size(), kBrightnessBlur);
+    return b;
+  }
+  cv::Mat small, blurred, b;
+  cv::resize(u, small, cv::Size((u.cols + k - 1) / k, (u.rows + k - 1) / k), 0, 0, cv::INTER_AREA);
+  cv::GaussianBlur(small, blurred, cv::Size(), kBrightnessBlur / k);
+  cv::resize(blurred, b, u.size(), 0, 0, cv::INTER_LINEAR);
+  return b;
+}
 
 }  // namespace
 
@@ -31,62 +77,88 @@ LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& o) 
   } else {
     u = luminance;
   }
+  const int h = u.rows, w = u.cols;
   cv::Mat gx, gy;
   // Sobel / 8: the derivative per pixel.
   cv::Sobel(u, gx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
   cv::Sobel(u, gy, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REPLICATE);
-  LongEdges e;
-  cv::magnitude(gx, gy, e.magnitude);
-  // Orientation from the smoothed structure tensor: stable where the gradient is noisy.
+  cv::Mat magnitude;
+  cv::magnitude(gx, gy, magnitude);
+  // The structure tensor, smoothed: its orientation is stable where the gradient is noisy.
   cv::Mat jxx = gx.mul(gx), jxy = gx.mul(gy), jyy = gy.mul(gy);
+  gx.release();
+  gy.release();
   for (cv::Mat* m : {&jxx, &jxy, &jyy}) cv::GaussianBlur(*m, *m, cv::Size(), o.tensor_sigma);
-  cv::Mat two_theta;
-  cv::phase(jxx - jyy, 2 * jxy, two_theta);  // [0, 2 pi)
-  e.orientation = 0.5 * two_theta;
 
-  // Length: average the magnitude along the tangent (perpendicular to e^o) with doubling steps,
-  // 3-tap averages at +-1, +-2, +-4, ... px: about 2^passes px each way.
-  const int h = u.rows, w = u.cols;
-  cv::Mat tx(u.size(), CV_32F), ty(u.size(), CV_32F);
+  // Its doubled angle 2 e^o = atan2(2 jxy, jxx - jyy) as a unit vector gives cos^2 e^o =
+  // (1 + cos 2e^o) / 2 and the tangent (-sin e^o, cos e^o) by the half-angle formulas, with
+  // e^o in [0, pi) (so sin e^o >= 0, and cos e^o < 0 exactly where 2e^o passes pi). Written over
+  // the tensor's own buffers: cos^2 into jyy, the tangent into jxx and jxy.
+  LongEdges e;
   for (int y = 0; y < h; ++y) {
-    const float* th = e.orientation.ptr<float>(y);
-    float* a = tx.ptr<float>(y);
-    float* b = ty.ptr<float>(y);
+    float* txx = jxx.ptr<float>(y);
+    float* txy = jxy.ptr<float>(y);
+    float* tyy = jyy.ptr<float>(y);
     for (int x = 0; x < w; ++x) {
-      a[x] = -std::sin(th[x]);
-      b[x] = std::cos(th[x]);
+      const float a = txx[x] - tyy[x], b = 2 * txy[x];
+      const float r = std::sqrt(a * a + b * b);
+      const float c2 = r > 0 ? a / r : 1.f;  // no gradient: e^o = 0, as atan2(0, 0)
+      const float cs = std::min(1.f, std::max(0.f, 0.5f * (1 + c2)));
+      txx[x] = -std::sqrt(1 - cs);
+      txy[x] = b < 0 ? -std::sqrt(cs) : std::sqrt(cs);
+      tyy[x] = cs;
     }
   }
-  cv::Mat s = e.magnitude.clone();
-  cv::Mat fwd_x(u.size(), CV_32F), fwd_y(u.size(), CV_32F), back_x(u.size(), CV_32F),
-      back_y(u.size(), CV_32F), ahead, behind;
+  e.cos_squared = jyy;
+  const cv::Mat& tangent_x = jxx;
+  const cv::Mat& tangent_y = jxy;
+
+  // Length: average the magnitude along the tangent with doubling steps, 3-tap averages at +-1,
+  // +-2, +-4, ... px: about 2^passes px each way.
+  cv::Mat s = magnitude.clone(), next(u.size(), CV_32F);
   for (int pass = 0; pass < o.length_passes; ++pass) {
     const float step = float(1 << pass);
+    // Pixels farther than step + 1 from the border sample within the image: no clamping.
+    const int margin = int(step) + 1;
     for (int y = 0; y < h; ++y) {
-      const float* a = tx.ptr<float>(y);
-      const float* b = ty.ptr<float>(y);
-      float *fx = fwd_x.ptr<float>(y), *fy = fwd_y.ptr<float>(y), *bx = back_x.ptr<float>(y),
-            *by = back_y.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        fx[x] = x + step * a[x];
-        fy[x] = y + step * b[x];
-        bx[x] = x - step * a[x];
-        by[x] = y - step * b[x];
+      const float* a = tangent_x.ptr<float>(y);
+      const float* b = tangent_y.ptr<float>(y);
+      const float* own = s.ptr<float>(y);
+      float* out = next.ptr<float>(y);
+      const bool inner_row = y >= margin && y < h - margin - 1;
+      const int inner_begin = inner_row ? std::min(margin, w) : w;
+      const int inner_end = inner_row ? std::max(inner_begin, w - margin - 1) : w;
+      auto edge_pixel = [&](int x) {
+        const float dx = step * a[x], dy = step * b[x];
+        const float ahead = sample(s, float(x) + dx, float(y) + dy);
+        const float behind = sample(s, float(x) - dx, float(y) - dy);
+        out[x] = (own[x] + ahead + behind) * (1.f / 3);
+      };
+      for (int x = 0; x < inner_begin; ++x) edge_pixel(x);
+      for (int x = inner_begin; x < inner_end; ++x) {
+        const float dx = step * a[x], dy = step * b[x];
+        const float ahead = sample_inside(s, float(x) + dx, float(y) + dy);
+        const float behind = sample_inside(s, float(x) - dx, float(y) - dy);
+        out[x] = (own[x] + ahead + behind) * (1.f / 3);
       }
+      for (int x = inner_end; x < w; ++x) edge_pixel(x);
     }
-    cv::remap(s, ahead, fwd_x, fwd_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    cv::remap(s, behind, back_x, back_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    s = (s + ahead + behind) * (1.0 / 3.0);
+    std::swap(s, next);
   }
   // e': the geometric mean of the pixel's own magnitude and the mean along its edge, so that a
   // pixel on a long edge keeps its strength, a short strong edge (an eye, a nostril) keeps part of
   // it, and short weak texture edges fade.
-  cv::sqrt(e.magnitude.mul(s), e.strength);
-  if (o.relative) {
-    cv::Mat brightness;
-    cv::GaussianBlur(u, brightness, cv::Size(), kBrightnessBlur);
-    cv::max(brightness, kDarkest, brightness);
-    cv::divide(e.strength, brightness, e.strength, 0.5);
+  e.strength = s;
+  const bool relative = o.relative;
+  const cv::Mat brightness = relative ? local_brightness(u) : cv::Mat();
+  for (int y = 0; y < h; ++y) {
+    const float* m = magnitude.ptr<float>(y);
+    const float* light = relative ? brightness.ptr<float>(y) : nullptr;
+    float* st = e.strength.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const float v = std::sqrt(m[x] * st[x]);
+      st[x] = relative ? 0.5f * v / std::max(light[x], float(kDarkest)) : v;
+    }
   }
   return e;
 }

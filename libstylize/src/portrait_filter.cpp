@@ -21,8 +21,50 @@ void guard_local_range(cv::Mat& solved, const cv::Mat& input, int radius, float 
   cv::Mat local_max, local_min;
   cv::dilate(input, local_max, window, {-1, -1}, 1, cv::BORDER_REPLICATE);
   cv::erode(input, local_min, window, {-1, -1}, 1, cv::BORDER_REPLICATE);
-  cv::min(solved, local_max + tolerance, solved);
-  cv::max(solved, local_min - tolerance, solved);
+  for (int y = 0; y < solved.rows; ++y) {
+    float* v = solved.ptr<float>(y);
+    const float* hi = local_max.ptr<float>(y);
+    const float* lo = local_min.ptr<float>(y);
+    for (int x = 0; x < solved.cols; ++x)
+      v[x] = std::max(std::min(v[x], hi[x] + tolerance), lo[x] - tolerance);
+  }
+}
+
+// Rec. 601 luma and chroma as cv::cvtColor's COLOR_BGR2YCrCb of a float image in [0, 1]
+// (modules/imgproc colour conversion: Cr = (R - Y) 0.713 + 0.5, Cb = (B - Y) 0.564 + 0.5), and
+// back.
+constexpr float kYr = 0.299f, kYg = 0.587f, kYb = 0.114f, kCr = 0.713f, kCb = 0.564f;
+constexpr float kRcr = 1.403f, kGcr = -0.714f, kGcb = -0.344f, kBcb = 1.773f;
+
+cv::Mat luma_601(const cv::Mat& bgr) {
+  cv::Mat y(bgr.size(), CV_32F);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const uchar* p = bgr.ptr<uchar>(r);
+    float* out = y.ptr<float>(r);
+    for (int x = 0; x < bgr.cols; ++x, p += 3)
+      out[x] = (kYb * p[0] + kYg * p[1] + kYr * p[2]) * (1.f / 255);
+  }
+  return y;
+}
+
+// The 8-bit BGR image with the luma `filtered` and the chroma of `bgr`: the chroma is computed
+// again per pixel rather than kept in two float planes (8 MB a megapixel, touched once).
+cv::Mat with_luma(const cv::Mat& bgr, const cv::Mat& filtered) {
+  cv::Mat out(bgr.size(), CV_8UC3);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const uchar* p = bgr.ptr<uchar>(r);
+    const float* fy = filtered.ptr<float>(r);
+    uchar* q = out.ptr<uchar>(r);
+    for (int x = 0; x < bgr.cols; ++x, p += 3, q += 3) {
+      const float b = p[0] * (1.f / 255), g = p[1] * (1.f / 255), red = p[2] * (1.f / 255);
+      const float y = kYb * b + kYg * g + kYr * red;
+      const float cr = (red - y) * kCr, cb = (b - y) * kCb;
+      q[0] = cv::saturate_cast<uchar>((fy[x] + kBcb * cb) * 255.f);
+      q[1] = cv::saturate_cast<uchar>((fy[x] + kGcr * cr + kGcb * cb) * 255.f);
+      q[2] = cv::saturate_cast<uchar>((fy[x] + kRcr * cr) * 255.f);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -68,15 +110,14 @@ Constraints portrait_constraints(const cv::Mat& u, const LongEdges& e, const Por
   forward_differences(u, c.gx, c.gy);
   const float inv = float(1.0 / (2.0 * o.sigma * o.sigma));
   for (int y = 0; y < u.rows; ++y) {
-    const float* th = e.orientation.ptr<float>(y);
+    const float* cs = e.cos_squared.ptr<float>(y);
     const float* s = e.strength.ptr<float>(y);
     float* gx = c.gx.ptr<float>(y);
     float* gy = c.gy.ptr<float>(y);
     for (int x = 0; x < u.cols; ++x) {
       const float n = float(o.c2) * (1.f - std::exp(-s[x] * s[x] * inv));
-      const float cs = std::cos(th[x]);
-      gx[x] *= cs * cs * n;
-      gy[x] *= (1.f - cs * cs) * n;
+      gx[x] *= cs[x] * n;
+      gy[x] *= (1.f - cs[x]) * n;
     }
   }
   return c;
@@ -90,18 +131,29 @@ PortraitResult stylize(const cv::Mat& image, const PortraitOptions& options) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
     throw InvalidArgument("stylize: the image must be 8-bit grey or BGR");
   PortraitResult r;
+  const bool colour = image.channels() == 3;
+  if (colour && o.colour == ColourMode::kLuminance) {
+    // Luma and chroma (YCrCb, Rec. 601): linear, so no per-process table set-up as for L*a*b*.
+    // Only the luma is filtered; the chroma is the input's, recombined pixel by pixel.
+    const cv::Mat luminance = luma_601(image);
+    cv::Mat filtered =
+        solve(portrait_constraints(luminance, detect_long_edges(luminance, o.edges), o), o.solver,
+              &r.solve);
+    if (o.halo_radius > 0) guard_local_range(filtered, luminance, o.halo_radius, kHaloTolerance);
+    if (o.grey) {
+      cv::Mat grey;
+      filtered.convertTo(grey, CV_8U, 255.0);
+      cv::cvtColor(grey, r.image, cv::COLOR_GRAY2BGR);
+    } else {
+      r.image = with_luma(image, filtered);
+    }
+    return r;
+  }
   cv::Mat f;
   image.convertTo(f, CV_32F, 1.0 / 255);
   std::vector<cv::Mat> channels;
   cv::Mat luminance;
-  const bool colour = image.channels() == 3;
-  if (colour && o.colour == ColourMode::kLuminance) {
-    // Luma and chroma (YCrCb, Rec. 601): linear, so no per-process table set-up as for L*a*b*.
-    cv::Mat ycc;
-    cv::cvtColor(f, ycc, cv::COLOR_BGR2YCrCb);
-    cv::split(ycc, channels);
-    luminance = channels[0];
-  } else if (colour) {
+  if (colour) {
     cv::split(f, channels);
     cv::cvtColor(f, luminance, cv::COLOR_BGR2GRAY);
   } else {
@@ -109,27 +161,18 @@ PortraitResult stylize(const cv::Mat& image, const PortraitOptions& options) {
     luminance = f;
   }
   const LongEdges edges = detect_long_edges(luminance, o.edges);
-  const size_t solved = colour && o.colour == ColourMode::kLuminance ? 1 : channels.size();
-  std::vector<cv::Mat> out(channels.begin(), channels.begin() + solved);
-  for (size_t k = 0; k < solved; ++k) {
-    out[k] = solve(portrait_constraints(channels[k], edges, o), o.solver, &r.solve);
-  }
-  for (size_t k = 0; k < solved; ++k) {
-    if (o.halo_radius > 0) guard_local_range(out[k], channels[k], o.halo_radius, kHaloTolerance);
-    channels[k] = out[k];  // within [0, 1] up to the tolerance: the 8-bit conversion clips
+  for (auto& channel : channels) {
+    cv::Mat out = solve(portrait_constraints(channel, edges, o), o.solver, &r.solve);
+    if (o.halo_radius > 0) guard_local_range(out, channel, o.halo_radius, kHaloTolerance);
+    channel = out;  // within [0, 1] up to the tolerance: the 8-bit conversion clips
   }
   cv::Mat merged;
   if (colour && o.grey) {
-    // The filtered luma (luminance mode) or the filtered channels' luma, in every channel.
-    cv::Mat y = channels[0];
-    if (o.colour != ColourMode::kLuminance) {
-      cv::merge(channels, merged);
-      cv::cvtColor(merged, y, cv::COLOR_BGR2GRAY);
-    }
-    cv::merge(std::vector<cv::Mat>{y, y, y}, merged);
-  } else if (colour && o.colour == ColourMode::kLuminance) {
+    // The filtered channels' luma, in every channel.
+    cv::Mat y;
     cv::merge(channels, merged);
-    cv::cvtColor(merged, merged, cv::COLOR_YCrCb2BGR);
+    cv::cvtColor(merged, y, cv::COLOR_BGR2GRAY);
+    cv::merge(std::vector<cv::Mat>{y, y, y}, merged);
   } else {
     cv::merge(channels, merged);
   }

@@ -6,7 +6,6 @@
 #include <boost/program_options.hpp>
 #include <optional>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "mien/core/error.hpp"
@@ -14,21 +13,10 @@
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/mu.hpp"
 #include "mien/shape/fit.hpp"
-#include "mien/stylize/portrait_filter.hpp"
+#include "option_defaults.hpp"
+#include "portrait_options.hpp"
 
 namespace mien::cli {
-
-namespace po = boost::program_options;
-
-// po::value(target) with the target's current value as its default, printed as written.
-template <typename T>
-po::typed_value<T>* defaulted(T* target) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return po::value(target)->default_value(*target, format_number(double(*target)));
-  } else {
-    return po::value(target)->default_value(*target);
-  }
-}
 
 // A comma-separated list of expression names, normalised (expression_set.hpp); empty items are
 // dropped.
@@ -42,21 +30,6 @@ struct FitOptionGroup {
   const shape::FitOptions& resolve();  // parses the names and validates
 };
 void add_fit_options(po::options_description& desc, FitOptionGroup& group);
-
-// --c1, --c2, --sigma, --solver, --colour; with `all`, also --length-passes, --tolerance and
-// --max-iterations of the solver.
-// --style picks c1, c2, sigma (and grey) together; --c1, --c2, --sigma given override its values.
-struct PortraitOptionGroup {
-  stylize::PortraitOptions portrait;
-  std::string style = stylize::to_string(stylize::PortraitStyle::kPortrait),
-              solver = stylize::to_string(portrait.solver.kind),
-              colour = stylize::to_string(portrait.colour);
-  std::optional<double> c1, c2, sigma;
-  const stylize::PortraitOptions& resolve();
-  // The names of the group's options given on the command line (for contradictions).
-  std::vector<std::string> given(const po::variables_map& vm) const;
-};
-void add_portrait_options(po::options_description& desc, PortraitOptionGroup& group, bool all);
 
 // --mu LIST | --mu-x LIST --mu-y LIST (eq 8): one rule for every tool.
 struct MuOptionGroup {

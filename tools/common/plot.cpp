@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/core/image_codecs.hpp"
 #include "mien/core/xml_text.hpp"
 
 namespace mien::cli {
@@ -214,11 +214,9 @@ void write_plot(const std::string& png_path, const std::vector<Curve>& curves,
 }
 
 void write_png(const std::string& path, const cv::Mat& image) {
-  std::vector<uchar> buf;
   // zlib level 1: a third of the default's time for files about a tenth larger.
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 1};
-  if (!cv::imencode(".png", image, buf, params)) throw IoError(path + ": cannot encode PNG");
-  write_text_atomically(path, std::string(buf.begin(), buf.end()));
+  const std::vector<std::uint8_t> bytes = encode_png(image, 1);
+  write_text_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
 namespace {
@@ -238,10 +236,8 @@ void check_image_path(const std::string& path) { image_extension(path); }
 
 void write_image(const std::string& path, const cv::Mat& image) {
   if (image_extension(path) == ".png") return write_png(path, image);
-  std::vector<uchar> buf;
-  if (!cv::imencode(".jpg", image, buf, {cv::IMWRITE_JPEG_QUALITY, 88}))
-    throw IoError(path + ": cannot encode JPEG");
-  write_text_atomically(path, std::string(buf.begin(), buf.end()));
+  const std::vector<std::uint8_t> bytes = encode_jpeg(image, 88);
+  write_text_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace mien::cli

@@ -5,8 +5,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../common/cli.hpp"
-#include "../common/option_groups.hpp"
 #include "../common/plot.hpp"
+#include "../common/portrait_options.hpp"
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/stylize/portrait_filter.hpp"

@@ -76,9 +76,7 @@ TEST(LongEdges, StrengthGrowsWithEdgeLength) {
   cv::minMaxLoc(e.strength(cv::Rect(65, 47, 10, 1)), nullptr, &short_max);
   EXPECT_GT(long_max, 1.5 * short_max);
   // The orientation across the long edge is horizontal (gradient along x).
-  const float th = e.orientation.at<float>(50, 20);
-  EXPECT_LT(std::abs(std::cos(th)), 1.01f);
-  EXPECT_GT(std::abs(std::cos(th)), 0.99f);
+  EXPECT_NEAR(e.cos_squared.at<float>(50, 20), 1.0f, 0.01f);
 }
 
 TEST(PortraitFilter, OptionsAreChecked) {

@@ -17,4 +17,9 @@ inline void keep_freed_memory() {
 #endif
 }
 
+// cv::Mat buffers of 1 MiB and more from 2 MiB pages (transparent huge pages, madvise), kept
+// for reuse after release (up to 1 GiB idle): a fresh megapixel image then costs one page fault
+// instead of a thousand. Smaller buffers are cv::fastMalloc's. Sets cv::Mat's default allocator.
+void use_pooled_image_buffers();
+
 }  // namespace mien

@@ -21,9 +21,11 @@ struct LongEdgeOptions {
 };
 
 struct LongEdges {
-  cv::Mat orientation;  // e^o: direction of the gradient across the edge, radians (CV_32F)
-  cv::Mat magnitude;    // |grad u| per pixel, in the luminance's units per px (CV_32F)
-  // e': sqrt(magnitude * the mean magnitude along the edge's tangent through the pixel), CV_32F.
+  // cos^2(e^o), e^o the direction of the gradient across the edge (CV_32F): what eq 14 uses
+  // (sin^2 = 1 - cos^2), taken straight from the structure tensor's doubled angle, with no
+  // trigonometry per pixel.
+  cv::Mat cos_squared;
+  // e': sqrt(|grad u| * the mean |grad u| along the edge's tangent through the pixel), CV_32F.
   cv::Mat strength;
 };
 
