@@ -59,4 +59,16 @@ check "moved prefix" 0 "$work/moved/share/mien/models/asm_helen68.yml" -- "$work
 check "moved tool fits the sample" 0 "" -- "$work/moved/bin/mien-asm-fit" --out "$work/fit" -q \
   "$src/data/samples/astronaut.png"
 expect_file "$work/fit/astronaut.pts"
+# A BMP goes to OpenCV's codecs through the module installed beside libmien_core (LD_DEBUG names
+# what the loader opens: the moved prefix's module, not the build tree's).
+/usr/bin/python3 -c 'import sys, zlib, struct
+w, h = 4, 2
+rows = b"".join(bytes([10, 20, 30] * w) + b"\0" * ((4 - 3 * w % 4) % 4) for _ in range(h))
+head = struct.pack("<2sIHHI", b"BM", 54 + len(rows), 0, 0, 54)
+info = struct.pack("<IiiHHIIiiII", 40, w, h, 1, 24, 0, len(rows), 2835, 2835, 0, 0)
+open(sys.argv[1], "wb").write(head + info + rows)' "$work/small.bmp"
+check "installed module reads a BMP" 0 "$work/moved/" -- sh -c \
+  "LD_DEBUG=files '$work/moved/bin/mien-stylize' -q '$work/small.bmp' '$work/small.png' 2>&1 |
+   grep 'calling init: .*libmien_opencv_codecs'"
+expect_file "$work/small.png"
 finish
