@@ -67,7 +67,7 @@ void write_cascade(cv::FileStorage& fs, const Cascade& c) {
      << "[";
   for (const CascadeStage& st : c.stages) {
     fs << "{"
-       << "cell" << st.cell;
+       << "cell" << st.cell << "grid" << st.grid;
     write_matrix(fs, "map", st.map.cast<double>(), true);
     fs << "}";
   }
@@ -93,16 +93,25 @@ Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::stri
   if (!stages.isSeq() || stages.size() < 1 || stages.size() > 10)
     throw FormatError(path + ": key 'cascade.stages' must hold 1 to 10 stages");
   o.cell_px.clear();
+  o.grid.clear();
   for (int s = 0; s < int(stages.size()); ++s) {
     const Reader sr(stages[s], path);
     CascadeStage st;
     st.cell = sr.integer("cell");
+    // Models before 2026-12-17 state no grid: theirs is 2 x 2.
+    st.grid = stages[s]["grid"].empty() ? kCascadeCells : sr.integer("grid");
+    if (st.grid < 1 || st.grid > 6) {
+      throw FormatError(path + ": key 'grid' out of range: " + std::to_string(st.grid) +
+                        " (1..6; in cascade.stages[" + std::to_string(s) + "])");
+    }
     try {
-      st.map = sr.matrix("map", n * kCascadePointFeatures + 1, int(c.basis.cols())).cast<float>();
+      st.map = sr.matrix("map", n * cascade_point_features(st.grid) + 1, int(c.basis.cols()))
+                   .cast<float>();
     } catch (const FormatError& e) {
       throw FormatError(std::string(e.what()) + " (in cascade.stages[" + std::to_string(s) + "])");
     }
     o.cell_px.push_back(st.cell);
+    o.grid.push_back(st.grid);
     c.stages.push_back(std::move(st));
   }
   o.stages = int(c.stages.size());

@@ -16,6 +16,8 @@ void CascadeOptions::validate() const {
   check(face_rms_px >= 10.0 && face_rms_px <= 500.0, w, "face_rms_px", face_rms_px, "10..500");
   check(!cell_px.empty(), w, "cell_px", 0, "at least one cell size");
   for (int c : cell_px) check(c >= 2 && c <= 64, w, "cell_px", c, "2..64");
+  check(!grid.empty(), w, "grid", 0, "at least one grid");
+  for (int g : grid) check(g >= 1 && g <= 6, w, "grid", g, "1..6");
   check(starts >= 1 && starts <= 100, w, "starts", starts, "1..100");
   check(jitter_shift >= 0 && jitter_shift <= 0.5, w, "jitter_shift", jitter_shift, "0..0.5");
   check(jitter_scale >= 0 && jitter_scale <= 0.5, w, "jitter_scale", jitter_scale, "0..0.5");
@@ -24,35 +26,38 @@ void CascadeOptions::validate() const {
         "(0, 1000]");
 }
 
-void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out) {
+void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out, int grid) {
   const int cell = f.cell, w = f.cells.cols / kHogBins, h = f.cells.rows;
-  out.resize(working.size() * kCascadePointFeatures);
+  const int per_point = cascade_point_features(grid), half = grid * cell / 2;
+  out.resize(working.size() * per_point);
   for (int p = 0; p < working.size(); ++p) {
-    float* o = out.data() + p * kCascadePointFeatures;
+    float* o = out.data() + p * per_point;
     // A point far outside the frame (or not finite) reads empty cells, without an overflowing cast.
     const bool near = std::fabs(working.x(p)) < 1e6 && std::fabs(working.y(p)) < 1e6;
-    const int x0 = near ? int(std::lround(working.x(p))) - cell : -4 * w;
-    const int y0 = near ? int(std::lround(working.y(p))) - cell : -4 * h;
-    for (int cy = 0; cy < kCascadeCells; ++cy)
-      for (int cx = 0; cx < kCascadeCells; ++cx, o += kHogBins) {
+    const int x0 = near ? int(std::lround(working.x(p))) - half : -4 * w;
+    const int y0 = near ? int(std::lround(working.y(p))) - half : -4 * h;
+    for (int cy = 0; cy < grid; ++cy)
+      for (int cx = 0; cx < grid; ++cx, o += kHogBins) {
         const int xa = x0 + cx * cell, ya = y0 + cy * cell;
         const bool in = xa >= 0 && xa < w && ya >= 0 && ya < h;
         const float* v = in ? f.cells.ptr<float>(ya) + xa * kHogBins : nullptr;
         for (int b = 0; b < kHogBins; ++b) o[b] = in ? v[b] : 0.f;
       }
-    detail::sift_normalise(out.data() + p * kCascadePointFeatures, kCascadePointFeatures);
+    detail::sift_normalise(out.data() + p * per_point, per_point);
   }
 }
 
 namespace {
 
-// The top-left pixel of cell (cx, cy) of point p, as cascade_features places it; false when it is
-// outside the w x h frame (the cell reads as empty) or the point is far off or not finite.
-bool cell_origin(const Shape& working, int p, int cx, int cy, int cell, int w, int h, int& xa,
-                 int& ya) {
+// The top-left pixel of cell (cx, cy) of point p's grid x grid cells, centred on the point (for
+// grid 2 as cascade_features places them); false when it is outside the w x h frame (the cell
+// reads as empty) or the point is far off or not finite.
+bool cell_origin(const Shape& working, int p, int cx, int cy, int cell, int grid, int w, int h,
+                 int& xa, int& ya) {
   if (!(std::fabs(working.x(p)) < 1e6 && std::fabs(working.y(p)) < 1e6)) return false;
-  xa = int(std::lround(working.x(p))) - cell + cx * cell;
-  ya = int(std::lround(working.y(p))) - cell + cy * cell;
+  const int half = grid * cell / 2;
+  xa = int(std::lround(working.x(p))) - half + cx * cell;
+  ya = int(std::lround(working.y(p))) - half + cy * cell;
   return xa >= 0 && xa < w && ya >= 0 && ya < h;
 }
 
@@ -63,18 +68,18 @@ bool cell_origin(const Shape& working, int p, int cx, int cy, int cell, int w, i
 // where prepare_hog filters every pixel of the frame for every cell position (61% of a cascade
 // fit before, by callgrind; a fit now takes 0.28 of the instructions, 2026-12-17). The Sobel
 // filter of the covered region reads its neighbours in the frame, as on the whole frame.
-void frame_cascade_features(const cv::Mat& frame, int cell, const Shape& working,
+void frame_cascade_features(const cv::Mat& frame, int cell, int grid, const Shape& working,
                             Eigen::VectorXf& out) {
-  const int w = frame.cols, h = frame.rows;
+  const int w = frame.cols, h = frame.rows, per_point = cascade_point_features(grid);
   int x0 = w, y0 = h, x1 = 0, y1 = 0, xa = 0, ya = 0;
   for (int p = 0; p < working.size(); ++p)
-    for (int cy = 0; cy < kCascadeCells; ++cy)
-      for (int cx = 0; cx < kCascadeCells; ++cx)
-        if (cell_origin(working, p, cx, cy, cell, w, h, xa, ya)) {
+    for (int cy = 0; cy < grid; ++cy)
+      for (int cx = 0; cx < grid; ++cx)
+        if (cell_origin(working, p, cx, cy, cell, grid, w, h, xa, ya)) {
           x0 = std::min(x0, xa), y0 = std::min(y0, ya);
           x1 = std::max(x1, std::min(xa + cell, w)), y1 = std::max(y1, std::min(ya + cell, h));
         }
-  out.setZero(working.size() * kCascadePointFeatures);
+  out.setZero(working.size() * per_point);
   cv::Mat binned;
   if (x1 > x0) {
     FeatureImage g;
@@ -83,10 +88,10 @@ void frame_cascade_features(const cv::Mat& frame, int cell, const Shape& working
   }
   double sum[kHogBins];
   for (int p = 0; p < working.size(); ++p) {
-    float* o = out.data() + p * kCascadePointFeatures;
-    for (int cy = 0; cy < kCascadeCells; ++cy)
-      for (int cx = 0; cx < kCascadeCells; ++cx, o += kHogBins) {
-        if (!cell_origin(working, p, cx, cy, cell, w, h, xa, ya)) continue;
+    float* o = out.data() + p * per_point;
+    for (int cy = 0; cy < grid; ++cy)
+      for (int cx = 0; cx < grid; ++cx, o += kHogBins) {
+        if (!cell_origin(working, p, cx, cy, cell, grid, w, h, xa, ya)) continue;
         std::fill(sum, sum + kHogBins, 0.0);
         for (int y = ya; y < std::min(ya + cell, h); ++y) {
           const float* row = binned.ptr<float>(y - y0);
@@ -97,21 +102,21 @@ void frame_cascade_features(const cv::Mat& frame, int cell, const Shape& working
         }
         for (int b = 0; b < kHogBins; ++b) o[b] = float(sum[b]);
       }
-    detail::sift_normalise(out.data() + p * kCascadePointFeatures, kCascadePointFeatures);
+    detail::sift_normalise(out.data() + p * per_point, per_point);
   }
 }
 
 namespace detail {
 
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
-                       const Shape& estimate, int cell) {
+                       const Shape& estimate, int cell, int grid) {
   const double roll = model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
   const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll);
   StageInput in;
   in.to_frame = frame.to_frame;
   in.working = frame.to_working(estimate);
   Eigen::VectorXf features;
-  frame_cascade_features(frame.image, hog_cell_size(2 * cell), in.working, features);
+  frame_cascade_features(frame.image, hog_cell_size(2 * cell), grid, in.working, features);
   in.features.resize(features.size() + 1);
   in.features << features, 1.f;
   return in;
@@ -147,8 +152,8 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
   if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
   Shape estimate = start;
   for (const CascadeStage& stage : model.cascade.stages) {
-    const detail::StageInput in =
-        detail::stage_input(model, model.cascade.options.face_rms_px, gray, estimate, stage.cell);
+    const detail::StageInput in = detail::stage_input(model, model.cascade.options.face_rms_px,
+                                                      gray, estimate, stage.cell, stage.grid);
     const Eigen::VectorXf coefficients = stage.map.transpose() * in.features;
     estimate = detail::apply_update(model, model.cascade.basis, in, coefficients);
   }

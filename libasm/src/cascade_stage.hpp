@@ -14,10 +14,10 @@ struct StageInput {
   Eigen::VectorXf features;  // cascade_features, then 1 (the bias)
 };
 
-// The estimate's frame (upright, the face's RMS radius face_rms_px) and its features with cells
-// of `cell` pixels.
+// The estimate's frame (upright, the face's RMS radius face_rms_px) and its features with
+// grid x grid cells of `cell` pixels around each point.
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
-                       const Shape& estimate, int cell);
+                       const Shape& estimate, int cell, int grid);
 
 // The estimate moved by basis * coefficients in its working frame, back in the image, projected
 // onto the shape model within its three-sigma bounds.

@@ -2,8 +2,10 @@
 // training face, then stage by stage the features at the current estimates, the ridge regression
 // of the true update on them, and every estimate moved by the learned stage.
 #include <Eigen/Cholesky>
+#include <cstdint>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
+#include <vector>
 
 #include "cascade_stage.hpp"
 #include "mien/core/error.hpp"
@@ -59,16 +61,33 @@ Shape perturbed_start(const AsmModel& model, const Shape& truth, const CascadeOp
   return jitter.apply(mean);
 }
 
+// Row blocks of X whose X^T X are summed in this order whatever the number of threads, so that a
+// model does not depend on it.
+constexpr int kGramBlocks = 4;
+
 // The ridge solution W of min |X W - Y|^2 + lambda |W without its bias row|^2, lambda =
-// `regularisation` times the mean diagonal of X^T X (the features' mean square).
-Eigen::MatrixXf ridge(const Eigen::MatrixXf& x, const Eigen::MatrixXf& y, double regularisation) {
-  const Eigen::MatrixXd xd = x.cast<double>();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(x.cols(), x.cols());
-  a.selfadjointView<Eigen::Lower>().rankUpdate(xd.transpose());
-  const int features = int(x.cols()) - 1;
+// `regularisation` times the mean diagonal of X^T X (the features' mean square). X^T X (most of
+// the time: 5e11 multiply-adds for 4 x 4 grids) is summed from row blocks on `threads`.
+Eigen::MatrixXf ridge(const Eigen::MatrixXf& x, const Eigen::MatrixXf& y, double regularisation,
+                      int threads) {
+  const int d = int(x.cols()), rows = int(x.rows());
+  std::vector<Eigen::MatrixXd> gram(kGramBlocks);
+  parallel_for(kGramBlocks, threads, [&](int k) {
+    const int begin = int(std::int64_t(rows) * k / kGramBlocks);
+    const int end = int(std::int64_t(rows) * (k + 1) / kGramBlocks);
+    const Eigen::MatrixXd block = x.middleRows(begin, end - begin).cast<double>();
+    gram[k] = Eigen::MatrixXd::Zero(d, d);
+    gram[k].selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
+  });
+  Eigen::MatrixXd a = std::move(gram[0]);
+  for (int k = 1; k < kGramBlocks; ++k) {
+    a.triangularView<Eigen::Lower>() += gram[k];
+    gram[k] = Eigen::MatrixXd();
+  }
+  const int features = d - 1;
   const double lambda = regularisation * a.diagonal().head(features).mean();
   a.diagonal().head(features).array() += lambda;
-  const Eigen::MatrixXd rhs = xd.transpose() * y.cast<double>();
+  const Eigen::MatrixXd rhs = x.cast<double>().transpose() * y.cast<double>();
   return a.selfadjointView<Eigen::Lower>().llt().solve(rhs).cast<float>();
 }
 
@@ -92,15 +111,15 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     std::mt19937 rng(options.seed * 1000003u + unsigned(i));
     estimates[i] = perturbed_start(model, faces[i / options.starts].truth, options, rng);
   }
-  const int d = model.n_points() * kCascadePointFeatures + 1;
   for (int s = 0; s < options.stages; ++s) {
-    const int cell = options.cell(s);
+    const int cell = options.cell(s), grid = options.grid_of(s);
+    const int d = model.n_points() * cascade_point_features(grid) + 1;
     Eigen::MatrixXf x(n, d), y(n, q);
     std::vector<detail::StageInput> inputs(n);
     const std::string stage = "train: cascade stage " + std::to_string(s + 1);
     parallel_for_progress(n, threads, stage, progress, [&](int i, int) {
       const Face& f = faces[i / options.starts];
-      inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell);
+      inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid);
       x.row(i) = inputs[i].features.transpose();
       const Eigen::VectorXf target =
           (inputs[i].to_frame.apply(f.truth).as_vector() - inputs[i].working.as_vector())
@@ -109,7 +128,8 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     });
     CascadeStage st;
     st.cell = cell;
-    st.map = ridge(x, y, options.regularisation);
+    st.grid = grid;
+    st.map = ridge(x, y, options.regularisation, threads);
     parallel_for(n, threads, [&](int i) {
       const Eigen::VectorXf coefficients = st.map.transpose() * inputs[i].features;
       estimates[i] = detail::apply_update(model, cascade.basis, inputs[i], coefficients);

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 
 #include "mien/core/error.hpp"
 #include "mien/shape/cascade.hpp"
+#include "mien/shape/train.hpp"
 #include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {
@@ -55,7 +57,15 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     throw InvalidArgument(std::string("fit: --search ") + to_string(search) +
                           " needs a model with a cascade (mien-asm-train --cascade-stages)");
   if (search != SearchMethod::kProfile) {
-    const Shape refined = run_cascade(model, gray, start);
+    Shape refined = run_cascade(model, gray, start);
+    if (options.mirror_average) {
+      cv::Mat flipped;
+      cv::flip(gray, flipped, 1);
+      const Shape other =
+          mirror_shape(run_cascade(model, flipped, mirror_shape(start, model.scheme, gray.cols)),
+                       model.scheme, gray.cols);
+      refined = Shape::from_vector(0.5 * (refined.as_vector() + other.as_vector()));
+    }
     if (search == SearchMethod::kBoth) {
       FitOptions profile = options;
       profile.search = SearchMethod::kProfile;

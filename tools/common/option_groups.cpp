@@ -26,6 +26,8 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
        " (profile: the paper's search; cascade: the model's supervised descent stages; both: "
        "the cascade, then the profile search; auto: cascade when the model has one, else profile)")
           .c_str())(
+      "mirror-average", po::bool_switch(&f.mirror_average),
+      "cascade: also fit the mirror image and average the two (twice the cascade's time)")(
       "fit-levels", defaulted(&f.levels),
       "pyramid levels the profile search uses, counted from the finest (0: all of the model's)")(
       "method", defaulted(&g.method),

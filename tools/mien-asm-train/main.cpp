@@ -77,8 +77,8 @@ std::string cell_list(const std::vector<int>& cells) {
   return s;
 }
 
-// "16,12,8": whole numbers; their range is CascadeOptions::validate's.
-std::vector<int> parse_cells(const std::string& text) {
+// "16,12,8": whole numbers for `option`; their range is CascadeOptions::validate's.
+std::vector<int> parse_cells(const std::string& text, const std::string& option) {
   std::vector<int> cells;
   std::stringstream in(text);
   std::string item;
@@ -91,10 +91,10 @@ std::vector<int> parse_cells(const std::string& text) {
       used = 0;
     }
     if (used == 0 || used != item.size())
-      throw cli::UsageError("--cascade-cells " + text + ": give whole numbers, e.g. 16,12,8,8");
+      throw cli::UsageError(option + " " + text + ": give whole numbers, e.g. 16,12,8,8");
     cells.push_back(v);
   }
-  if (cells.empty()) throw cli::UsageError("--cascade-cells: give at least one cell size");
+  if (cells.empty()) throw cli::UsageError(option + ": give at least one number");
   return cells;
 }
 
@@ -134,7 +134,8 @@ int main(int argc, char** argv) {
   TrainOptions opt;
   std::vector<std::string> data, merge;
   bool no_upright = false;
-  std::string cascade_cells = cell_list(opt.cascade.cell_px);
+  std::string cascade_cells = cell_list(opt.cascade.cell_px),
+              cascade_grid = cell_list(opt.cascade.grid);
   std::string shard_text, out, scheme_name = kDefaultScheme, report_path,
                                descriptor_kind = to_string(opt.profile.kind);
   tool.options().add_options()(
@@ -179,8 +180,11 @@ int main(int argc, char** argv) {
                      "the cascade's working resolution: RMS radius of the face in pixels")(
       "cascade-cells", cli::defaulted(&cascade_cells),
       "HOG cell sizes of the cascade's stages in working pixels, coarse to fine "
-      "(comma-separated; the last repeats)")("cascade-starts", cli::defaulted(&opt.cascade.starts),
-                                             "perturbed starts per training face for the cascade")(
+      "(comma-separated; the last repeats)")(
+      "cascade-grid", cli::defaulted(&cascade_grid),
+      "cells per side of each stage's HOG grid around a point, 2 (32 features) to 4 (SIFT's 128); "
+      "comma-separated, the last repeats")("cascade-starts", cli::defaulted(&opt.cascade.starts),
+                                           "perturbed starts per training face for the cascade")(
       "cascade-regularisation", cli::defaulted(&opt.cascade.regularisation),
       "ridge weight of the cascade's regression, times the mean feature variance")(
       "shard", po::value(&shard_text),
@@ -199,7 +203,8 @@ int main(int argc, char** argv) {
           "--cascade-stages trains on every image at once: it cannot be sharded or merged");
     if (!shard_text.empty() && !report_path.empty())
       throw cli::UsageError("--report is written by the merge, not by a --shard part");
-    opt.cascade.cell_px = parse_cells(cascade_cells);
+    opt.cascade.cell_px = parse_cells(cascade_cells, "--cascade-cells");
+    opt.cascade.grid = parse_cells(cascade_grid, "--cascade-grid");
     opt.threads = tool.common().threads;
     opt.profile.kind = descriptor_kind_from_string(descriptor_kind);
     opt.profile.upright = !no_upright;

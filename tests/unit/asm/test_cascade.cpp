@@ -2,13 +2,16 @@
 // closer to the corners, its model file reads back, and the search methods need what they use.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <sstream>
 
 #include "mien/core/error.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/train.hpp"
+#include "shipped.hpp"
 #include "stars.hpp"
 #include "synthetic.hpp"
 
@@ -121,16 +124,87 @@ TEST(Cascade, FeaturesFromTheFrameEqualThoseOfTheWholeFramesCells) {
   const double xs[] = {70, 20.4, 1, 149, 75.6, -3, 160, 0.5, 1e9};
   const double ys[] = {90, 33.3, 1, 179, 5.5, 50, 190, 179.4, 0};
   for (int i = 0; i < 9; ++i) working.set(i, xs[i], ys[i]);
-  for (int cell : {3, 8, 16}) {
-    Eigen::VectorXf whole, from_frame;
-    cascade_features(descriptor(DescriptorKind::kHog).prepare(frame, 2 * cell), working, whole);
-    frame_cascade_features(frame, cell, working, from_frame);
-    ASSERT_EQ(whole.size(), from_frame.size());
-    EXPECT_LT((whole - from_frame).cwiseAbs().maxCoeff(), 1e-6f) << "cells of " << cell;
-    EXPECT_GT(from_frame.cwiseAbs().maxCoeff(), 0.1f);  // not all empty
-    // The point far outside reads only empty cells.
-    EXPECT_EQ(from_frame.tail(kCascadePointFeatures).cwiseAbs().maxCoeff(), 0.f);
+  for (int grid : {2, 3, 4}) {
+    for (int cell : {3, 8, 16}) {
+      Eigen::VectorXf whole, from_frame;
+      cascade_features(descriptor(DescriptorKind::kHog).prepare(frame, 2 * cell), working, whole,
+                       grid);
+      frame_cascade_features(frame, cell, grid, working, from_frame);
+      ASSERT_EQ(whole.size(), 9 * cascade_point_features(grid));
+      ASSERT_EQ(whole.size(), from_frame.size());
+      EXPECT_LT((whole - from_frame).cwiseAbs().maxCoeff(), 1e-6f)
+          << grid << " x " << grid << " cells of " << cell;
+      EXPECT_GT(from_frame.cwiseAbs().maxCoeff(), 0.1f);  // not all empty
+      // The point far outside reads only empty cells.
+      EXPECT_EQ(from_frame.tail(cascade_point_features(grid)).cwiseAbs().maxCoeff(), 0.f);
+    }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Test-time mirroring is symmetric: the averaged fit of the mirror image is the mirror of the
+// averaged fit of the image (each is the mean of the same two cascade runs).
+TEST(Cascade, MirrorAverageOfTheMirrorImageIsTheMirror) {
+  const AsmModel& model = mien::test::shipped_model();
+  const cv::Mat gray = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  const Shape mean = model.shape_model.mean_shape();
+  const double scale = 0.18 * gray.cols / mean.rms_radius();
+  const Shape start =
+      Similarity::from_scale_rotation(scale, 0.03, 0.52 * gray.cols, 0.55 * gray.rows).apply(mean);
+  FitOptions o;
+  o.search = SearchMethod::kCascade;
+  const Shape plain = fit(model, gray, start, o).shape;
+  o.mirror_average = true;
+  const Shape averaged = fit(model, gray, start, o).shape;
+  cv::Mat flipped;
+  cv::flip(gray, flipped, 1);
+  const Shape other =
+      mirror_shape(fit(model, flipped, mirror_shape(start, model.scheme, gray.cols), o).shape,
+                   model.scheme, gray.cols);
+  EXPECT_LT((averaged.as_vector() - other.as_vector()).cwiseAbs().maxCoeff(), 1e-6 * gray.cols);
+  // And it is not the plain fit: the learned maps are not symmetric.
+  EXPECT_GT((averaged.as_vector() - plain.as_vector()).cwiseAbs().maxCoeff(), 0.01);
+}
+
+// A model's stages keep their grids; a model file from before grids (no `grid` key) reads as
+// the 2 x 2 cells it was trained with.
+TEST(Cascade, StagesKeepTheirGridsAndOldFilesReadAsTwoByTwo) {
+  TrainOptions o = cascade_options();
+  o.cascade.grid = {2, 3};
+  const auto set = mien::test::make_star_set("cascade_grid", 12, 34);
+  const AsmModel model =
+      train(set.entries, mien::test::ring_scheme(mien::test::kStarPoints), o).model;
+  ASSERT_EQ(model.cascade.stages.size(), 3u);
+  EXPECT_EQ(model.cascade.stages[0].grid, 2);
+  EXPECT_EQ(model.cascade.stages[1].grid, 3);
+  EXPECT_EQ(model.cascade.stages[2].grid, 3);  // the last repeats
+  EXPECT_EQ(model.cascade.stages[2].map.rows(),
+            mien::test::kStarPoints * cascade_point_features(3) + 1);
+  const std::string dir = mien::test::temp_dir("cascade_grid_io");
+  save_model(dir + "/model.yml", model);
+  const AsmModel back = load_model(dir + "/model.yml");
+  EXPECT_EQ(back.cascade.stages[1].grid, 3);
+  EXPECT_EQ(back.cascade.stages[1].map, model.cascade.stages[1].map);
+
+  AsmModel two = model;
+  two.cascade.stages.resize(1);  // the 2 x 2 stage alone
+  save_model(dir + "/two.yml", two);
+  std::ifstream in(dir + "/two.yml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const size_t key = yaml.find("grid: 2");
+  ASSERT_NE(key, std::string::npos);
+  const size_t line = yaml.rfind('\n', key) + 1;  // the whole line, its indentation too
+  yaml.erase(line, yaml.find('\n', key) - line + 1);
+  ASSERT_EQ(yaml.find("grid:"), std::string::npos);
+  std::ofstream(dir + "/old.yml") << yaml;
+  const AsmModel old = load_model(dir + "/old.yml");
+  EXPECT_EQ(old.cascade.stages[0].grid, 2);
+  EXPECT_EQ(old.cascade.stages[0].map, model.cascade.stages[0].map);
 }
 
 }  // namespace

@@ -24,6 +24,9 @@ struct CascadeOptions {
   double face_rms_px = 80.0;
   // HOG cell size (working pixels) of each stage, coarse to fine; the last repeats.
   std::vector<int> cell_px = {16, 12, 8, 8, 6, 6};
+  // Cells per side of each stage's grid around a point (2: 2 x 2 cells, 32 features a point;
+  // 4: SIFT's 4 x 4, 128); the last repeats.
+  std::vector<int> grid = {2};
   int starts = 10;              // perturbed starts per training image (and per mirrored copy)
   double jitter_shift = 0.05;   // start translation sigma, times the face's box width
   double jitter_scale = 0.06;   // start log-scale sigma
@@ -32,10 +35,12 @@ struct CascadeOptions {
   unsigned seed = 1;
   void validate() const;
   int cell(int stage) const { return cell_px[std::min<size_t>(stage, cell_px.size() - 1)]; }
+  int grid_of(int stage) const { return grid[std::min<size_t>(stage, grid.size() - 1)]; }
 };
 
 struct CascadeStage {
   int cell = 8;         // HOG cell size, working pixels
+  int grid = 2;         // cells per side around each point
   Eigen::MatrixXf map;  // (features + 1) x basis size: bias last
 };
 
@@ -48,17 +53,20 @@ struct Cascade {
   bool empty() const { return stages.empty(); }
 };
 
-// Features per point: 2x2 HOG cells of f.cell pixels around it (kHogBins orientations each),
-// normalised as SIFT (unit length, clipped at 0.2, unit length again).
-constexpr int kCascadeCells = 2;
-constexpr int kCascadePointFeatures = kCascadeCells * kCascadeCells * kHogBins;
-// The features of `working` (working-frame points) on `f` (a kHog FeatureImage), in `out`.
-void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out);
-// The same features straight from the working frame's pixels (CV_32F) with cells of `cell`
-// pixels, computing gradients and sums only where the points' cells lie: what training and
-// fitting use. Equal to cascade_features on descriptor(kHog).prepare(frame, 2 * cell) up to the
-// rounding of the cell sums to float.
-void frame_cascade_features(const cv::Mat& frame, int cell, const Shape& working,
+// Features per point: grid x grid HOG cells of `cell` pixels centred on it (kHogBins
+// orientations each), normalised as SIFT (unit length, clipped at 0.2, unit length again).
+constexpr int kCascadeCells = 2;  // the grid of models that do not state one
+constexpr int cascade_point_features(int grid) { return grid * grid * kHogBins; }
+constexpr int kCascadePointFeatures = cascade_point_features(kCascadeCells);
+// The features of `working` (working-frame points) on `f` (a kHog FeatureImage), in `out`: the
+// reference frame_cascade_features is tested against.
+void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out,
+                      int grid = kCascadeCells);
+// The features straight from the working frame's pixels (CV_32F) with grid x grid cells of
+// `cell` pixels, computing gradients and sums only where the points' cells lie: what training
+// and fitting use. Equal to cascade_features on descriptor(kHog).prepare(frame, 2 * cell) with
+// the same grid, up to the rounding of the cell sums to float.
+void frame_cascade_features(const cv::Mat& frame, int cell, int grid, const Shape& working,
                             Eigen::VectorXf& out);
 
 // The cascade of `model` run from `start` (image coordinates) on the 8-bit grey image.

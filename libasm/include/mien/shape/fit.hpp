@@ -53,6 +53,9 @@ struct FitOptions {
   double prior_px = 5.0;
   int search_half_length = 0;  // 0: the model's
   int levels = 0;              // 0: all of the model's levels
+  // Cascade: also run it on the mirror image from the mirrored start and average the two
+  // estimates, each point with its mirror partner (test-time flipping; twice the cascade's time).
+  bool mirror_average = false;
   void validate() const;
 };
 
