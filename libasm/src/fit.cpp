@@ -23,6 +23,7 @@ void FitOptions::validate() const {
   check(search_half_length >= 0 && search_half_length <= 30, w, "search_half_length",
         search_half_length, "0..30");
   check(levels >= 0 && levels <= 6, w, "levels", levels, "0..6");
+  for (double k : start_scales) check(k >= 0.25 && k <= 4.0, w, "start_scales", k, "0.25..4");
 }
 
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source) {
@@ -50,6 +51,21 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
                           " points, the model " + std::to_string(model.n_points()));
   }
   if (!start.all_finite()) throw InvalidArgument("fit: start shape has non-finite points");
+  if (!options.start_scales.empty()) {
+    FitOptions one = options;
+    one.start_scales.clear();
+    FitResult best = fit(model, gray, start, one);
+    double best_cost = profile_cost(model, gray, best.shape);
+    const Eigen::RowVector2d c = start.centroid();
+    for (double k : options.start_scales) {
+      const Shape scaled =
+          Similarity::from_scale_rotation(k, 0.0, c.x() * (1 - k), c.y() * (1 - k)).apply(start);
+      FitResult other = fit(model, gray, scaled, one);
+      const double cost = profile_cost(model, gray, other.shape);
+      if (cost < best_cost) best = std::move(other), best_cost = cost;
+    }
+    return best;
+  }
   SearchMethod search = options.search;
   if (search == SearchMethod::kAuto)
     search = model.cascade.empty() ? SearchMethod::kProfile : SearchMethod::kCascade;

@@ -16,9 +16,14 @@ check "train without --out" 2 "--out is required" -- "$tools/mien-asm-train" --d
 check "fit unknown option" 2 "unrecognised option" -- "$tools/mien-asm-fit" --out "$work/o" --bogus "$sample"
 check "fit bad method" 2 "unknown value 'sideways'" -- "$tools/mien-asm-fit" --out "$work/o" --method sideways "$sample"
 check "eval unknown command" 2 "unknown command" -- "$tools/mien-eval" frobnicate
+check "fit bad --start-scales" 2 "--start-scales: 'abc' is not a number" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales abc "$sample"
+check "fit --start-scales out of range" 2 "start_scales out of range: 9 (0.25..4)" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales 0.8,9 "$sample"
+check "train --cascade-grid out of range" 2 "grid out of range: 9 (1..6)" -- "$tools/mien-asm-train" --data "$work" --cascade-stages 2 --cascade-grid 9 --out "$work/g.yml"
 
 # Good input: the sample face is found and fitted.
 check "fit sample" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit" --overlay "$sample"
+check "fit sample, three start scales, mirrored too" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit_scales" --start-scales 0.8,1.25 --mirror-average "$sample"
+expect_file "$work/fit_scales/astronaut.pts"
 expect_file "$work/fit/astronaut.pts"
 expect_file "$work/fit/astronaut_overlay.png"
 [ "$(grep -c '^[0-9.-]* [0-9.-]*$' "$work/fit/astronaut.pts")" = 68 ] && passes=$((passes + 1)) ||

@@ -18,6 +18,27 @@ std::vector<std::string> expression_list(const std::string& s) {
   return out;
 }
 
+namespace {
+
+std::vector<double> parse_numbers(const std::string& s, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw UsageError(std::string(option) + ": '" + item + "' is not a number");
+    }
+  }
+  if (out.empty()) throw UsageError(std::string(option) + ": empty list");
+  return out;
+}
+
+}  // namespace
+
 void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
   shape::FitOptions& f = g.fit;
   desc.add_options()(
@@ -28,6 +49,9 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
           .c_str())(
       "mirror-average", po::bool_switch(&f.mirror_average),
       "cascade: also fit the mirror image and average the two (twice the cascade's time)")(
+      "start-scales", po::value(&g.start_scales),
+      "comma-separated factors, e.g. 0.8,1.25: also fit from the start box scaled by each and "
+      "keep the fit that looks most like a face (its profile cost; one fit more per factor)")(
       "fit-levels", defaulted(&f.levels),
       "pyramid levels the profile search uses, counted from the finest (0: all of the model's)")(
       "method", defaulted(&g.method),
@@ -50,30 +74,11 @@ const shape::FitOptions& FitOptionGroup::resolve() {
   fit.search = shape::search_method_from_string(search);
   fit.method = shape::shape_fit_method_from_string(method);
   fit.bound = shape::bound_rule_from_string(bound);
+  fit.start_scales.clear();
+  if (!start_scales.empty()) fit.start_scales = parse_numbers(start_scales, "--start-scales");
   fit.validate();
   return fit;
 }
-
-namespace {
-
-std::vector<double> parse_numbers(const std::string& s, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError(std::string(option) + ": '" + item + "' is not a number");
-    }
-  }
-  if (out.empty()) throw UsageError(std::string(option) + ": empty list");
-  return out;
-}
-
-}  // namespace
 
 void add_mu_options(po::options_description& desc, MuOptionGroup& g, bool lists) {
   const std::string what = lists ? "comma-separated " : "";

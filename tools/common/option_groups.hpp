@@ -26,7 +26,7 @@ std::vector<std::string> expression_list(const std::string& s);
 struct FitOptionGroup {
   shape::FitOptions fit;
   std::string method = shape::to_string(fit.method), bound = shape::to_string(fit.bound),
-              search = shape::to_string(fit.search);
+              search = shape::to_string(fit.search), start_scales;
   const shape::FitOptions& resolve();  // parses the names and validates
 };
 void add_fit_options(po::options_description& desc, FitOptionGroup& group);

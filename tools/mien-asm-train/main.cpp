@@ -187,6 +187,12 @@ int main(int argc, char** argv) {
                                            "perturbed starts per training face for the cascade")(
       "cascade-regularisation", cli::defaulted(&opt.cascade.regularisation),
       "ridge weight of the cascade's regression, times the mean feature variance")(
+      "cascade-jitter-shift", cli::defaulted(&opt.cascade.jitter_shift),
+      "perturbed starts: translation sigma, times the face's box width")(
+      "cascade-jitter-scale", cli::defaulted(&opt.cascade.jitter_scale),
+      "perturbed starts: log-scale sigma")("cascade-jitter-roll",
+                                           cli::defaulted(&opt.cascade.jitter_roll),
+                                           "perturbed starts: rotation sigma, radians")(
       "shard", po::value(&shard_text),
       "K/N: sample only part K of N of the images and write that part's statistics to --out "
       "(a training part, not a model); --merge makes the model")(

@@ -208,3 +208,32 @@ TEST(Cascade, StagesKeepTheirGridsAndOldFilesReadAsTwoByTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// A start 1.4 times the face's size leaves the cascade at the wrong size (the jaw on the neck);
+// also fitting from it scaled by 0.7 finds the face the well-sized start finds, and is kept for
+// its lower profile cost.
+TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
+  const AsmModel& model = mien::test::shipped_model();
+  const cv::Mat gray = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  FitOptions o;
+  o.search = SearchMethod::kCascade;
+  const Shape mean = model.shape_model.mean_shape();
+  auto placed = [&](double size) {
+    return Similarity::from_scale_rotation(size * 0.18 * gray.cols / mean.rms_radius(), 0.0,
+                                           0.5 * gray.cols, 0.55 * gray.rows)
+        .apply(mean);
+  };
+  const Shape good = fit(model, gray, placed(0.7), o).shape;  // checked by eye on the photo
+  const Shape plain = fit(model, gray, placed(1.0), o).shape;
+  o.start_scales = {0.7};
+  const Shape rescued = fit(model, gray, placed(1.0), o).shape;
+  EXPECT_GT(mean_point_distance(plain, good), 5.0);
+  EXPECT_LT(mean_point_distance(rescued, good), 0.5 * mean_point_distance(plain, good));
+  EXPECT_LE(profile_cost(model, gray, rescued), profile_cost(model, gray, plain));
+  o.start_scales = {5.0};
+  EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
+}
+
+}  // namespace

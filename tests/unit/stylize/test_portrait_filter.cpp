@@ -183,3 +183,41 @@ TEST(LongEdges, RelativeStrengthSeesContrastRatios) {
   EXPECT_NEAR(peak(0.2, 0.4, true) / peak(0.4, 0.8, true), 1.0, 0.1);
   EXPECT_NEAR(peak(0.2, 0.4, false) / peak(0.4, 0.8, false), 0.5, 0.03);
 }
+
+namespace {
+
+// The orientation across an edge as cos^2: 1 for a vertical edge (gradient along x), 0 for a
+// horizontal one, 1/2 on the diagonal; the same with and without the relative strength.
+TEST(LongEdges, CosSquaredFollowsTheEdgesDirection) {
+  cv::Mat vertical(60, 60, CV_32F, cv::Scalar(0.2)), horizontal, diagonal(60, 60, CV_32F);
+  vertical.colRange(30, 60).setTo(0.8);
+  cv::transpose(vertical, horizontal);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 60; ++x) diagonal.at<float>(y, x) = x + y < 60 ? 0.2f : 0.8f;
+  for (const bool relative : {true, false}) {
+    LongEdgeOptions o;
+    o.relative = relative;
+    EXPECT_NEAR(detect_long_edges(vertical, o).cos_squared.at<float>(30, 30), 1.0f, 0.01f);
+    EXPECT_NEAR(detect_long_edges(horizontal, o).cos_squared.at<float>(30, 30), 0.0f, 0.01f);
+    EXPECT_NEAR(detect_long_edges(diagonal, o).cos_squared.at<float>(30, 30), 0.5f, 0.02f);
+  }
+}
+
+// OpenCV's own threads (its blurs, resizes and transforms split rows among them) do not change a
+// portrait: one thread and four give the same bytes.
+TEST(PortraitFilter, OneThreadAndFourGiveTheSamePortrait) {
+  cv::Mat photo(300, 400, CV_8UC3);
+  cv::RNG rng(3);
+  rng.fill(photo, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(photo, photo, cv::Size(), 3.0);
+  cv::circle(photo, {200, 150}, 90, cv::Scalar(230, 200, 180), -1);
+  const int before = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const cv::Mat one = stylize(photo).image;
+  cv::setNumThreads(4);
+  const cv::Mat four = stylize(photo).image;
+  cv::setNumThreads(before);
+  EXPECT_EQ(cv::norm(one, four, cv::NORM_INF), 0.0);
+}
+
+}  // namespace

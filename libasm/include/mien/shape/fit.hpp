@@ -56,6 +56,11 @@ struct FitOptions {
   // Cascade: also run it on the mirror image from the mirrored start and average the two
   // estimates, each point with its mirror partner (test-time flipping; twice the cascade's time).
   bool mirror_average = false;
+  // Besides `start`, fit from it scaled by each factor about its centroid and keep the fit whose
+  // points look most like the training faces' (the lowest profile_cost): a detector box that
+  // holds only part of the face (or more than it) otherwise leaves the fit at the wrong size.
+  // Each factor in [0.25, 4]; empty: the start alone.
+  std::vector<double> start_scales;
   void validate() const;
 };
 
