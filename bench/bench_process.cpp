@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -22,8 +23,8 @@ const std::string kPhoto = std::string(MIEN_SOURCE_DIR) + "/data/samples/london_
 
 std::string output_path(const char* name) {
   const char* tmp = std::getenv("TMPDIR");
-  return std::string(tmp ? tmp : "/tmp") + "/mien_bench_" + name + "_" +
-         std::to_string(getpid()) + ".png";
+  return std::string(tmp ? tmp : "/tmp") + "/mien_bench_" + name + "_" + std::to_string(getpid()) +
+         ".png";
 }
 
 // Runs the program to its end; a failed run stops the benchmark with an error.

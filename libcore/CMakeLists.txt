@@ -10,12 +10,12 @@ add_library(mien_core
   src/image_codecs.cpp
   src/image_header.cpp
   src/image_io.cpp
+  src/jpeg_check.cpp
   src/jpeg_codec.cpp
   src/opencv_codecs.cpp
-  src/png_codec.cpp
-  src/jpeg_check.cpp
   src/parallel.cpp
   src/png_check.cpp
+  src/png_codec.cpp
   src/provenance.cpp
   src/shipped_files.cpp
   src/staged_folder.cpp

@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 
 #include <filesystem>
-#include <mutex>
 
 #include "codecs.hpp"
 #include "mien/core/image_codecs.hpp"
