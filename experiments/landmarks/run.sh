@@ -56,9 +56,15 @@ done
 evaluate "v98_cascade_detector" "$model" detector --search cascade --variance 0.98
 evaluate "v98_cascade_truebox" "$model" true --search cascade --variance 0.98
 evaluate "v98_both_detector" "$model" detector --search both --variance 0.98
+# The cascade's slower, more accurate fit options (chosen on a validation split, models/README.md):
+# three start sizes kept by profile cost, and test-time mirroring on top.
+evaluate "v98_cascade_scales_detector" "$model" detector --search cascade --variance 0.98 \
+  --start-scales 0.8,1.25
+evaluate "v98_cascade_scales_mirror_detector" "$model" detector --search cascade --variance 0.98 \
+  --start-scales 0.8,1.25 --mirror-average
 curves=()
 for name in v98_robust_detector v98_robust_truebox v98_classic_detector v98_robust_noprior_detector \
-  v98_cascade_detector v98_both_detector; do
+  v98_cascade_detector v98_both_detector v98_cascade_scales_detector; do
   curves+=(--curve "$name=$out/eval/$name/ced.csv")
 done
 run "$tools/mien-eval" ced "${curves[@]}" --title "HELEN held-out faces: CED" --out "$out/ced.png" -q
