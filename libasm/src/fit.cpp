@@ -62,7 +62,10 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
           Similarity::from_scale_rotation(k, 0.0, c.x() * (1 - k), c.y() * (1 - k)).apply(start);
       FitResult other = fit(model, gray, scaled, one);
       const double cost = profile_cost(model, gray, other.shape);
-      if (cost < best_cost) best = std::move(other), best_cost = cost;
+      if (cost < best_cost) {
+        best = std::move(other);
+        best_cost = cost;
+      }
     }
     return best;
   }

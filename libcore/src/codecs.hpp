@@ -20,6 +20,14 @@ struct Decoded {
   bool unsupported = false;
 };
 
+// The rows of `image` as the codecs take them: libpng and libjpeg ask for non-const row pointers
+// even when they only read (encoding).
+inline std::vector<unsigned char*> row_pointers(const cv::Mat& image) {
+  std::vector<unsigned char*> rows(std::size_t(image.rows));
+  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<uchar*>(image.ptr(y));
+  return rows;
+}
+
 Decoded decode_png(const std::uint8_t* data, std::size_t size, int flags);
 std::vector<std::uint8_t> encode_png(const cv::Mat& image, int level);
 

@@ -1,6 +1,6 @@
 // Large cv::Mat buffers from transparent huge pages, kept for reuse (memory_policy.hpp).
-// A one-shot portrait of a megapixel touches about 120 MB of fresh buffers: in 4 KiB pages that
-// is 30 000 page faults, a third of the process's time on this class of VM; in 2 MiB pages, 60.
+// A one-shot mien-stylize of a megapixel mapped 132 MB of fresh buffers in 33 000 faults of
+// 4 KiB, about a third of its time on this class of VM; in 2 MiB pages a 4 MB image is 2 faults.
 #include <sys/mman.h>
 
 #include <cstdint>

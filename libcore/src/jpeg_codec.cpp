@@ -140,8 +140,7 @@ Decoded decode_jpeg(const std::uint8_t* data, std::size_t size, int flags, int& 
   const bool colour =
       flags == cv::IMREAD_COLOR || (flags == cv::IMREAD_UNCHANGED && components == 3);
   cv::Mat image(int(d.info.image_height), int(d.info.image_width), colour ? CV_8UC3 : CV_8UC1);
-  std::vector<unsigned char*> rows(std::size_t(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = image.ptr(y);
+  std::vector<unsigned char*> rows = row_pointers(image);
   if (!read_rows(d, colour, rows.data(), image.rows)) {
     result.error = d.errors.text;
     return result;
@@ -162,8 +161,7 @@ std::vector<std::uint8_t> encode_jpeg(const cv::Mat& image, int quality) {
   Compressor c;
   c.info.err = &c.errors.manager;
   use_errors(c.errors.manager);
-  std::vector<unsigned char*> rows(std::size_t(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<uchar*>(image.ptr(y));
+  std::vector<unsigned char*> rows = row_pointers(image);
   if (!write_rows(c, image.cols, image.rows, cn, quality, rows.data()))
     throw InvalidArgument(std::string("encode_jpeg: ") + c.errors.text);
   return std::vector<std::uint8_t>(c.out, c.out + c.size);

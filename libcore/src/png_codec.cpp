@@ -178,8 +178,7 @@ Decoded decode_png(const std::uint8_t* data, std::size_t size, int flags) {
     d.error = "an unexpected row size";
     return d;
   }
-  std::vector<png_bytep> rows(std::size_t(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = image.ptr(y);
+  std::vector<png_bytep> rows = row_pointers(image);
   if (!read_rows(s.png, s.info, rows.data())) {
     d.error = failure.text;
     return d;
@@ -201,8 +200,7 @@ std::vector<std::uint8_t> encode_png(const cv::Mat& image, int level) {
   if (!s.png || !s.info) throw std::bad_alloc();
   Sink sink;
   png_set_write_fn(s.png, &sink, write_bytes, flush_nothing);
-  std::vector<png_bytep> rows(std::size_t(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.ptr(y));
+  std::vector<png_bytep> rows = row_pointers(image);
   if (!write_rows(s.png, s.info, image, level, rows.data()))
     throw InvalidArgument(std::string("encode_png: ") + failure.text);
   return std::vector<std::uint8_t>(sink.data, sink.data + sink.size);

@@ -128,20 +128,17 @@ LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& o) 
       const bool inner_row = y >= margin && y < h - margin - 1;
       const int inner_begin = inner_row ? std::min(margin, w) : w;
       const int inner_end = inner_row ? std::max(inner_begin, w - margin - 1) : w;
-      auto edge_pixel = [&](int x) {
+      // The 3-tap average at x, with `at` the bilinear sampler (clamped or not).
+      auto average = [&](int x, auto at) {
         const float dx = step * a[x], dy = step * b[x];
-        const float ahead = sample(s, float(x) + dx, float(y) + dy);
-        const float behind = sample(s, float(x) - dx, float(y) - dy);
-        out[x] = (own[x] + ahead + behind) * (1.f / 3);
+        out[x] = (own[x] + at(float(x) + dx, float(y) + dy) + at(float(x) - dx, float(y) - dy)) *
+                 (1.f / 3);
       };
-      for (int x = 0; x < inner_begin; ++x) edge_pixel(x);
-      for (int x = inner_begin; x < inner_end; ++x) {
-        const float dx = step * a[x], dy = step * b[x];
-        const float ahead = sample_inside(s, float(x) + dx, float(y) + dy);
-        const float behind = sample_inside(s, float(x) - dx, float(y) - dy);
-        out[x] = (own[x] + ahead + behind) * (1.f / 3);
-      }
-      for (int x = inner_end; x < w; ++x) edge_pixel(x);
+      const auto clamped = [&](float sx, float sy) { return sample(s, sx, sy); };
+      const auto inside = [&](float sx, float sy) { return sample_inside(s, sx, sy); };
+      for (int x = 0; x < inner_begin; ++x) average(x, clamped);
+      for (int x = inner_begin; x < inner_end; ++x) average(x, inside);
+      for (int x = inner_end; x < w; ++x) average(x, clamped);
     }
     std::swap(s, next);
   }
@@ -149,15 +146,14 @@ LongEdges detect_long_edges(const cv::Mat& luminance, const LongEdgeOptions& o) 
   // pixel on a long edge keeps its strength, a short strong edge (an eye, a nostril) keeps part of
   // it, and short weak texture edges fade.
   e.strength = s;
-  const bool relative = o.relative;
-  const cv::Mat brightness = relative ? local_brightness(u) : cv::Mat();
+  const cv::Mat brightness = o.relative ? local_brightness(u) : cv::Mat();
   for (int y = 0; y < h; ++y) {
     const float* m = magnitude.ptr<float>(y);
-    const float* light = relative ? brightness.ptr<float>(y) : nullptr;
+    const float* light = o.relative ? brightness.ptr<float>(y) : nullptr;
     float* st = e.strength.ptr<float>(y);
     for (int x = 0; x < w; ++x) {
       const float v = std::sqrt(m[x] * st[x]);
-      st[x] = relative ? 0.5f * v / std::max(light[x], float(kDarkest)) : v;
+      st[x] = light ? 0.5f * v / std::max(light[x], float(kDarkest)) : v;
     }
   }
   return e;

@@ -68,7 +68,7 @@ bool parse(int argc, char** argv, const po::options_description& desc,
 int run(const std::string& tool, const std::function<int()>& body,
         const po::options_description* desc, const std::string& usage_line) {
   keep_freed_memory();         // mien/memory_policy.hpp: 24 s -> 2.5 s for mien-eval warp on London
-  use_pooled_image_buffers();  // and 0.55 s -> 0.39 s for a one-shot mien-stylize of 1 MP
+  use_pooled_image_buffers();  // and 29 650 -> 1 550 page faults for mien-stylize of 1 MP
   try {
     return body();
   } catch (const UsageError& e) {
