@@ -237,11 +237,69 @@ cv::Scalar fill_tone(bool cavity, const MouthRegion& m, const cv::Mat& photo,
                                         : cv::mean(warped(m.box), m.opening);
 }
 
-// A learned interior (texture_apply.hpp) in the mouth's box, and the face luma it is scaled by.
+// A learned interior (texture_apply.hpp) in the mouth's box, the face luma it is scaled by, and
+// how it is coloured on this face.
 struct Interior {
   FrameWarp colour;  // colour / the reference luma (interior_luma); empty when none was learned
   double luma = 0;
+  // Learned from grey photos (Yale's) and put on a colour face: its dark parts take the lips'
+  // chromaticity, as the tongue, gums and the cavity's shade are red, while parts as light as the
+  // eye whites (teeth) stay grey; and it is made no darker than the shaded cavity's middle
+  // (floor): the mean of grey photos lit from above has an almost black cavity (luma 7 of 255 on
+  // the demo face), which on a face lit from the front reads as a hole.
+  bool tint = false;
+  cv::Vec3d lip_chroma{1, 1, 1};  // the lip tone / its luma, per channel
+  double floor = 0;               // the darkest luma the interior is given
 };
+
+constexpr double kCavityFloor = kCavityShadeAtLips - kCavityShadeDrop;  // x the lip luma
+
+// Whether every pixel of `interior` (CV_32FC3) has equal channels: learned from grey photos.
+bool grey_interior(const cv::Mat& interior) {
+  for (int y = 0; y < interior.rows; ++y)
+    for (int x = 0; x < interior.cols; ++x) {
+      const cv::Vec3f& v = interior.at<cv::Vec3f>(y, x);
+      if (std::abs(v[0] - v[1]) > 1e-4f || std::abs(v[1] - v[2]) > 1e-4f) return false;
+    }
+  return true;
+}
+
+Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
+                          const TextureRequest& texture, const cv::Mat& photo,
+                          const shape::Scheme& scheme, const shape::Shape& neutral,
+                          const cv::Scalar& tone, const MouthRegion& m) {
+  Interior in;
+  in.colour = interior_in_photo(mesh, expressed, texture, m.box);
+  in.luma = interior_luma(texture.interior_reference, photo, scheme, neutral);
+  const int channels = photo.channels();
+  const double lip = luma(tone, channels);
+  // A grey photo read as colour has equal channels: its lip tone too.
+  const bool colour_face =
+      channels >= 3 &&
+      std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]}) > 2.0;
+  if (colour_face && lip > 1.0 && grey_interior(texture.texture->interior)) {
+    in.tint = true;
+    in.floor = kCavityFloor * lip;
+    for (int c = 0; c < 3; ++c) in.lip_chroma[c] = tone[c] / lip;
+  }
+  return in;
+}
+
+// The learned interior's colour at one pixel, on this face: scaled to its luma, lifted to the
+// floor (all channels alike) and tinted when it came from grey photos.
+cv::Vec3d interior_colour(const Interior& in, const cv::Vec3f& rel, int channels) {
+  cv::Vec3d v(rel[0] * in.luma, rel[1] * in.luma, rel[2] * in.luma);
+  const double y =
+      channels >= 3 ? 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2] : (v[0] + v[1] + v[2]) / 3;
+  // A smooth floor: sqrt(y^2 + floor^2) is y where y is well above the floor.
+  const double lifted = std::sqrt(y * y + in.floor * in.floor);
+  const double gain = y > 1e-6 ? lifted / y : 0.0;
+  for (int c = 0; c < 3; ++c) v[c] = y > 1e-6 ? v[c] * gain : lifted;
+  if (!in.tint) return v;
+  const double w = std::clamp(1.0 - lifted / std::max(1.0, in.luma), 0.0, 1.0);
+  for (int c = 0; c < 3; ++c) v[c] *= 1.0 + w * (in.lip_chroma[c] - 1.0);
+  return v;
+}
 
 // Shades the stretched pixels with the learned interior where there is one, else with `tone`,
 // darker with depth into the opening; feathered.
@@ -264,11 +322,13 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
     for (int x = 0; x < m.box.width; ++x) {
       if (a[x] <= 0.f) continue;
       if (!interior.colour.image.empty() && interior.colour.covered.at<uchar>(y, x)) {
-        const cv::Vec3f& rel = interior.colour.image.at<cv::Vec3f>(y, x);
+        const cv::Vec3d learned =
+            interior_colour(interior, interior.colour.image.at<cv::Vec3f>(y, x), channels);
         for (int c = 0; c < channels; ++c) {
           uchar& v = px[x * channels + c];
-          const double learned = channels >= 3 ? rel[c] : (rel[0] + rel[1] + rel[2]) / 3;
-          v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * learned * interior.luma);
+          const double value =
+              channels >= 3 ? learned[c] : (learned[0] + learned[1] + learned[2]) / 3;
+          v = cv::saturate_cast<uchar>((1 - a[x]) * v + a[x] * value);
         }
         continue;
       }
@@ -322,8 +382,7 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   }
   Interior interior;
   if (learned) {
-    interior.colour = interior_in_photo(mesh, expressed, *texture, m.box);
-    interior.luma = interior_luma(texture->interior_reference, photo, scheme, neutral);
+    interior = learned_interior(mesh, expressed, *texture, photo, scheme, neutral, tone, m);
     r.learned = true;
   }
   shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity, interior);

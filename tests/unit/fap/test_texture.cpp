@@ -179,6 +179,42 @@ TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
   EXPECT_GT(cv::countNonZero(diff > 0), 50);
 }
 
+// An interior learned from grey photos (Yale's), nearly black, on a colour face: its dark parts
+// take the lips' hue and no part is darker than the shaded cavity's middle (0.16 of the lip luma);
+// on a grey face it stays as learned.
+TEST(Texture, AGreyInteriorOnAColourFaceTakesTheLipsHueAndIsNoHole) {
+  FapTable table = textured_table();
+  constexpr float kDark = 0.02f;  // of the eye-white luma: about 4 grey levels
+  table.textures.expressions.front().interior.setTo(cv::Scalar(kDark, kDark, kDark));
+  const shape::Shape face = closed_mouth(210, 190);
+  const shape::Shape target = apply_expression(table, table.find("happy"), face);
+  const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
+  cv::Mat photo = smooth_photo();
+  std::vector<cv::Point> outer;
+  for (int i = 48; i < 60; ++i) outer.emplace_back(int(face.x(i)), int(face.y(i)));
+  const cv::Vec3b lips(110, 100, 190);  // BGR: red lips
+  cv::fillConvexPoly(photo, outer, cv::Scalar(lips[0], lips[1], lips[2]));
+  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
+  const cv::Point centre(int(std::lround(target.x(66))),
+                         int(std::lround((target.y(62) + target.y(66)) / 2)));
+  const cv::Vec3b c = synthesise_expression(photo, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  EXPECT_GE(luma(c), 0.16 * luma(lips) - 2.0);
+  EXPECT_LT(luma(c), 0.16 * luma(lips) + 8.0);  // lifted, not made light
+  // The lips' chromaticity: red over green and blue over green as the lips' (within 15%).
+  EXPECT_NEAR(double(c[2]) / c[1], double(lips[2]) / lips[1], 0.15 * lips[2] / lips[1]);
+  EXPECT_NEAR(double(c[0]) / c[1], double(lips[0]) / lips[1], 0.15 * lips[0] / lips[1]);
+
+  cv::Mat grey;
+  cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(grey, grey, cv::COLOR_GRAY2BGR);  // a grey photo read as colour, as imread does
+  const cv::Vec3b g = synthesise_expression(grey, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  const double white = eye_white_luma(grey, test::ibug68(), face);
+  EXPECT_NEAR(g[1], kDark * white, 1.5);
+  EXPECT_EQ(g[0], g[2]);
+}
+
 TEST(Texture, ARatioOfOnesChangesNothing) {
   FapTable table = textured_table();
   table.textures.expressions.front().log_ratio.setTo(0);
