@@ -171,6 +171,17 @@ PairTexture pair_texture(const FapTable& table, const Canvas& canvas, const Text
   return t;
 }
 
+// The first of `candidates` (all of the target's size and type) nearest `target` in the L2 norm.
+const cv::Mat& nearest(const std::vector<const cv::Mat*>& candidates, const cv::Mat& target) {
+  const cv::Mat* best = candidates.front();
+  double best_distance = cv::norm(*best, target, cv::NORM_L2SQR);
+  for (const cv::Mat* c : candidates) {
+    const double d = cv::norm(*c, target, cv::NORM_L2SQR);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return *best;
+}
+
 ExpressionTexture combine(const std::string& name, const Canvas& canvas, const TextureFrame& frame,
                           const std::vector<PairTexture>& pairs,
                           const TextureLearnOptions& options) {
@@ -179,6 +190,7 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   e.n_pairs = int(pairs.size());
   cv::Mat sum(frame.size, CV_32F, cv::Scalar(0)), sum2 = sum.clone(), count = sum.clone();
   cv::Mat interior;
+  std::vector<const cv::Mat*> interiors;
   for (const auto& p : pairs) {  // in a fixed order: the result does not depend on threads
     cv::Mat smooth, v;
     cv::GaussianBlur(p.log_ratio, smooth, cv::Size(), options.ratio_sigma);
@@ -188,6 +200,7 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
     count += v;
     if (p.interior.empty()) continue;
     interior = interior.empty() ? p.interior.clone() : interior + p.interior;
+    interiors.push_back(&p.interior);
     ++e.n_open;
   }
   const cv::Mat n = cv::max(count, 1.0);
@@ -204,6 +217,8 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   if (e.n_open >= kMinOpenMouths) {
     e.interior_box = canvas.interior;
     e.interior = interior / double(e.n_open);
+    if (options.interior == InteriorRule::kMedoid)
+      e.interior = nearest(interiors, e.interior).clone();
   }
   return e;
 }

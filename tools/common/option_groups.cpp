@@ -131,4 +131,26 @@ const fap::LearnOptions& LearnOptionGroup::resolve() {
   return learn;
 }
 
+void add_texture_learn_options(po::options_description& desc, TextureLearnOptionGroup& g,
+                               const std::string& prefix) {
+  desc.add_options()(
+      "interior", defaulted(&g.interior),
+      (prefix + "mouth interior from the open mouths: medoid (the one nearest their mean: real "
+                "teeth) or mean (blurred teeth)")
+          .c_str())("ratio-sigma", defaulted(&g.texture.ratio_sigma),
+                    (prefix + "Gaussian smoothing of the mean log ratio, texture pixels (eye "
+                              "corners 100 apart)")
+                        .c_str())(
+      "ratio-darken", defaulted(&g.texture.max_darken),
+      (prefix + "the ratio image darkens by at most this log ratio").c_str())(
+      "ratio-brighten", defaulted(&g.texture.max_brighten),
+      (prefix + "the ratio image brightens by at most this log ratio").c_str());
+}
+
+const fap::TextureLearnOptions& TextureLearnOptionGroup::resolve() {
+  texture.interior = fap::interior_rule_from_string(interior);
+  texture.validate();
+  return texture;
+}
+
 }  // namespace mien::cli

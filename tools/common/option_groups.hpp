@@ -12,6 +12,7 @@
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
 #include "mien/fap/mu.hpp"
+#include "mien/fap/texture_learn.hpp"
 #include "mien/shape/fit.hpp"
 #include "option_defaults.hpp"
 #include "portrait_options.hpp"
@@ -47,5 +48,14 @@ struct LearnOptionGroup {
 };
 void add_learn_options(po::options_description& desc, LearnOptionGroup& group,
                        const std::string& prefix = "");
+
+// --interior, --ratio-sigma, --ratio-darken, --ratio-brighten: how the textures are learned.
+struct TextureLearnOptionGroup {
+  fap::TextureLearnOptions texture;
+  std::string interior = fap::to_string(texture.interior);
+  const fap::TextureLearnOptions& resolve();  // parses the names and validates
+};
+void add_texture_learn_options(po::options_description& desc, TextureLearnOptionGroup& group,
+                               const std::string& prefix = "");
 
 }  // namespace mien::cli

@@ -369,6 +369,7 @@ int eval_warp(int argc, char** argv) {
   std::string texture = mien::fap::to_string(WarpEvaluationOptions().texture);
   cli::MuOptionGroup mu;
   cli::LearnOptionGroup learn_group;
+  cli::TextureLearnOptionGroup texture_group;
   tool.options().add_options()(
       "set", po::value(&sets)->composing(),
       "expression set(s) with subjects both neutral and expressed (repeatable)")(
@@ -395,6 +396,7 @@ int eval_warp(int argc, char** argv) {
       "byte for byte");
   cli::add_mu_options(tool.options(), mu, true);
   cli::add_learn_options(tool.options(), learn_group, "--learn: ");
+  cli::add_texture_learn_options(tool.options(), texture_group, "--learn: ");
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     cli::require(vm, "out");
     if (sheet_rows < 0) throw cli::UsageError("--sheet-rows must be >= 0");
@@ -411,6 +413,7 @@ int eval_warp(int argc, char** argv) {
     WarpEvaluationOptions options;
     options.mu = mu.resolve(vm);
     options.loso.learn = learn_group.resolve();
+    options.texture_learning = texture_group.resolve();
     options.threads = tool.common().threads;
     options.texture = mien::fap::texture_mode_from_string(texture);
     if (!shard_text.empty())

@@ -206,6 +206,7 @@ int main(int argc, char** argv) {
               scheme_name = mien::shape::kDefaultScheme, out, expressions, report_path, table1_path,
               groups_path, texture_sheet_path, save_landmarks_dir, overlay_dir;
   cli::LearnOptionGroup learn;
+  cli::TextureLearnOptionGroup texture_learn;
   bool show_sources = false, no_textures = false;
   tool.options().add_options()("set", po::value(&sets)->composing(),
                                "a labelled expression set: a folder (JAFFE names, or one folder "
@@ -237,6 +238,7 @@ int main(int argc, char** argv) {
       "overlay", po::value(&overlay_dir),
       "draw each image's landmarks on it into this folder (<subject>_<expression>_<stem>.jpg)");
   cli::add_learn_options(tool.options(), learn);
+  cli::add_texture_learn_options(tool.options(), texture_learn);
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (sets.empty() && !table1_path.empty() && out.empty()) {
       check_outputs({table1_path}, {}, SetLayout::kAuto, "", model_path, scheme_name);
@@ -250,6 +252,7 @@ int main(int argc, char** argv) {
     cli::require(vm, "out");
     learn.learn.expressions = cli::expression_list(expressions);
     const LearnOptions& lo = learn.resolve();
+    TextureLearnOptions to = texture_learn.resolve();
     const SetLayout set_layout = set_layout_from_string(layout);
     const auto scheme = mien::shape::find_scheme(scheme_name);
     if (!texture_sheet_path.empty()) cli::check_image_path(texture_sheet_path);
@@ -264,7 +267,6 @@ int main(int argc, char** argv) {
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
     if (!no_textures) {
-      TextureLearnOptions to;
       to.threads = tool.common().threads;
       learn_textures(table, texture_photos(samples, tool.common().threads), to);
     }

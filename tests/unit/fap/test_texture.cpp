@@ -3,6 +3,7 @@
 // learned tables.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -51,13 +52,13 @@ const cv::Point2d kCheek(-40, 15);    // relative to the face centre
 
 // Three subjects, each neutral and "happy": the expression photo is the neutral photo warped to
 // the opened mouth, its right cheek darkened by kCheekFactor and its mouth interior painted light
-// grey.
+// grey (`interior_grey`, per subject).
 struct SyntheticSet {
   std::vector<LabelledShape> shapes;
   std::vector<TexturePhoto> photos;
 };
 
-SyntheticSet synthetic_set() {
+SyntheticSet synthetic_set(std::array<int, 3> interior_grey = {210, 210, 210}) {
   SyntheticSet set;
   SynthesisOptions plain;
   plain.fill_mouth = false;
@@ -76,7 +77,8 @@ SyntheticSet synthetic_set() {
     darker.copyTo(expressed, patch);
     std::vector<cv::Point> inner;
     for (int i = 60; i < 68; ++i) inner.emplace_back(int(x.x(i)), int(x.y(i)));
-    cv::fillConvexPoly(expressed, inner, cv::Scalar(210, 210, 210));
+    const int g = interior_grey[k];
+    cv::fillConvexPoly(expressed, inner, cv::Scalar(g, g, g));
     set.shapes.push_back({subject, "neutral", n});
     set.shapes.push_back({subject, "happy", x});
     set.photos.push_back({subject, "neutral", neutral, n});
@@ -134,6 +136,26 @@ TEST(Texture, LearnsTheKnownRatioAndInterior) {
   const cv::Vec3f mid = t.interior.at<cv::Vec3f>(t.interior.rows / 2, t.interior.cols / 2);
   const double luma = eye_white_luma(smooth_photo(), test::ibug68(), closed_mouth(200, 200));
   EXPECT_NEAR(mid[1] * luma, 210.0, 12.0);
+}
+
+// Three open mouths painted 150, 200 and 215: their mean is 188, the medoid (the one nearest the
+// mean) the 200 mouth itself.
+TEST(Texture, TheMedoidInteriorIsOneSubjectsTheMeanTheirAverage) {
+  const SyntheticSet set = synthetic_set({150, 200, 215});
+  LearnOptions lo;
+  lo.fapu = FapuMode::kPixels;
+  const double white = eye_white_luma(smooth_photo(), test::ibug68(), closed_mouth(200, 200));
+  auto middle = [&](InteriorRule rule) {
+    FapTable table = learn_fap_table(test::ibug68(), set.shapes, lo);
+    TextureLearnOptions to;
+    to.interior = rule;
+    learn_textures(table, set.photos, to);
+    const cv::Mat& in = table.textures.expressions.front().interior;
+    return in.at<cv::Vec3f>(in.rows / 2, in.cols / 2)[1] * white;
+  };
+  EXPECT_NEAR(middle(InteriorRule::kMean), (150 + 200 + 215) / 3.0, 6.0);
+  EXPECT_NEAR(middle(InteriorRule::kMedoid), 200.0, 6.0);
+  EXPECT_EQ(InteriorRule::kMedoid, TextureLearnOptions().interior);
 }
 
 TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {

@@ -5,9 +5,9 @@
 //   images"): the mean over subjects of log(expression / neutral) luma, both photos warped onto the
 //   canonical expression shape, so that smile lines, cheek shading and brow creases remain while
 //   the geometry cancels; applied multiplicatively after the warp;
-// - the mouth interior (teeth, dark cavity): the mean colour inside the inner lips of the subjects
-//   whose mouth is open, relative to each subject's face luma, so that it can be matched to a new
-//   face's tone and lighting.
+// - the mouth interior (teeth, dark cavity): the colour inside the inner lips of the subjects whose
+//   mouth is open, relative to each subject's eye-white luma so that it can be matched to a new
+//   face's tone and lighting, as one subject's (the medoid: real teeth) or their mean.
 // Learning is in texture_learn.hpp, applying in texture_apply.hpp.
 // Thread-safety: plain data.
 #pragma once
@@ -46,7 +46,7 @@ struct TextureFrame {
 struct ExpressionTexture {
   std::string name;
   int n_pairs = 0;  // (neutral, expression) photo pairs averaged into the ratio image
-  int n_open = 0;   // of them with the mouth open: averaged into the interior
+  int n_open = 0;   // of them with the mouth open: the interior is learned from these
   // frame.size, CV_32F: the mean log luma ratio, smoothed, 0 (no change) outside the face and
   // inside the inner lips.
   cv::Mat log_ratio;

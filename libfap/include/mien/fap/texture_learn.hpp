@@ -2,7 +2,8 @@
 // (neutral, expression) photo pair is warped onto the canonical expression shape of the table's
 // expression; the log luma ratio of each pair (its own median removed, so that a change of
 // lighting between the two photos does not count) is averaged, smoothed and bounded; the interiors
-// of the open mouths are averaged relative to each subject's face luma.
+// of the open mouths, each relative to its subject's eye-white luma, give one interior (the
+// medoid or the mean, InteriorRule).
 // Thread-safety: pure functions; learn_textures runs on `threads` workers and its result does not
 // depend on their number.
 #pragma once
@@ -23,6 +24,15 @@ struct TexturePhoto {
   shape::Shape shape;
 };
 
+// How the open mouths of the set give one interior.
+enum class InteriorRule {
+  kMedoid,  // the one subject's interior nearest their mean: real teeth, sharp (the default)
+  kMean,    // their mean: blurred teeth (a white band), the smallest mean absolute difference
+};
+inline constexpr EnumNames<InteriorRule, 2> kInteriorRuleNames{
+    {{InteriorRule::kMedoid, "medoid"}, {InteriorRule::kMean, "mean"}}};
+MIEN_ENUM_FUNCTIONS(InteriorRule, kInteriorRuleNames, interior_rule_from_string, "interior rule")
+
 struct TextureLearnOptions {
   double scale = 1.0;        // texture pixels per frame unit (eye corners 100 units apart)
   double ratio_sigma = 1.5;  // Gaussian smoothing of the mean log ratio, texture pixels
@@ -33,6 +43,7 @@ struct TextureLearnOptions {
   double max_darken = 0.15, max_brighten = 0.1;
   // A mouth is open when its inner-lip polygon has at least this share of the outer-lip area.
   double open_mouth = 0.12;
+  InteriorRule interior = InteriorRule::kMedoid;
   int threads = 1;  // 0: all cores
   void validate() const;
 };
