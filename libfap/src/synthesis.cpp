@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mien/core/error.hpp"
+#include "mien/fap/eyelids.hpp"
 #include "mien/fap/texture_apply.hpp"
 #include "mien/fap/warp.hpp"
 
@@ -23,9 +24,12 @@ Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const sha
   // Crossed inner lips would fold the lip triangles of any opening move: let them meet instead,
   // and carry the same correction to the target.
   s.neutral = uncross_inner_lips(scheme, neutral);
-  const shape::Shape target_fixed(
-      shape::Points(target.points() + (s.neutral.points() - neutral.points())));
-  s.mesh = build_mesh(s.neutral, image, options.mesh, &target_fixed);
+  // Lids closed past each other would turn the eye inside out: they meet instead.
+  const shape::Shape target_fixed = close_crossing_lids(
+      scheme, s.neutral,
+      shape::Shape(shape::Points(target.points() + (s.neutral.points() - neutral.points()))));
+  const shape::Shape topology = meshing_shape(scheme, s.neutral, target_fixed);
+  s.mesh = build_mesh(s.neutral, image, options.mesh, &topology);
   const Mesh& mesh = s.mesh;
   std::vector<char> ignore;
   if (options.fill_mouth) {

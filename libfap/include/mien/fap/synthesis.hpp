@@ -1,6 +1,6 @@
-// From a neutral photo and an expression shape to the expression photo: the mesh, the fold-over
-// guard, the piecewise-affine warp, the expression's ratio image and the opened-mouth fill, in
-// one call.
+// From a neutral photo and an expression shape to the expression photo: lids that close meet, the
+// mesh, the fold-over guard, the piecewise-affine warp, the expression's ratio image and the
+// opened-mouth fill, in one call.
 // Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
