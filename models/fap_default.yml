@@ -836,6 +836,8 @@ textures:
    width: 184
    height: 200
    interior_reference: eye_whites
+   ratio_max_darken: 1.4999999999999999e-01
+   ratio_max_brighten: 1.0000000000000001e-01
    expressions:
       -
          name: happy

@@ -1,6 +1,7 @@
 // Applying expression textures (texture_apply.hpp).
 #include "mien/fap/texture_apply.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -33,6 +34,8 @@ TextureRequest texture_request(const FapTable& table, const std::string& express
   r.interior_reference = table.textures.interior_reference;
   r.canonical = r.frame->to_pixels(canonical_expression(table, table.find(expression)));
   r.strength = 0.5 * (mu.mu_x + mu.mu_y);
+  r.max_darken = table.textures.max_darken;
+  r.max_brighten = table.textures.max_brighten;
   r.ratio = (mode == TextureMode::kAll || mode == TextureMode::kRatio) && !t->log_ratio.empty();
   r.interior = (mode == TextureMode::kAll || mode == TextureMode::kMouth) && !t->interior.empty();
   return r;
@@ -55,7 +58,10 @@ int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& exp
     uchar* px = warped.ptr<uchar>(y + box.y) + box.x * channels;
     for (int x = 0; x < box.width; ++x) {
       if (l[x] == 0.f) continue;
-      const double f = std::exp(r.strength * l[x]);
+      // Bounded as learned: at a large mu the ratio's noise and the lighting of the set it was
+      // learned from (white patches under sleepy eyes, dark smears on a winking cheek) would
+      // grow without end.
+      const double f = std::exp(std::clamp(r.strength * l[x], -r.max_darken, r.max_brighten));
       uchar* p = px + x * channels;
       // The ratio is of luma: the luma is scaled and the colour differences kept (the same offset
       // on every channel), so that shading keeps the skin's colour. Scaling every channel alike

@@ -56,6 +56,8 @@ void write_textures(cv::FileStorage& fs, const TextureModel& t) {
   // Absent in tables written before it: their interiors are relative to the face's mean luma.
   fs << "interior_reference"
      << (t.interior_reference == InteriorReference::kEyeWhites ? "eye_whites" : "face");
+  // Absent in tables written before it: they were learned with TextureModel's defaults.
+  fs << "ratio_max_darken" << t.max_darken << "ratio_max_brighten" << t.max_brighten;
   fs << "expressions"
      << "[";
   for (const auto& e : t.expressions) {
@@ -98,6 +100,12 @@ TextureModel read_textures(const cv::FileNode& node, const std::string& path) {
       throw FormatError(path +
                         ": key 'textures.interior_reference' must be eye_whites or face, not '" +
                         ref + "'");
+  }
+  if (!node["ratio_max_darken"].empty() || !node["ratio_max_brighten"].empty()) {
+    t.max_darken = r.real("ratio_max_darken");
+    t.max_brighten = r.real("ratio_max_brighten");
+    if (!(t.max_darken >= 0 && t.max_darken <= 3 && t.max_brighten >= 0 && t.max_brighten <= 3))
+      throw FormatError(path + ": the ratio bounds must lie in [0, 3]");
   }
   const cv::FileNode list = r.node("expressions");
   if (!list.isSeq()) throw FormatError(path + ": key 'textures.expressions' must be a list");

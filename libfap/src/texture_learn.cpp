@@ -268,6 +268,8 @@ void learn_textures(FapTable& table, const std::vector<TexturePhoto>& photos,
     if (photos[i].expression == "neutral") neutral.emplace(photos[i].subject, int(i));
   table.textures = TextureModel();
   table.textures.frame = texture_frame_for(table, options.scale);
+  table.textures.max_darken = options.max_darken;
+  table.textures.max_brighten = options.max_brighten;
   const TextureFrame& frame = table.textures.frame;
   for (const auto& e : table.expressions) {
     std::vector<std::pair<int, int>> pairs;

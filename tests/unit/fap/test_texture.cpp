@@ -237,6 +237,30 @@ TEST(Texture, AGreyInteriorOnAColourFaceTakesTheLipsHueAndIsNoHole) {
   EXPECT_EQ(g[0], g[2]);
 }
 
+// The cheek's learned log ratio, log 0.9 = -0.105, at mu 3 would be -0.316; it stops at the
+// table's bound (here set to 0.12), while at mu 1 it is inside the bound and applied as learned.
+TEST(Texture, AtALargeMuTheRatioStaysWithinItsBounds) {
+  FapTable table = textured_table();
+  table.textures.max_darken = 0.12;
+  const shape::Shape face = closed_mouth(210, 190);
+  const cv::Mat photo = smooth_photo();
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
+  const cv::Point cheek(int(210 + kCheek.x), int(190 + kCheek.y));
+  auto darkening = [&](double mu) {
+    const ApplyOptions m{mu, mu};
+    const shape::Shape target = apply_expression(table, table.find("happy"), face, m);
+    const TextureRequest ratio = texture_request(table, "happy", m, TextureMode::kRatio);
+    const Synthesis geometry = synthesise_expression(photo, test::ibug68(), face, target, plain);
+    const Synthesis shaded =
+        synthesise_expression(photo, test::ibug68(), face, target, plain, &ratio);
+    return luma(shaded.image.at<cv::Vec3b>(cheek)) / luma(geometry.image.at<cv::Vec3b>(cheek));
+  };
+  EXPECT_NEAR(darkening(1.0), kCheekFactor, 0.02);
+  EXPECT_NEAR(darkening(3.0), std::exp(-0.12), 0.01);
+}
+
 TEST(Texture, ARatioOfOnesChangesNothing) {
   FapTable table = textured_table();
   table.textures.expressions.front().log_ratio.setTo(0);
@@ -280,6 +304,8 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
   EXPECT_LE(cv::norm(a.interior, b.interior, cv::NORM_INF), 1.0 / 64 + 1e-6);
   EXPECT_EQ(a.interior_box, b.interior_box);
   EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhites);
+  EXPECT_EQ(back.textures.max_darken, table.textures.max_darken);
+  EXPECT_EQ(back.textures.max_brighten, table.textures.max_brighten);
 
   const std::string text = file_text(path);
   const std::string hostile =
