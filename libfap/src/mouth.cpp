@@ -244,15 +244,14 @@ struct Interior {
   double luma = 0;
   // Learned from grey photos (Yale's) and put on a colour face: its dark parts take the lips'
   // chromaticity, as the tongue, gums and the cavity's shade are red, while parts as light as the
-  // eye whites (teeth) stay grey; and it is made no darker than the shaded cavity's middle
-  // (floor): the mean of grey photos lit from above has an almost black cavity (luma 7 of 255 on
-  // the demo face), which on a face lit from the front reads as a hole.
+  // eye whites (teeth) stay grey; and it is made no darker than the shaded cavity (the floor:
+  // 0.30 of the lip luma at the lips to 0.16 in the middle): grey photos lit from above have an
+  // almost black cavity (luma 7 of 255 on the demo face), which on a face lit from the front
+  // reads as a hole cut in it.
   bool tint = false;
   cv::Vec3d lip_chroma{1, 1, 1};  // the lip tone / its luma, per channel
-  double floor = 0;               // the darkest luma the interior is given
+  double lip_luma = 0;            // the floor's scale (0: no floor)
 };
-
-constexpr double kCavityFloor = kCavityShadeAtLips - kCavityShadeDrop;  // x the lip luma
 
 // Whether every pixel of `interior` (CV_32FC3) has equal channels: learned from grey photos.
 bool grey_interior(const cv::Mat& interior) {
@@ -279,20 +278,22 @@ Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
       std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]}) > 2.0;
   if (colour_face && lip > 1.0 && grey_interior(texture.texture->interior)) {
     in.tint = true;
-    in.floor = kCavityFloor * lip;
+    in.lip_luma = lip;
     for (int c = 0; c < 3; ++c) in.lip_chroma[c] = tone[c] / lip;
   }
   return in;
 }
 
-// The learned interior's colour at one pixel, on this face: scaled to its luma, lifted to the
-// floor (all channels alike) and tinted when it came from grey photos.
-cv::Vec3d interior_colour(const Interior& in, const cv::Vec3f& rel, int channels) {
+// The learned interior's colour at one pixel `depth` (0 at the lips, 1 in the middle) into the
+// opening, on this face: scaled to its luma, lifted to the floor (all channels alike) and tinted
+// when it came from grey photos.
+cv::Vec3d interior_colour(const Interior& in, const cv::Vec3f& rel, int channels, double depth) {
   cv::Vec3d v(rel[0] * in.luma, rel[1] * in.luma, rel[2] * in.luma);
   const double y =
       channels >= 3 ? 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2] : (v[0] + v[1] + v[2]) / 3;
   // A smooth floor: sqrt(y^2 + floor^2) is y where y is well above the floor.
-  const double lifted = std::sqrt(y * y + in.floor * in.floor);
+  const double floor = in.lip_luma * (kCavityShadeAtLips - kCavityShadeDrop * depth);
+  const double lifted = std::sqrt(y * y + floor * floor);
   const double gain = y > 1e-6 ? lifted / y : 0.0;
   for (int c = 0; c < 3; ++c) v[c] = y > 1e-6 ? v[c] * gain : lifted;
   if (!in.tint) return v;
@@ -321,9 +322,10 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
     const float* d = dist.ptr<float>(y);
     for (int x = 0; x < m.box.width; ++x) {
       if (a[x] <= 0.f) continue;
+      const double depth = max_dist > 0 ? std::min(1.0, d[x] / max_dist) : 1.0;
       if (!interior.colour.image.empty() && interior.colour.covered.at<uchar>(y, x)) {
         const cv::Vec3d learned =
-            interior_colour(interior, interior.colour.image.at<cv::Vec3f>(y, x), channels);
+            interior_colour(interior, interior.colour.image.at<cv::Vec3f>(y, x), channels, depth);
         for (int c = 0; c < channels; ++c) {
           uchar& v = px[x * channels + c];
           const double value =
@@ -332,7 +334,6 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
         }
         continue;
       }
-      const double depth = max_dist > 0 ? std::min(1.0, d[x] / max_dist) : 1.0;
       const double s =
           cavity ? kCavityShadeAtLips - kCavityShadeDrop * depth : 1.0 - kOpenShadeDrop * depth;
       for (int c = 0; c < channels; ++c) {
