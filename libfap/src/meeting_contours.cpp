@@ -12,6 +12,7 @@ namespace mien::fap {
 namespace {
 
 using detail::contour_named;
+using detail::polygon;
 
 // The frame of a closed contour (inner lips, an eye): o at corner a, u along the corners a -> b
 // (the contour's two points farthest apart), v across; and the two chains between the corners.
@@ -76,12 +77,18 @@ ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>& idx) {
   return contour_frame(s, idx, a, b);
 }
 
-// Moves point k of the frame's contour in `out` to across-coordinate `new_v`, keeping its u.
-void move_across(const ContourFrame& f, const std::vector<int>& idx, int k, double new_v,
-                 shape::Shape& out) {
-  const Eigen::Vector2d p = f.uv(k);
-  const Eigen::RowVector2d q = f.o + p.x() * f.u + new_v * f.v;
-  out.set(idx[k], q.x(), q.y());
+// Each point of `moving` (positions in the frame's contour) is given the across-coordinate
+// place(its v, the v of the chain `other` at its u), keeping its u, in `out`.
+template <class Place>
+void place_against(const ContourFrame& f, const std::vector<int>& moving,
+                   const std::vector<int>& other, Place place, shape::Shape& out) {
+  for (int k : moving) {
+    const Eigen::Vector2d p = f.uv(k);
+    const double v = place(p.y(), f.v_of(other, p.x()));
+    if (v == p.y()) continue;
+    const Eigen::RowVector2d q = f.o + p.x() * f.u + v * f.v;
+    out.set((*f.idx)[k], q.x(), q.y());
+  }
 }
 
 // Which chain is the upper lip cannot be read from the inner points themselves (crossed, they
@@ -113,6 +120,16 @@ bool first_chain_is_upper(const ContourFrame& f, const shape::Shape& s,
   return first_is_upper;
 }
 
+// Calls visit(contour) for each of the scheme's eye contours ("right_eye", "left_eye") with at
+// least 4 points.
+template <class Visit>
+void for_each_eye(const shape::Scheme& scheme, Visit visit) {
+  for (const char* name : {"right_eye", "left_eye"}) {
+    const shape::Contour* eye = contour_named(scheme, name);
+    if (eye && eye->points.size() >= 4) visit(*eye);
+  }
+}
+
 }  // namespace
 
 shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape& s) {
@@ -123,63 +140,45 @@ shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape&
   const bool first_is_upper = first_chain_is_upper(f, s, contour_named(scheme, "outer_lips"));
   const std::vector<int>& upper = first_is_upper ? f.chain1 : f.chain2;
   const std::vector<int>& lower = first_is_upper ? f.chain2 : f.chain1;
+  // Both lips are read from `s`: a crossing point of either meets the other halfway.
   shape::Shape out = s;
-  for (int k : upper) {
-    const Eigen::Vector2d p = f.uv(k);
-    const double other = f.v_of(lower, p.x());
-    if (p.y() > other) move_across(f, inner->points, k, 0.5 * (p.y() + other), out);
-  }
-  for (int k : lower) {
-    const Eigen::Vector2d p = f.uv(k);
-    const double other = f.v_of(upper, p.x());
-    if (p.y() < other) move_across(f, inner->points, k, 0.5 * (p.y() + other), out);
-  }
+  place_against(
+      f, upper, lower, [](double v, double o) { return v > o ? 0.5 * (v + o) : v; }, out);
+  place_against(
+      f, lower, upper, [](double v, double o) { return v < o ? 0.5 * (v + o) : v; }, out);
   return out;
 }
 
 shape::Shape close_crossing_lids(const shape::Scheme& scheme, const shape::Shape& neutral,
                                  const shape::Shape& target) {
   shape::Shape out = target;
-  for (const char* name : {"right_eye", "left_eye"}) {
-    const shape::Contour* eye = contour_named(scheme, name);
-    if (!eye || eye->points.size() < 4) continue;
+  for_each_eye(scheme, [&](const shape::Contour& eye) {
     // Corners and which chain is the upper lid from the neutral shape, where the eye is open.
-    const ContourFrame open = contour_frame(neutral, eye->points);
-    if (open.chain1.empty() || open.chain2.empty()) continue;
+    const ContourFrame open = contour_frame(neutral, eye.points);
+    if (open.chain1.empty() || open.chain2.empty()) return;
     const bool first_is_upper = open.mean_v(open.chain1) < open.mean_v(open.chain2);
-    const ContourFrame f = contour_frame(target, eye->points, open.a, open.b);
+    const ContourFrame f = contour_frame(target, eye.points, open.a, open.b);
     const std::vector<int>& upper = first_is_upper ? f.chain1 : f.chain2;
     const std::vector<int>& lower = first_is_upper ? f.chain2 : f.chain1;
-    for (int k : upper) {
-      const Eigen::Vector2d p = f.uv(k);
-      const double stop = f.v_of(lower, p.x()) - kLidGap;
-      if (p.y() > stop) move_across(f, eye->points, k, stop, out);
-    }
-    const shape::Shape upper_done = out;  // the frame reads it while `out` changes
-    const ContourFrame g = contour_frame(upper_done, eye->points, open.a, open.b);
-    for (int k : lower) {
-      const Eigen::Vector2d p = g.uv(k);
-      const double stop = g.v_of(upper, p.x()) + kLidGap;
-      if (p.y() < stop) move_across(g, eye->points, k, stop, out);
-    }
-  }
+    place_against(
+        f, upper, lower, [](double v, double o) { return std::min(v, o - kLidGap); }, out);
+    // The lower lid against the upper lid as it now is.
+    const shape::Shape upper_done = out;
+    const ContourFrame g = contour_frame(upper_done, eye.points, open.a, open.b);
+    place_against(
+        g, lower, upper, [](double v, double o) { return std::max(v, o + kLidGap); }, out);
+  });
   return out;
 }
 
 shape::Shape meshing_shape(const shape::Scheme& scheme, const shape::Shape& neutral,
                            const shape::Shape& target) {
   shape::Shape out = target;
-  for (const char* name : {"right_eye", "left_eye"}) {
-    const shape::Contour* eye = contour_named(scheme, name);
-    if (!eye || eye->points.size() < 3) continue;
-    auto area = [&](const shape::Shape& s) {
-      std::vector<cv::Point2f> p;
-      for (int i : eye->points) p.emplace_back(float(s.x(i)), float(s.y(i)));
-      return std::abs(cv::contourArea(p));
-    };
-    if (area(target) >= area(neutral)) continue;
-    for (int i : eye->points) out.set(i, neutral.x(i), neutral.y(i));
-  }
+  for_each_eye(scheme, [&](const shape::Contour& eye) {
+    const double opening = std::abs(cv::contourArea(polygon(target, eye)));
+    if (opening >= std::abs(cv::contourArea(polygon(neutral, eye)))) return;
+    for (int i : eye.points) out.set(i, neutral.x(i), neutral.y(i));
+  });
   return out;
 }
 
