@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "lip_contours.hpp"
 #include "mien/fap/eyelids.hpp"
@@ -169,6 +170,19 @@ shape::Shape close_crossing_lids(const shape::Scheme& scheme, const shape::Shape
         g, lower, upper, [](double v, double o) { return std::max(v, o + kLidGap); }, out);
   });
   return out;
+}
+
+bool keeps_eye_contours(const Mesh& mesh, const shape::Scheme& scheme) {
+  std::set<std::pair<int, int>> edges;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  bool kept = true;
+  for_each_eye(scheme, [&](const shape::Contour& eye) {
+    const auto& p = eye.points;
+    for (size_t k = 0; k < p.size(); ++k)
+      kept = kept && edges.count(std::minmax(p[k], p[(k + 1) % p.size()])) > 0;
+  });
+  return kept;
 }
 
 shape::Shape meshing_shape(const shape::Scheme& scheme, const shape::Shape& neutral,

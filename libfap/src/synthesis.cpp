@@ -28,14 +28,33 @@ Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const sha
   const shape::Shape target_fixed = close_crossing_lids(
       scheme, s.neutral,
       shape::Shape(shape::Points(target.points() + (s.neutral.points() - neutral.points()))));
-  const shape::Shape topology = meshing_shape(scheme, s.neutral, target_fixed);
-  s.mesh = build_mesh(s.neutral, image, options.mesh, &topology);
-  const Mesh& mesh = s.mesh;
-  std::vector<char> ignore;
-  if (options.fill_mouth) {
-    for (const auto& c : scheme.contours)
-      if (c.name == "inner_lips") ignore = triangles_within(mesh, c.points);
+  // Triangles inside the inner lips are shaded over when the mouth is filled: their folds do not
+  // count.
+  auto ignored = [&](const Mesh& m) {
+    std::vector<char> ignore;
+    if (options.fill_mouth) {
+      for (const auto& c : scheme.contours)
+        if (c.name == "inner_lips") ignore = triangles_within(m, c.points);
+    }
+    return ignore;
+  };
+  auto folds = [&](const Mesh& m) {
+    const std::vector<char> ignore = ignored(m);
+    return int(
+        folded_triangles(m, moved_vertices(m, target_fixed), ignore.empty() ? nullptr : &ignore)
+            .size());
+  };
+  s.mesh = build_mesh(s.neutral, image, options.mesh, &target_fixed);
+  // A closing eye is meshed on its open shape where the closed one's mesh cuts across the lids
+  // or folds more (eyelids.hpp).
+  const shape::Shape open_eyes = meshing_shape(scheme, s.neutral, target_fixed);
+  if (open_eyes.points() != target_fixed.points()) {
+    Mesh other = build_mesh(s.neutral, image, options.mesh, &open_eyes);
+    if (!keeps_eye_contours(s.mesh, scheme) || folds(other) < folds(s.mesh))
+      s.mesh = std::move(other);
   }
+  const Mesh& mesh = s.mesh;
+  const std::vector<char> ignore = ignored(mesh);
   const std::vector<char>* skip = ignore.empty() ? nullptr : &ignore;
   const auto requested = moved_vertices(mesh, target_fixed);
   s.folded = int(folded_triangles(mesh, requested, skip).size());

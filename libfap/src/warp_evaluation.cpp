@@ -51,6 +51,28 @@ cv::Mat lower_face_mask(const shape::Scheme& scheme, const shape::Shape& s, cv::
   return mask;
 }
 
+// The eyes and brows of `s`: the hull of the brow and eye contours' points and of the eye points
+// moved down by the eye's height (the skin under the lower lids).
+cv::Mat eyes_mask(const shape::Scheme& scheme, const shape::Shape& s, cv::Size size) {
+  std::vector<cv::Point> pts, hull;
+  for (const auto& c : scheme.contours) {
+    const bool brow = c.name == "right_brow" || c.name == "left_brow";
+    const bool eye = c.name == "right_eye" || c.name == "left_eye";
+    if (!brow && !eye) continue;
+    double top = 1e300, bottom = -1e300;
+    for (int i : c.points) top = std::min(top, s.y(i)), bottom = std::max(bottom, s.y(i));
+    for (int i : c.points) {
+      pts.emplace_back(int(std::lround(s.x(i))), int(std::lround(s.y(i))));
+      if (eye) pts.emplace_back(int(std::lround(s.x(i))), int(std::lround(s.y(i) + bottom - top)));
+    }
+  }
+  cv::Mat mask(size, CV_8U, cv::Scalar(0));
+  if (pts.size() < 3) return mask;
+  cv::convexHull(pts, hull);
+  cv::fillConvexPoly(mask, hull, cv::Scalar(255));
+  return mask;
+}
+
 cv::Mat warp_similar(const cv::Mat& image, const shape::Similarity& sim, cv::Size size) {
   const cv::Matx23d m(sim.a, -sim.b, sim.tx, sim.b, sim.a, sim.ty);
   cv::Mat out;
@@ -64,7 +86,13 @@ void score_lower_face(const shape::Scheme& scheme, const cv::Mat& neutral,
   const shape::Similarity sim =
       shape::align_similarity(eyes_and_nose(scheme, rs), eyes_and_nose(scheme, ns));
   const cv::Mat real_aligned = warp_similar(real, sim, neutral.size());
-  const cv::Mat mask = lower_face_mask(scheme, sim.apply(rs), neutral.size());
+  const shape::Shape real_shape = sim.apply(rs);
+  const cv::Mat eyes = eyes_mask(scheme, real_shape, neutral.size());
+  if (cv::countNonZero(eyes) >= 16) {
+    s.eyes_mad = masked_normalised_mad(synthesised, real_aligned, eyes);
+    s.eyes_mad_baseline = masked_normalised_mad(neutral, real_aligned, eyes);
+  }
+  const cv::Mat mask = lower_face_mask(scheme, real_shape, neutral.size());
   if (cv::countNonZero(mask) < 16) return;
   s.lower_mad = masked_normalised_mad(synthesised, real_aligned, mask);
   s.lower_mad_baseline = masked_normalised_mad(neutral, real_aligned, mask);
@@ -227,7 +255,7 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
   // Per (expression, mu): each case's error and baseline per region, and lower-face figures.
   struct Values {
     std::map<std::string, std::vector<double>> error, baseline;
-    std::vector<double> lower, lower_baseline;
+    std::vector<double> lower, lower_baseline, eyes, eyes_baseline;
   };
   std::map<Key, Values> values;
   for (const auto& s : cases) {
@@ -252,6 +280,9 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.lower_ssim += s.image.lower_ssim, m.lower_ssim_baseline += s.image.lower_ssim_baseline;
     v.lower.push_back(s.image.lower_mad);
     v.lower_baseline.push_back(s.image.lower_mad_baseline);
+    m.eyes_mad += s.image.eyes_mad, m.eyes_mad_baseline += s.image.eyes_mad_baseline;
+    v.eyes.push_back(s.image.eyes_mad);
+    v.eyes_baseline.push_back(s.image.eyes_mad_baseline);
   }
   std::vector<WarpSummary> out;
   for (auto& [key, m] : sums) {
@@ -266,6 +297,8 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.lower_mad /= k, m.lower_mad_baseline /= k, m.lower_ssim /= k, m.lower_ssim_baseline /= k;
     m.lower_mad_sd = sample_sd(v.lower);
     m.lower_mad_ratio_ci = bootstrap_ratio_interval(v.lower, v.lower_baseline);
+    m.eyes_mad /= k, m.eyes_mad_baseline /= k;
+    m.eyes_mad_ratio_ci = bootstrap_ratio_interval(v.eyes, v.eyes_baseline);
     out.push_back(std::move(m));
   }
   return out;

@@ -38,15 +38,18 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   out << "mu_x,mu_y,subject,expression";
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r;
   out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_ssim,"
-         "lower_ssim_baseline,ratio_applied,interior_applied,folded,step,error,limited\n";
+         "lower_ssim_baseline,eyes_mad,eyes_mad_baseline,ratio_applied,interior_applied,folded,"
+         "step,"
+         "error,limited\n";
   for (const auto& s : scored) {
     out << s.mu.mu_x << "," << s.mu.mu_y << "," << s.c.subject << "," << s.c.expression;
     for (const auto& r : kRegions) out << "," << s.c.error.at(r) << "," << s.c.baseline.at(r);
     const ImageScore& i = s.image;
     out << "," << i.ssim << "," << i.ssim_baseline << "," << i.psnr << "," << i.psnr_baseline << ","
         << i.lower_mad << "," << i.lower_mad_baseline << "," << i.lower_ssim << ","
-        << i.lower_ssim_baseline << "," << i.ratio_applied << "," << i.interior_applied << ","
-        << i.folded << "," << i.step << ",\"" << s.error << "\",\"";
+        << i.lower_ssim_baseline << "," << i.eyes_mad << "," << i.eyes_mad_baseline << ","
+        << i.ratio_applied << "," << i.interior_applied << "," << i.folded << "," << i.step << ",\""
+        << s.error << "\",\"";
     for (size_t k = 0; k < i.limited.size(); ++k)
       out << (k ? " " : "") << i.limited[k].first << ":" << i.limited[k].second;
     out << "\"\n";
@@ -58,6 +61,10 @@ double lower_mad_ratio(const WarpSummary& m) {
   return m.lower_mad_baseline > 0 ? m.lower_mad / m.lower_mad_baseline : 0.0;
 }
 
+double eyes_mad_ratio(const WarpSummary& m) {
+  return m.eyes_mad_baseline > 0 ? m.eyes_mad / m.eyes_mad_baseline : 0.0;
+}
+
 std::string summary_csv(const std::vector<WarpSummary>& summary) {
   std::ostringstream out;
   out << "expression,mu_x,mu_y,cases";
@@ -66,7 +73,8 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
          "lower_ssim,lower_ssim_baseline,foldovers";
   for (const auto& r : kRegions)
     out << ",error_sd_" << r << ",ratio_" << r << "_ci_low,ratio_" << r << "_ci_high";
-  out << ",lower_mad_sd,lower_mad_ratio_ci_low,lower_mad_ratio_ci_high\n";
+  out << ",lower_mad_sd,lower_mad_ratio_ci_low,lower_mad_ratio_ci_high,eyes_mad,eyes_mad_baseline,"
+         "eyes_mad_ratio,eyes_mad_ratio_ci_low,eyes_mad_ratio_ci_high\n";
   for (const auto& m : summary) {
     out << m.expression << "," << m.mu.mu_x << "," << m.mu.mu_y << "," << m.cases;
     for (const auto& r : kRegions) {
@@ -79,7 +87,9 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
     for (const auto& r : kRegions)
       out << "," << m.error_sd.at(r) << "," << m.ratio_ci.at(r).low << "," << m.ratio_ci.at(r).high;
     out << "," << m.lower_mad_sd << "," << m.lower_mad_ratio_ci.low << ","
-        << m.lower_mad_ratio_ci.high << "\n";
+        << m.lower_mad_ratio_ci.high << "," << m.eyes_mad << "," << m.eyes_mad_baseline << ","
+        << eyes_mad_ratio(m) << "," << m.eyes_mad_ratio_ci.low << "," << m.eyes_mad_ratio_ci.high
+        << "\n";
   }
   return out.str();
 }
@@ -106,6 +116,10 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     row["lower_mad_ratio_ci95"] = {m.lower_mad_ratio_ci.low, m.lower_mad_ratio_ci.high};
     row["lower_ssim"] = m.lower_ssim;
     row["lower_ssim_baseline"] = m.lower_ssim_baseline;
+    row["eyes_mad"] = m.eyes_mad;
+    row["eyes_mad_baseline"] = m.eyes_mad_baseline;
+    row["eyes_mad_ratio"] = eyes_mad_ratio(m);
+    row["eyes_mad_ratio_ci95"] = {m.eyes_mad_ratio_ci.low, m.eyes_mad_ratio_ci.high};
     row["foldovers"] = m.foldovers;
     row["limited_cases"] = m.limited_cases;
     rows.push_back(row);
@@ -117,7 +131,8 @@ void print_summary(const std::vector<WarpSummary>& summary) {
   std::cout << std::left << std::setw(11) << "expression" << std::setw(11) << "mu x/y"
             << std::setw(6) << "cases" << std::setw(22) << "mouth err (baseline)" << std::setw(22)
             << "brows err (baseline)" << std::setw(22) << "all err (baseline)" << std::setw(18)
-            << "SSIM (baseline)" << std::setw(24) << "lower face MAD (ratio)"
+            << "SSIM (baseline)" << std::setw(24) << "lower face MAD (ratio)" << std::setw(18)
+            << "eyes MAD (ratio)"
             << "folds\n";
   for (const auto& m : summary) {
     auto cell = [&](const std::string& r) {
@@ -130,10 +145,12 @@ void print_summary(const std::vector<WarpSummary>& summary) {
     ss << std::fixed << std::setprecision(3) << m.ssim << " (" << m.ssim_baseline << ")";
     std::ostringstream mad;
     mad << std::fixed << std::setprecision(3) << m.lower_mad << " (" << lower_mad_ratio(m) << ")";
+    std::ostringstream eyes;
+    eyes << std::fixed << std::setprecision(3) << m.eyes_mad << " (" << eyes_mad_ratio(m) << ")";
     std::cout << std::left << std::setw(11) << m.expression << std::setw(11) << mu.str()
               << std::setw(6) << m.cases << std::setw(22) << cell("mouth") << std::setw(22)
               << cell("brows") << std::setw(22) << cell("all") << std::setw(18) << ss.str()
-              << std::setw(24) << mad.str() << m.foldovers << "\n";
+              << std::setw(24) << mad.str() << std::setw(18) << eyes.str() << m.foldovers << "\n";
   }
 }
 

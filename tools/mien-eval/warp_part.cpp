@@ -80,6 +80,8 @@ json case_json(const ScoredCase& s, bool cropped) {
             {"lower_mad_baseline", number(i.lower_mad_baseline)},
             {"lower_ssim", number(i.lower_ssim)},
             {"lower_ssim_baseline", number(i.lower_ssim_baseline)},
+            {"eyes_mad", number(i.eyes_mad)},
+            {"eyes_mad_baseline", number(i.eyes_mad_baseline)},
             {"ratio_applied", i.ratio_applied},
             {"interior_applied", i.interior_applied},
             {"folded", i.folded},
@@ -108,6 +110,8 @@ ScoredCase case_of(const json& j, const std::string& dir) {
   i.lower_mad_baseline = number_of(im.at("lower_mad_baseline"));
   i.lower_ssim = number_of(im.at("lower_ssim"));
   i.lower_ssim_baseline = number_of(im.at("lower_ssim_baseline"));
+  i.eyes_mad = number_of(im.at("eyes_mad"));
+  i.eyes_mad_baseline = number_of(im.at("eyes_mad_baseline"));
   i.ratio_applied = im.at("ratio_applied").get<bool>();
   i.interior_applied = im.at("interior_applied").get<bool>();
   i.folded = im.at("folded").get<int>();

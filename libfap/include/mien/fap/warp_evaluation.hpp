@@ -25,6 +25,9 @@ struct ImageScore {
   // by the eye centres and the nose tip: normalised mean absolute difference (image_similarity.hpp)
   // and SSIM against the real expression photo, of the synthesised and of the neutral photo.
   double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
+  // The same for the eyes and brows (the hull of the brows, the eyes, and the eyes moved down by
+  // their height, for the skin under the lower lids): where sleepiness, a wink and surprise act.
+  double eyes_mad = 0, eyes_mad_baseline = 0;
   bool ratio_applied = false, interior_applied = false;  // which learned textures acted
   int folded = 0;                                        // triangles the synthesised shape folds
   double step = 1;  // the smallest fraction of a point's move the fold limit kept
@@ -93,6 +96,8 @@ struct WarpSummary {
   double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
   double lower_mad_sd = 0;
   Interval lower_mad_ratio_ci;  // of mean lower_mad / mean lower_mad_baseline
+  double eyes_mad = 0, eyes_mad_baseline = 0;
+  Interval eyes_mad_ratio_ci;  // of mean eyes_mad / mean eyes_mad_baseline
 };
 
 // The 95% percentile-bootstrap interval of sum(a) / sum(b) over resampled indices (pairs kept
