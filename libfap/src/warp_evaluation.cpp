@@ -19,13 +19,21 @@ namespace mien::fap {
 
 namespace {
 
-// The eye centres and the nose tip (the last point of the "nose_bridge" contour), as a shape.
+// The eye centres (midway between each eye's corners, its two points farthest apart, which
+// closing or widening lids do not move) and the nose tip (the last point of the "nose_bridge"
+// contour), as a shape.
 shape::Shape eyes_and_nose(const shape::Scheme& scheme, const shape::Shape& s) {
   shape::Points p(3, 2);
   for (int k = 0; k < 2; ++k) {
-    Eigen::RowVector2d c(0, 0);
-    for (int i : scheme.eyes.at(k)) c += s.points().row(i);
-    p.row(k) = c / double(scheme.eyes.at(k).size());
+    const std::vector<int>& eye = scheme.eyes.at(k);
+    int a = eye.front(), b = eye.front();
+    double far = -1;
+    for (int i : eye)
+      for (int j : eye) {
+        const double d = (s.points().row(i) - s.points().row(j)).squaredNorm();
+        if (d > far) far = d, a = i, b = j;
+      }
+    p.row(k) = 0.5 * (s.points().row(a) + s.points().row(b));
   }
   int tip = scheme.rigid_points.back();
   for (const auto& c : scheme.contours)
@@ -86,13 +94,7 @@ void score_lower_face(const shape::Scheme& scheme, const cv::Mat& neutral,
   const shape::Similarity sim =
       shape::align_similarity(eyes_and_nose(scheme, rs), eyes_and_nose(scheme, ns));
   const cv::Mat real_aligned = warp_similar(real, sim, neutral.size());
-  const shape::Shape real_shape = sim.apply(rs);
-  const cv::Mat eyes = eyes_mask(scheme, real_shape, neutral.size());
-  if (cv::countNonZero(eyes) >= 16) {
-    s.eyes_mad = masked_normalised_mad(synthesised, real_aligned, eyes);
-    s.eyes_mad_baseline = masked_normalised_mad(neutral, real_aligned, eyes);
-  }
-  const cv::Mat mask = lower_face_mask(scheme, real_shape, neutral.size());
+  const cv::Mat mask = lower_face_mask(scheme, sim.apply(rs), neutral.size());
   if (cv::countNonZero(mask) < 16) return;
   s.lower_mad = masked_normalised_mad(synthesised, real_aligned, mask);
   s.lower_mad_baseline = masked_normalised_mad(neutral, real_aligned, mask);
@@ -125,6 +127,13 @@ ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c, con
   s.psnr = masked_psnr(syn.image, real_aligned, mask);
   s.psnr_baseline = masked_psnr(neutral, real_aligned, mask);
   score_lower_face(scheme, neutral, syn.image, ns, real, rs, s);
+  // The eyes with the real photo aligned on the rigid points (eye corners, nose), which the lids
+  // do not move: aligned on the eye centres, a closing lid would shift the whole photo.
+  const cv::Mat eyes = eyes_mask(scheme, c.real_aligned, neutral.size());
+  if (cv::countNonZero(eyes) >= 16) {
+    s.eyes_mad = masked_normalised_mad(syn.image, real_aligned, eyes);
+    s.eyes_mad_baseline = masked_normalised_mad(neutral, real_aligned, eyes);
+  }
   const cv::Rect box = cv::boundingRect(hull) & cv::Rect(0, 0, neutral.cols, neutral.rows);
   s.neutral = neutral(box).clone();
   s.synthesised = syn.image(box).clone();

@@ -37,8 +37,14 @@ std::string yale_manifest(const std::string& root) {
   return path;
 }
 
-// The lower-face difference ratio per expression, with and without the textures.
-std::map<std::string, std::pair<double, double>> appearance(const std::string& set) {
+// The lower face's and the eyes' difference ratios of one expression.
+struct Appearance {
+  double lower = 0, lower_geometry = 0;  // with the textures, with the geometry alone
+  double eyes = 0, eyes_geometry = 0;
+};
+
+// The appearance ratios per expression, with and without the textures.
+std::map<std::string, Appearance> appearance(const std::string& set) {
   const shape::Scheme scheme = shape::find_scheme("ibug68-extended");
   const auto samples = load_expression_sets({set}, SetLayout::kAuto, scheme, "", 0);
   std::vector<LabelledShape> shapes;
@@ -48,15 +54,18 @@ std::map<std::string, std::pair<double, double>> appearance(const std::string& s
     shapes.push_back({s.sample.subject, s.sample.expression, *s.shape});
     images.push_back(s.sample.image);
   }
-  std::map<std::string, std::pair<double, double>> out;
+  std::map<std::string, Appearance> out;
   for (TextureMode mode : {TextureMode::kAll, TextureMode::kNone}) {
     WarpEvaluationOptions o;
     o.texture = mode;
     const auto scored = evaluate_warps(scheme, shapes, images, nullptr, o);
     for (const auto& m : summarise_warps(scored, {"mouth"})) {
       EXPECT_EQ(m.scored, m.cases) << m.expression;
-      const double ratio = m.lower_mad / m.lower_mad_baseline;
-      (mode == TextureMode::kAll ? out[m.expression].first : out[m.expression].second) = ratio;
+      const double lower = m.lower_mad / m.lower_mad_baseline;
+      const double eyes = m.eyes_mad / m.eyes_mad_baseline;
+      Appearance& a = out[m.expression];
+      (mode == TextureMode::kAll ? a.lower : a.lower_geometry) = lower;
+      (mode == TextureMode::kAll ? a.eyes : a.eyes_geometry) = eyes;
     }
   }
   return out;
@@ -68,9 +77,9 @@ TEST(TextureData, LondonHappyLooksMoreLikeTheRealSmile) {
   const std::string root = test::data_root();
   if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset";
   const auto a = appearance(root + "/london");
-  const auto [textured, geometry] = a.at("happy");
-  EXPECT_LT(textured, geometry);
-  EXPECT_LT(textured, 0.92);  // measured 0.879 (geometry alone 0.928), 2026-12-15
+  const Appearance& happy = a.at("happy");
+  EXPECT_LT(happy.lower, happy.lower_geometry);
+  EXPECT_LT(happy.lower, 0.92);  // measured 0.884 (geometry alone 0.930), 2026-12-17
 }
 
 TEST(TextureData, YaleExpressionsLookMoreLikeTheRealOnes) {
@@ -78,7 +87,13 @@ TEST(TextureData, YaleExpressionsLookMoreLikeTheRealOnes) {
   if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset";
   const auto a = appearance(yale_manifest(root));
   for (const char* e : {"happy", "surprised"}) {
-    EXPECT_LT(a.at(e).first, a.at(e).second) << e;
+    EXPECT_LT(a.at(e).lower, a.at(e).lower_geometry) << e;
   }
-  for (const char* e : {"happy", "sad", "surprised"}) EXPECT_LT(a.at(e).first, 1.0) << e;
+  for (const char* e : {"happy", "sad", "surprised"}) EXPECT_LT(a.at(e).lower, 1.0) << e;
+  // The eyes: sleepiness and surprise are where they act (measured 0.817 and 0.864, geometry
+  // alone 0.865 and 0.871, 2026-12-17).
+  for (const char* e : {"sleepy", "surprised"}) {
+    EXPECT_LT(a.at(e).eyes, a.at(e).eyes_geometry) << e;
+    EXPECT_LT(a.at(e).eyes, 0.9) << e;
+  }
 }

@@ -44,18 +44,25 @@ struct Set {
   std::vector<std::string> images;
 };
 
-Set known_set() {
+// One eye closing: its upper lid down by 3 px (of the 10 px opening).
+Shape winking(const Shape& n) {
+  Shape e = n;
+  for (int k : {43, 44}) e.set(k, n.x(k), n.y(k) + 3);
+  return e;
+}
+
+Set known_set(Shape (*expressed)(const Shape&) = smiling) {
   Set set;
   const std::string dir = mien::test::temp_dir("warp_eval");
   for (int s = 0; s < 3; ++s) {
     const Shape n = mien::test::face68(195 + 5 * s, 200 - 3 * s);
     const cv::Mat neutral = textured_photo(10 + s);
-    const cv::Mat real = synthesise_expression(neutral, scheme(), n, smiling(n)).image;
+    const cv::Mat real = synthesise_expression(neutral, scheme(), n, expressed(n)).image;
     const std::string subject = "s" + std::to_string(s);
     cv::imwrite(dir + "/" + subject + "_n.png", neutral);
     cv::imwrite(dir + "/" + subject + "_h.png", real);
     set.shapes.push_back({subject, "neutral", n});
-    set.shapes.push_back({subject, "happy", smiling(n)});
+    set.shapes.push_back({subject, "happy", expressed(n)});
     set.images.push_back(dir + "/" + subject + "_n.png");
     set.images.push_back(dir + "/" + subject + "_h.png");
   }
@@ -85,6 +92,24 @@ TEST(WarpEvaluation, ATableOfTheSetsOwnMoveReproducesTheRealPhoto) {
   EXPECT_EQ(summary[0].scored, 3);
   EXPECT_NEAR(summary[0].ssim,
               (scored[0].image.ssim + scored[1].image.ssim + scored[2].image.ssim) / 3, 1e-12);
+}
+
+// The eyes' figure sees what the lower face's cannot: an eye that closes. With the set's own move
+// the synthesised eyes are the real ones; the neutral photo's differ from them.
+TEST(WarpEvaluation, TheEyesFigureSeesAnEyeThatCloses) {
+  const Set set = known_set(winking);
+  const FapTable table = learn_fap_table(scheme(), set.shapes);
+  const auto scored = evaluate_warps(scheme(), set.shapes, set.images, &table, {});
+  ASSERT_EQ(scored.size(), 3u);
+  for (const auto& s : scored) {
+    EXPECT_GT(s.image.eyes_mad_baseline, 0.01);
+    EXPECT_LT(s.image.eyes_mad, 0.2 * s.image.eyes_mad_baseline);
+    EXPECT_LT(s.image.lower_mad_baseline, 0.2 * s.image.eyes_mad_baseline);  // the mouth is still
+  }
+  const auto summary = summarise_warps(scored, {"eyes"});
+  ASSERT_EQ(summary.size(), 1u);
+  EXPECT_LT(summary[0].eyes_mad, 0.2 * summary[0].eyes_mad_baseline);
+  EXPECT_LE(summary[0].eyes_mad_ratio_ci.low, summary[0].eyes_mad_ratio_ci.high);
 }
 
 TEST(WarpEvaluation, LeaveOneSubjectOutAndMuScaleTheMove) {

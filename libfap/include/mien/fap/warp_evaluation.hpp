@@ -26,7 +26,8 @@ struct ImageScore {
   // and SSIM against the real expression photo, of the synthesised and of the neutral photo.
   double lower_mad = 0, lower_mad_baseline = 0, lower_ssim = 0, lower_ssim_baseline = 0;
   // The same for the eyes and brows (the hull of the brows, the eyes, and the eyes moved down by
-  // their height, for the skin under the lower lids): where sleepiness, a wink and surprise act.
+  // their height, for the skin under the lower lids), the photos aligned on the rigid points (eye
+  // corners and nose, which the lids do not move): where sleepiness, a wink and surprise act.
   double eyes_mad = 0, eyes_mad_baseline = 0;
   bool ratio_applied = false, interior_applied = false;  // which learned textures acted
   int folded = 0;                                        // triangles the synthesised shape folds
