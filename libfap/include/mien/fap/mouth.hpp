@@ -2,13 +2,13 @@
 // lip contours over the whole opening. With a mouth interior learned from the labelled set
 // (texture.hpp) the whole new opening is filled with it, scaled to the face's luma, with feathered
 // edges; an interior learned from grey photos takes the lips' hue on a colour face and is made no
-// darker than the shaded cavity's middle. Without one, the pixels of the opening whose texture comes from outside the neutral
-// opening are shaded: with the neutral mouth's own interior colour when it was open, else as an
-// oral cavity (a dark tone of the lips, darkest in the middle); pixels whose texture came from the
-// neutral opening keep it, and so does a neutral mouth that shows teeth (20% or more of the band
-// between its lips brighter than the lips and the face, and nearly grey) although its inner-lip
-// points were placed together. Thread-safety: pure functions and value types; safe from any
-// number of threads.
+// darker than the shaded cavity. Without one, the pixels of the opening whose texture
+// comes from outside the neutral opening are shaded: with the neutral mouth's own interior colour
+// when it was open, else as an oral cavity (a dark tone of the lips, darkest in the middle); pixels
+// whose texture came from the neutral opening keep it, and so does a neutral mouth that shows teeth
+// (20% or more of the band between its lips brighter than the lips and the face, and nearly grey)
+// although its inner-lip points were placed together. Thread-safety: pure functions and value
+// types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
