@@ -6,7 +6,7 @@
 // lie on one line, and Delaunay may join the brows to the lower lid across it, so that a tall
 // sliver from the brow to the slit shows the iris: shards above the eye at mu 2) or folds more
 // triangles, the closing eye is triangulated on its open shape instead (synthesis.cpp).
-// Thread-safety: pure function; safe from any number of threads.
+// Thread-safety: pure functions; safe from any number of threads.
 #pragma once
 
 #include "mien/fap/mesh.hpp"

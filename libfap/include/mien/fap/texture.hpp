@@ -66,7 +66,7 @@ struct TextureModel {
   InteriorReference interior_reference = InteriorReference::kEyeWhites;
   // The bounds of the log ratio as learned (TextureLearnOptions) and as applied at any mu: a
   // ratio image at mu 3 darkens and brightens no further than at mu 1 where it reached them.
-  // Tables written before the key textures.ratio_bounds were learned with these defaults.
+  // Tables written before the keys textures.ratio_max_darken/_brighten were learned with these.
   double max_darken = 0.15, max_brighten = 0.1;
   bool empty() const { return expressions.empty(); }
   const ExpressionTexture* find(const std::string& name) const;  // null when absent
