@@ -1,10 +1,11 @@
-// The lip contours of a scheme as polygons: shared by the mouth shading and the lip uncrossing.
-// Private to libfap.
+// A scheme's contours (lips, eyes) by name and as polygons, and their corners: shared by the mouth
+// shading, the contours that meet, the textures and the warp evaluation. Private to libfap.
 #pragma once
 
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mien/shape/scheme.hpp"
@@ -16,6 +17,19 @@ inline const shape::Contour* contour_named(const shape::Scheme& s, const std::st
   for (const auto& c : s.contours)
     if (c.name == name) return &c;
   return nullptr;
+}
+
+// The positions (in `idx`) of the two points of s[idx] farthest apart: a lip or eye contour's
+// corners. The first such pair in index order; (0, 0) for fewer than two points.
+inline std::pair<int, int> farthest_pair(const shape::Shape& s, const std::vector<int>& idx) {
+  std::pair<int, int> best{0, 0};
+  double far = -1;
+  for (size_t i = 0; i < idx.size(); ++i)
+    for (size_t j = i + 1; j < idx.size(); ++j) {
+      const double d = (s.points().row(idx[i]) - s.points().row(idx[j])).squaredNorm();
+      if (d > far) far = d, best = {int(i), int(j)};
+    }
+  return best;
 }
 
 inline std::vector<cv::Point2f> polygon(const shape::Shape& s, const shape::Contour& c) {

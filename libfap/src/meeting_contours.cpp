@@ -67,14 +67,7 @@ ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>& idx, i
 
 // The frame whose corners are the contour's two points farthest apart in `s`.
 ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>& idx) {
-  const int n = int(idx.size());
-  int a = 0, b = 0;
-  double best = -1;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const double d = (s.points().row(idx[i]) - s.points().row(idx[j])).squaredNorm();
-      if (d > best) best = d, a = i, b = j;
-    }
+  const auto [a, b] = detail::farthest_pair(s, idx);
   return contour_frame(s, idx, a, b);
 }
 

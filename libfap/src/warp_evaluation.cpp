@@ -9,6 +9,7 @@
 #include <random>
 #include <tuple>
 
+#include "lip_contours.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/statistics.hpp"
 #include "mien/fap/face_frame.hpp"
@@ -26,14 +27,8 @@ shape::Shape eyes_and_nose(const shape::Scheme& scheme, const shape::Shape& s) {
   shape::Points p(3, 2);
   for (int k = 0; k < 2; ++k) {
     const std::vector<int>& eye = scheme.eyes.at(k);
-    int a = eye.front(), b = eye.front();
-    double far = -1;
-    for (int i : eye)
-      for (int j : eye) {
-        const double d = (s.points().row(i) - s.points().row(j)).squaredNorm();
-        if (d > far) far = d, a = i, b = j;
-      }
-    p.row(k) = 0.5 * (s.points().row(a) + s.points().row(b));
+    const auto [a, b] = detail::farthest_pair(s, eye);
+    p.row(k) = 0.5 * (s.points().row(eye[a]) + s.points().row(eye[b]));
   }
   int tip = scheme.rigid_points.back();
   for (const auto& c : scheme.contours)

@@ -3,11 +3,10 @@
 // up to mu 3 the eyes' contours stay edges of the mesh (no sliver from a brow across a closed eye).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
-#include <set>
 
 #include "mien/fap/expression_set.hpp"
+#include "mien/fap/eyelids.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/mu.hpp"
 #include "mien/fap/synthesis.hpp"
@@ -20,20 +19,6 @@ using namespace mien::fap;
 namespace {
 
 const std::string kSource = MIEN_SOURCE_DIR;
-
-// The eye contour edges (consecutive points, closed) that no triangle of `mesh` has.
-int missing_eye_edges(const Mesh& mesh, const shape::Scheme& scheme) {
-  std::set<std::pair<int, int>> edges;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  int missing = 0;
-  for (const auto& c : scheme.contours) {
-    if (c.name != "right_eye" && c.name != "left_eye") continue;
-    for (size_t k = 0; k < c.points.size(); ++k)
-      missing += !edges.count(std::minmax(c.points[k], c.points[(k + 1) % c.points.size()]));
-  }
-  return missing;
-}
 
 // The mean distance the landmarks move from the neutral at `mu` (fold limit applied).
 double move_at(const FapTable& table, const ExpressionTable& e, const shape::Shape& neutral,
@@ -77,7 +62,7 @@ TEST(MuData, TheMoveGrowsWithMuAndNothingFoldsOnLondonFaces) {
         // faces; one lid edge of the crescent then falls out of the mesh (37 and 47 of the 70
         // faces), which folds nothing (above) but is not the open eye's triangulation.
         if (mu <= 3.0)
-          EXPECT_EQ(missing_eye_edges(plan.mesh, table.scheme), 0)
+          EXPECT_TRUE(keeps_eye_contours(plan.mesh, table.scheme))
               << sample.image << " " << e.name << " mu " << mu;
       }
       ++cases;

@@ -39,8 +39,7 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r;
   out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_ssim,"
          "lower_ssim_baseline,eyes_mad,eyes_mad_baseline,ratio_applied,interior_applied,folded,"
-         "step,"
-         "error,limited\n";
+         "step,error,limited\n";
   for (const auto& s : scored) {
     out << s.mu.mu_x << "," << s.mu.mu_y << "," << s.c.subject << "," << s.c.expression;
     for (const auto& r : kRegions) out << "," << s.c.error.at(r) << "," << s.c.baseline.at(r);

@@ -2,6 +2,7 @@
 // a synthesis that shuts both eyes folds nothing and keeps every lid edge in the mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "mien/fap/eyelids.hpp"
@@ -74,6 +75,15 @@ TEST(Eyelids, ShuttingBothEyesFoldsNothingAndKeepsTheLidEdges) {
     for (int k = 0; k < 6; ++k)
       EXPECT_TRUE(edges.count(std::minmax(first + k, first + (k + 1) % 6)))
           << first + k << "-" << first + (k + 1) % 6;
+  EXPECT_TRUE(keeps_eye_contours(s.mesh, test::ibug68()));  // the library's check agrees
+  Mesh cut = s.mesh;  // and sees a lid edge gone: a triangle with the edge 36-37 dropped
+  for (size_t t = 0; t < cut.triangles.size(); ++t) {
+    const auto& tri = cut.triangles[t];
+    const bool has =
+        std::count(tri.begin(), tri.end(), 36) && std::count(tri.begin(), tri.end(), 37);
+    if (has) cut.triangles.erase(cut.triangles.begin() + std::ptrdiff_t(t--));
+  }
+  EXPECT_FALSE(keeps_eye_contours(cut, test::ibug68()));
   for (auto [up, low] : {std::pair{37, 41}, {38, 40}, {43, 47}, {44, 46}})
     EXPECT_NEAR(s.shape.y(low) - s.shape.y(up), kLidGap, 1e-9);
 }
