@@ -61,9 +61,10 @@ TEST(MuData, TheMoveGrowsWithMuAndNothingFoldsOnLondonFaces) {
         // Up to mu 3. At mu 5 sad and wink raise the lower lid 14 px above the eye corners on most
         // faces; one lid edge of the crescent then falls out of the mesh (37 and 47 of the 70
         // faces), which folds nothing (above) but is not the open eye's triangulation.
-        if (mu <= 3.0)
+        if (mu <= 3.0) {
           EXPECT_TRUE(keeps_eye_contours(plan.mesh, table.scheme))
               << sample.image << " " << e.name << " mu " << mu;
+        }
       }
       ++cases;
     }
