@@ -178,9 +178,13 @@ void save_model(const std::string& path, const AsmModel& model) {
            << "{"
            << "cascade" << d.cascade << "scale_factor" << d.scale_factor << "min_neighbors"
            << d.min_neighbors << "min_size_px" << d.min_size_px << "max_side_px" << d.max_side_px
-           << "border" << d.border << "roll_deg" << d.roll_deg << "}";
+           << "border" << d.border << "roll_deg" << d.roll_deg;
+        // Only with a fallback cascade: models without one read as before.
+        if (!d.fallback_cascade.empty()) fs << "fallback_cascade" << d.fallback_cascade;
+        fs << "}";
         write_mapping(fs, "detector_box", model.detector_box);
         write_mapping(fs, "points_box", model.points_box);
+        if (model.fallback_box.valid()) write_mapping(fs, "fallback_box", model.fallback_box);
         if (!model.cascade.empty()) write_cascade(fs, model.cascade);
         // A cascade's maps are most of a model (7 of 8 MB as text): binary, it loads in a fraction
         // of the time.
@@ -249,6 +253,8 @@ static AsmModel read_model_file(const std::string& path) {
   const cv::FileNode detector = in.root()["detector"];
   m.detector.border = detector["border"].empty() ? 0.0 : r.real("detector.border");
   m.detector.roll_deg = detector["roll_deg"].empty() ? 0.0 : r.real("detector.roll_deg");
+  if (!detector["fallback_cascade"].empty())
+    m.detector.fallback_cascade = r.str("detector.fallback_cascade");
   try {
     m.detector.validate();
   } catch (const InvalidArgument& e) {
@@ -256,6 +262,7 @@ static AsmModel read_model_file(const std::string& path) {
   }
   m.detector_box = read_mapping(r, "detector_box", n);
   m.points_box = read_mapping(r, "points_box", n);
+  if (!in.root()["fallback_box"].empty()) m.fallback_box = read_mapping(r, "fallback_box", n);
   m.cascade = read_cascade(in, r, path, n);
   return m;
 }

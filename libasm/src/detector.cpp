@@ -45,6 +45,10 @@ FaceDetector::FaceDetector(const DetectorConfig& config) : config_(config) {
   config_.validate();
   const std::string path = resolve_cascade_path(config_.cascade);
   if (!cascade_.load(path)) throw FormatError(path + ": not a readable OpenCV cascade");
+  if (!config_.fallback_cascade.empty()) {
+    const std::string second = resolve_cascade_path(config_.fallback_cascade);
+    if (!fallback_.load(second)) throw FormatError(second + ": not a readable OpenCV cascade");
+  }
 }
 
 namespace {
@@ -58,10 +62,11 @@ cv::Matx22d turn(double deg) {
 
 }  // namespace
 
-std::vector<cv::Rect> FaceDetector::run_cascade(const cv::Mat& image) {
+std::vector<cv::Rect> FaceDetector::run_cascade(cv::CascadeClassifier& cascade,
+                                                const cv::Mat& image) {
   std::vector<cv::Rect> found;
-  cascade_.detectMultiScale(image, found, config_.scale_factor, config_.min_neighbors, 0,
-                            cv::Size(config_.min_size_px, config_.min_size_px));
+  cascade.detectMultiScale(image, found, config_.scale_factor, config_.min_neighbors, 0,
+                           cv::Size(config_.min_size_px, config_.min_size_px));
   return found;
 }
 
@@ -80,6 +85,7 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
   cv::equalizeHist(small, image);  // of the photo alone: a replicated border would skew it
   std::vector<FaceBox> out;
   cv::Point2d pad(0, 0);  // of `image` in the detection copy's pixels
+  bool fallback = false;  // the boxes kept come from the fallback cascade
   // Faces found in `image` turned by `angle` about `centre`, back in photo coordinates.
   const auto keep = [&](const std::vector<cv::Rect>& found, double angle, cv::Point2d centre) {
     const cv::Matx22d back = turn(-angle);
@@ -89,31 +95,49 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
       const cv::Vec2d c =
           back * cv::Vec2d(r.x + r.width / 2.0 - centre.x, r.y + r.height / 2.0 - centre.y);
       const double w = r.width / scale, h = r.height / scale;
-      out.push_back({{(c[0] + centre.x - pad.x) / scale - w / 2,
-                      (c[1] + centre.y - pad.y) / scale - h / 2, w, h},
-                     angle == 0.0 ? 0.0 : -angle});
+      FaceBox face({(c[0] + centre.x - pad.x) / scale - w / 2,
+                    (c[1] + centre.y - pad.y) / scale - h / 2, w, h},
+                   angle == 0.0 ? 0.0 : -angle);
+      face.from_fallback = fallback;
+      out.push_back(face);
     }
   };
   // Each pass runs only when the ones before found nothing: the photo as it is; padded (a face
-  // that fills the photo, cut by its frame); padded and turned by +roll, then -roll (a tilted
-  // face). The first pass alone costs what the photo's pixels cost.
-  keep(run_cascade(image), 0.0, {0, 0});
-  if (out.empty() && config_.border > 0.0) {
-    const int pad_x = int(std::lround(config_.border * image.cols));
-    const int pad_y = int(std::lround(config_.border * image.rows));
-    cv::Mat padded;
-    cv::copyMakeBorder(image, padded, pad_y, pad_y, pad_x, pad_x, cv::BORDER_REPLICATE);
-    image = padded;
-    pad = {double(pad_x), double(pad_y)};
-    keep(run_cascade(image), 0.0, {0, 0});
+  // that fills the photo, cut by its frame); the same two with the fallback cascade; padded and
+  // turned by +roll, then -roll (a tilted face). The first pass alone costs what the photo's
+  // pixels cost.
+  const cv::Mat plain = image;
+  const int pad_x = int(std::lround(config_.border * image.cols));
+  const int pad_y = int(std::lround(config_.border * image.rows));
+  cv::Mat padded;  // made when a pass first needs it
+  const auto padded_copy = [&]() -> const cv::Mat& {
+    if (padded.empty())
+      cv::copyMakeBorder(plain, padded, pad_y, pad_y, pad_x, pad_x, cv::BORDER_REPLICATE);
+    return padded;
+  };
+  const auto upright_passes = [&](cv::CascadeClassifier& cascade) {
+    pad = {0, 0};
+    keep(run_cascade(cascade, plain), 0.0, {0, 0});
+    if (out.empty() && config_.border > 0.0) {
+      pad = {double(pad_x), double(pad_y)};
+      keep(run_cascade(cascade, padded_copy()), 0.0, {0, 0});
+    }
+  };
+  upright_passes(cascade_);
+  if (out.empty() && !config_.fallback_cascade.empty()) {
+    fallback = true;
+    upright_passes(fallback_);
+    fallback = false;
   }
+  if (out.empty() && config_.border > 0.0)
+    image = padded_copy(), pad = {double(pad_x), double(pad_y)};
   if (out.empty() && config_.roll_deg > 0.0) {
     const cv::Point2d centre(image.cols / 2.0, image.rows / 2.0);
     for (const double angle : {config_.roll_deg, -config_.roll_deg}) {
       cv::Mat turned;
       cv::warpAffine(image, turned, cv::getRotationMatrix2D(cv::Point2f(centre), angle, 1.0),
                      image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-      keep(run_cascade(turned), angle, centre);
+      keep(run_cascade(cascade_, turned), angle, centre);
       if (!out.empty()) break;
     }
   }

@@ -27,7 +27,10 @@ void FitOptions::validate() const {
 }
 
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source) {
-  const BoxMapping& m = model.mapping(source);
+  // A fallback cascade's box has its own convention, learned like the first one's.
+  const bool second = source == BoxSource::kDetector && box.from_fallback;
+  const BoxMapping& m =
+      second && model.fallback_box.valid() ? model.fallback_box : model.mapping(source);
   if (!m.valid()) {
     throw InvalidArgument(std::string("initial_shape: the model has no ") +
                           (source == BoxSource::kDetector ? "detector" : "points") +

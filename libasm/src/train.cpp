@@ -45,6 +45,7 @@ std::string TrainOptions::describe() const {
     << " search_half_length=" << profile.search_half_length
     << " face_rms_px=" << profile.face_rms_px << " regularisation=" << profile.regularisation
     << " upright=" << profile.upright << " mirror=" << mirror << " cascade=" << detector.cascade;
+  if (!detector.fallback_cascade.empty()) o << " fallback_cascade=" << detector.fallback_cascade;
   // Only with a cascade: the options of models without one read as before.
   if (cascade.stages > 0) {
     o << " cascade_stages=" << cascade.stages << " cascade_cells=";
@@ -80,13 +81,14 @@ TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& sch
   rep.n_used = int(samples.used.size());
   rep.skipped = samples.skipped;
   rep.detector_missed = samples.detector_missed;
-  std::vector<Shape> shapes, detector_in_box, points_in_box;
+  std::vector<Shape> shapes, detector_in_box, points_in_box, fallback_in_box;
   for (const TrainingSample& d : samples.used) {
     for (const Shape& s : d.shapes_for_model) {
       shapes.push_back(s);
       points_in_box.push_back(normalise_to_box(s, points_box(s)));
     }
     if (d.in_detector_box) detector_in_box.push_back(*d.in_detector_box);
+    if (d.in_fallback_box) fallback_in_box.push_back(*d.in_fallback_box);
   }
   if (shapes.size() < 2) {
     throw InvalidArgument("train: fewer than 2 usable training images (" +
@@ -109,6 +111,8 @@ TrainResult train_from_samples(const TrainingSamples& samples, const Scheme& sch
   model.points_box = mean_mapping(points_in_box);
   model.detector_box = mean_mapping(detector_in_box);
   if (!model.detector_box.valid()) model.detector_box.mean_in_box = Shape(scheme.n_points);
+  if (!options.detector.fallback_cascade.empty())
+    model.fallback_box = mean_mapping(fallback_in_box);
   model.info.provenance = provenance_now(options.producer, samples_digest(samples));
   model.info.options = options.describe();
   model.info.n_images = rep.n_listed;

@@ -69,6 +69,7 @@ void write_part(cv::FileStorage& fs, const TrainingPart& p) {
       copies.middleRows(c * u.shape.size(), u.shape.size()) = u.shapes_for_model[c].points();
     write_matrix(fs, "copies", copies);
     if (u.in_detector_box) write_matrix(fs, "in_detector_box", u.in_detector_box->points());
+    if (u.in_fallback_box) write_matrix(fs, "in_fallback_box", u.in_fallback_box->points());
     fs << "}";
   }
   fs << "]";
@@ -106,6 +107,8 @@ TrainingSample read_used(const cv::FileNode& node, const std::string& path, int 
       u.shapes_for_model.emplace_back(Points(copies.middleRows(c * n_points, n_points)));
     if (!node["in_detector_box"].empty())
       u.in_detector_box = Shape(Points(r.matrix("in_detector_box", n_points, 2)));
+    if (!node["in_fallback_box"].empty())
+      u.in_fallback_box = Shape(Points(r.matrix("in_fallback_box", n_points, 2)));
     return u;
   } catch (const FormatError& e) {
     throw FormatError(std::string(e.what()) + " (in " + key + ")");

@@ -80,18 +80,28 @@ bool sample_copies(const cv::Mat& gray, const Scheme& scheme, const TrainOptions
   return true;
 }
 
+// The first cascade alone (`primary`) or the fallback cascade alone: each learns its own box
+// mapping, from every image where it finds the face.
+DetectorConfig one_cascade(const DetectorConfig& d, bool primary) {
+  DetectorConfig c = d;
+  if (!primary) c.cascade = d.fallback_cascade;
+  c.fallback_cascade.clear();
+  return c;
+}
+
 Collected collect_one(const ListEntry& e, const Scheme& scheme, const TrainOptions& options,
-                      std::unique_ptr<FaceDetector>& detector) {
+                      std::unique_ptr<FaceDetector>& detector,
+                      std::unique_ptr<FaceDetector>& fallback) {
   Collected c;
   c.sample.image = e.image;
   cv::Mat gray;
   if (!read_sample(e, scheme, c, gray) || !sample_copies(gray, scheme, options, c)) {
-    c.sample = TrainingSample{e.image, Shape(), {}, std::nullopt};
+    c.sample = TrainingSample{e.image, Shape(), {}, std::nullopt, std::nullopt};
     c.descriptors.clear();
     return c;
   }
   if (!options.learn_detector_box) return c;
-  if (!detector) detector = std::make_unique<FaceDetector>(options.detector);
+  if (!detector) detector = std::make_unique<FaceDetector>(one_cascade(options.detector, true));
   const std::vector<FaceBox> faces = detector->detect(gray);
   const int match = match_detection(faces, c.sample.shape);
   if (match >= 0) {
@@ -99,6 +109,11 @@ Collected collect_one(const ListEntry& e, const Scheme& scheme, const TrainOptio
   } else {
     c.detector_missed = true;
   }
+  if (options.detector.fallback_cascade.empty()) return c;
+  if (!fallback) fallback = std::make_unique<FaceDetector>(one_cascade(options.detector, false));
+  const std::vector<FaceBox> second = fallback->detect(gray);
+  const int found = match_detection(second, c.sample.shape);
+  if (found >= 0) c.sample.in_fallback_box = normalise_to_box(c.sample.shape, second[found]);
   return c;
 }
 
@@ -122,14 +137,14 @@ TrainingSamples collect_samples(const std::vector<ListEntry>& entries, const Sch
   std::vector<Collected> collected(n);
   const int threads = resolve_threads(options.threads);
   // One cascade per worker: cv::CascadeClassifier is not safe to share between threads.
-  std::vector<std::unique_ptr<FaceDetector>> detectors(threads);
+  std::vector<std::unique_ptr<FaceDetector>> detectors(threads), fallbacks(threads);
   // Each worker sums its images' descriptors; exact sums make the total independent of which
   // worker took which image.
   const ProfileStatistics none(options.profile, scheme.n_points);
   std::vector<ProfileStatistics> sums(threads, none);
   parallel_for_progress(n, threads, "train: images", progress, [&](int i, int slot) {
     Collected& c = collected[i];
-    c = collect_one(entries[i], scheme, options, detectors[slot]);
+    c = collect_one(entries[i], scheme, options, detectors[slot], fallbacks[slot]);
     if (!c.skip_reason.empty()) return;
     ProfileStatistics mine = none;
     try {

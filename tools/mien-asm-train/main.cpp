@@ -46,8 +46,13 @@ void print_result(const std::string& out, const TrainResult& result, const Train
             << (rep.procrustes_converged ? "converged" : "NOT converged") << "\n"
             << "detector: matched " << result.model.detector_box.n_samples << " of " << rep.n_used
             << " faces (box mapping RMS " << result.model.detector_box.rms_error
-            << " box widths); missed " << rep.detector_missed.size() << "\n"
-            << "time: " << rep.seconds << " s\n";
+            << " box widths); missed " << rep.detector_missed.size() << "\n";
+  if (!result.model.detector.fallback_cascade.empty()) {
+    std::cout << "fallback cascade alone: matched " << result.model.fallback_box.n_samples << " of "
+              << rep.n_used << " faces (box mapping RMS " << result.model.fallback_box.rms_error
+              << " box widths)\n";
+  }
+  std::cout << "time: " << rep.seconds << " s\n";
   for (const auto& s : rep.skipped) std::cout << "skipped: " << s.image << ": " << s.reason << "\n";
 }
 
@@ -132,6 +137,9 @@ int main(int argc, char** argv) {
                  "       mien-asm-train --data ... --shard K/N --out PART.yml [options]\n"
                  "       mien-asm-train --merge PART.yml [--merge ...] --out MODEL.yml [options]");
   TrainOptions opt;
+  // New models search a second cascade where the first finds nothing (the library's default is
+  // none, so that older models read and detect as they were trained).
+  opt.detector.fallback_cascade = "haarcascade_frontalface_default.xml";
   std::vector<std::string> data, merge;
   bool no_upright = false;
   std::string cascade_cells = cell_list(opt.cascade.cell_px),
@@ -173,6 +181,9 @@ int main(int argc, char** argv) {
       "frame are found")(
       "detector-roll", cli::defaulted(&opt.detector.roll_deg),
       "when no face is found upright, search again turned by +- this many degrees (0: not)")(
+      "detector-fallback", cli::defaulted(&opt.detector.fallback_cascade),
+      "a second Haar cascade searched when the first finds no face (as it is and padded, before "
+      "the turned passes), with its own box mapping ('': none)")(
       "report", po::value(&report_path), "also write the training report as JSON here")(
       "cascade-stages", cli::defaulted(&opt.cascade.stages),
       "supervised descent stages learned after the profile models (0: none; Xiong and De la "

@@ -83,6 +83,41 @@ TEST(AsmModelFile, RoundTripGivesTheSameFit) {
             0.05);
 }
 
+// A model with a fallback cascade keeps its name and its own box mapping; a start from a box the
+// fallback found is placed by that mapping, one from the first cascade's box by the first's.
+TEST(AsmModelFile, AFallbackCascadeAndItsMappingSurviveTheFile) {
+  const StarSet train_set = make_star_set("stars_fallback", 12, 5);
+  TrainResult r = train_patch_model(train_set);
+  EXPECT_FALSE(r.model.fallback_box.valid());  // the stars train no detector
+  r.model.detector_box.mean_in_box = mien::test::ellipse(kPoints, 0.0, 0.0, 0.3, 0.35);
+  r.model.detector_box.n_samples = 7;
+  r.model.fallback_box.mean_in_box = mien::test::ellipse(kPoints, 0.05, -0.1, 0.4, 0.45);
+  r.model.fallback_box.n_samples = 5;
+  r.model.fallback_box.rms_error = 0.125;
+  r.model.detector.fallback_cascade = "haarcascade_frontalface_default.xml";
+  const std::string path = train_set.dir + "/model.yml";
+  save_model(path, r.model);
+  const AsmModel back = load_model(path);
+  EXPECT_EQ(back.detector.fallback_cascade, "haarcascade_frontalface_default.xml");
+  EXPECT_EQ(back.fallback_box.n_samples, 5);
+  EXPECT_EQ(back.fallback_box.rms_error, 0.125);
+  EXPECT_EQ(back.fallback_box.mean_in_box.points(), r.model.fallback_box.mean_in_box.points());
+  FaceBox box(cv::Rect2d(100, 50, 200, 200));
+  const Shape first = initial_shape(back, box, BoxSource::kDetector);
+  box.from_fallback = true;
+  const Shape second = initial_shape(back, box, BoxSource::kDetector);
+  EXPECT_EQ(first.points(), place_in_box(back.detector_box, box).points());
+  EXPECT_EQ(second.points(), place_in_box(back.fallback_box, box).points());
+  EXPECT_GT(mean_point_distance(first, second), 10.0);
+  // Without a fallback mapping (a model from before it) the first cascade's is used.
+  save_model(path, train_patch_model(train_set).model);
+  AsmModel old = load_model(path);
+  EXPECT_TRUE(old.detector.fallback_cascade.empty());
+  EXPECT_FALSE(old.fallback_box.valid());
+  old.detector_box = back.detector_box;
+  EXPECT_EQ(initial_shape(old, box, BoxSource::kDetector).points(), first.points());
+}
+
 TEST(AsmModelFile, CorruptForeignNewerAndTruncatedFilesFailClearly) {
   const StarSet train_set = make_star_set("stars_bad", 10, 4);
   const TrainResult r = train_patch_model(train_set);

@@ -86,6 +86,34 @@ TEST(Detector, AFaceCutByTheFrameIsFoundInThePaddedImage) {
   EXPECT_EQ(faces[0].roll_deg, 0.0);
 }
 
+TEST(Detector, AFaceTheFirstCascadeMissesIsFoundByTheFallback) {
+  const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  const auto human = FaceDetector(DetectorConfig{}).detect(gray);
+  ASSERT_FALSE(human.empty());
+  EXPECT_FALSE(human[0].from_fallback);
+  // A cascade for cats finds no face in the astronaut's photo, in any of its passes.
+  DetectorConfig cat;
+  cat.cascade = "haarcascade_frontalcatface.xml";
+  EXPECT_TRUE(FaceDetector(cat).detect(gray).empty());
+  // With the human face cascade as its fallback, the face is found, marked as the fallback's.
+  cat.fallback_cascade = DetectorConfig{}.cascade;
+  const auto faces = FaceDetector(cat).detect(gray);
+  ASSERT_EQ(faces.size(), human.size());
+  EXPECT_TRUE(faces[0].from_fallback);
+  EXPECT_EQ(faces[0].box, human[0].box);
+  EXPECT_EQ(faces[0].roll_deg, 0.0);
+  // Where the first cascade finds the face, the fallback is not searched.
+  DetectorConfig both;
+  both.fallback_cascade = "haarcascade_frontalcatface.xml";
+  const auto first = FaceDetector(both).detect(gray);
+  ASSERT_FALSE(first.empty());
+  EXPECT_FALSE(first[0].from_fallback);
+  DetectorConfig missing;
+  missing.fallback_cascade = "no_such_cascade.xml";
+  EXPECT_THROW(FaceDetector{missing}, mien::IoError);
+}
+
 TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
   DetectorConfig c;
   c.scale_factor = 3.0;

@@ -55,7 +55,10 @@ TEST(TrainPart, ThreePartsMergeIntoTheModelOfOneRun) {
 }
 
 TEST(TrainPart, APartFileReadsBackAsWritten) {
-  const Split s = make_split("part_file");
+  Split s = make_split("part_file");
+  // As a detector's and a fallback cascade's boxes would have placed them.
+  s.parts[1].samples.used[0].in_detector_box = s.parts[1].samples.used[0].shape;
+  s.parts[1].samples.used[1].in_fallback_box = s.parts[1].samples.used[1].shape;
   const std::string path = mien::test::temp_dir("part_file_io") + "/part.yml";
   save_training_part(path, s.parts[1]);
   const TrainingPart back = load_training_part(path);
@@ -67,6 +70,10 @@ TEST(TrainPart, APartFileReadsBackAsWritten) {
   ASSERT_EQ(back.samples.used.size(), s.parts[1].samples.used.size());
   EXPECT_EQ(back.samples.used[0].shapes_for_model[1].points(),
             s.parts[1].samples.used[0].shapes_for_model[1].points());
+  ASSERT_TRUE(back.samples.used[0].in_detector_box && back.samples.used[1].in_fallback_box);
+  EXPECT_FALSE(back.samples.used[0].in_fallback_box || back.samples.used[1].in_detector_box);
+  EXPECT_EQ(back.samples.used[1].in_fallback_box->points(),
+            s.parts[1].samples.used[1].shape.points());
 }
 
 TEST(TrainPart, PartsThatDoNotMakeOneListAreRefusedByName) {

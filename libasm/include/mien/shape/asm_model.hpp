@@ -30,6 +30,7 @@ struct AsmModel {
   ProfileModel profiles;
   DetectorConfig detector;
   BoxMapping detector_box;  // box from `detector` -> initial shape
+  BoxMapping fallback_box;  // box from detector.fallback_cascade -> initial shape (may be empty)
   BoxMapping points_box;    // bounding box of the true points -> initial shape
   Cascade cascade;          // empty: the profile search alone (files without a `cascade` key)
   TrainingInfo info;

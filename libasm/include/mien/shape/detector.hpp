@@ -15,6 +15,10 @@ namespace mien::shape {
 struct DetectorConfig {
   std::string cascade =
       "haarcascade_frontalface_alt2.xml";  // a name in the cascade folder or a path
+  // A second cascade, searched (as it is, then padded) when `cascade` finds nothing in either
+  // pass, before the turned passes; its boxes start from their own mapping (AsmModel::
+  // fallback_box). Empty: none (models before 2026-12-17).
+  std::string fallback_cascade;
   double scale_factor = 1.1;
   int min_neighbors = 3;
   // The search runs on a copy whose longer side is at most max_side_px: the cascade's cost is
@@ -40,6 +44,7 @@ struct FaceBox {
       : box(upright_box), roll_deg(roll) {}
   cv::Rect2d box;
   double roll_deg = 0.0;
+  bool from_fallback = false;  // found by DetectorConfig::fallback_cascade
 };
 
 // The folder of OpenCV's cascades ($MIEN_CASCADE_DIR, else the opencv-data folder).
@@ -56,9 +61,9 @@ class FaceDetector {
   const DetectorConfig& config() const { return config_; }
 
  private:
-  std::vector<cv::Rect> run_cascade(const cv::Mat& image);
+  std::vector<cv::Rect> run_cascade(cv::CascadeClassifier& cascade, const cv::Mat& image);
   DetectorConfig config_;
-  cv::CascadeClassifier cascade_;
+  cv::CascadeClassifier cascade_, fallback_;
 };
 
 // Where the face's landmarks sit inside a box: the mean of (p - box centre) / box width.

@@ -53,6 +53,7 @@ struct TrainingSample {
   Shape shape;                           // image coordinates
   std::vector<Shape> shapes_for_model;   // per copy (the image and, with mirroring, its flip)
   std::optional<Shape> in_detector_box;  // the shape in the matching detection's box, if found
+  std::optional<Shape> in_fallback_box;  // likewise for the fallback cascade alone
 };
 
 struct TrainingSamples {
