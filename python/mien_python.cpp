@@ -84,16 +84,17 @@ class Landmarker {
   explicit Landmarker(const std::optional<std::string>& path)
       : model_(shape::load_model(path.value_or(shipped("asm_helen68.yml")))),
         detector_(model_.detector) {}
-  std::vector<std::array<double, 5>> detect(const ImageArray& image) {
-    std::vector<std::array<double, 5>> out;
+  std::vector<std::array<double, 6>> detect(const ImageArray& image) {
+    std::vector<std::array<double, 6>> out;
     for (const auto& face : detector_.detect(grey_of(to_mat(image)))) {
       const cv::Rect2d& r = face.box;
-      out.push_back({r.x, r.y, r.width, r.height, face.roll_deg});
+      out.push_back({r.x, r.y, r.width, r.height, face.roll_deg, face.from_fallback ? 1.0 : 0.0});
     }
     return out;
   }
-  // The landmarks from the largest detected face, or from `box` (x, y, w, h[, roll degrees])
-  // given in the detector's convention; None when no face is found.
+  // The landmarks from the largest detected face, or from `box` (x, y, w, h[, roll degrees[,
+  // 1 when the fallback cascade found it]]) given in the detector's convention; None when no face
+  // is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
   std::optional<PointArray> fit(const ImageArray& image,
                                 const std::optional<std::vector<double>>& box,
@@ -102,10 +103,12 @@ class Landmarker {
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
     if (box) {
-      if (box->size() != 4 && box->size() != 5)
-        throw InvalidArgument("box must be (x, y, w, h) or (x, y, w, h, roll)");
-      const shape::FaceBox face(cv::Rect2d((*box)[0], (*box)[1], (*box)[2], (*box)[3]),
-                                box->size() == 5 ? (*box)[4] : 0.0);
+      if (box->size() < 4 || box->size() > 6)
+        throw InvalidArgument(
+            "box must be (x, y, w, h), (x, y, w, h, roll) or (x, y, w, h, roll, fallback)");
+      shape::FaceBox face(cv::Rect2d((*box)[0], (*box)[1], (*box)[2], (*box)[3]),
+                          box->size() >= 5 ? (*box)[4] : 0.0);
+      face.from_fallback = box->size() == 6 && (*box)[5] != 0.0;
       const shape::Shape start = shape::initial_shape(model_, face, shape::BoxSource::kDetector);
       return to_points(shape::fit(model_, grey, start, o.fit).shape);
     }
@@ -187,8 +190,8 @@ PYBIND11_MODULE(mien, m) {
       .def(py::init<const std::optional<std::string>&>(), py::arg("model") = py::none(),
            "loads a model file (default: the shipped asm_helen68.yml)")
       .def("detect", &Landmarker::detect, py::arg("image"),
-           "face boxes as (x, y, w, h, roll): roll is the face's turn in degrees, "
-           "counter-clockwise on screen")
+           "face boxes as (x, y, w, h, roll, fallback): roll is the face's turn in degrees, "
+           "counter-clockwise on screen; fallback 1 where the model's second cascade found it")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
            py::arg("search") = "auto",
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "

@@ -46,6 +46,8 @@ def test_fit_expressions_warp_and_portrait_on_the_sample():
     landmarker = mien.Landmarker()
     boxes = landmarker.detect(photo)
     assert len(boxes) >= 1
+    # x, y, w, h, roll, and 0: the first cascade found the astronaut.
+    assert len(boxes[0]) == 6 and boxes[0][5] == 0
     neutral = landmarker.fit(photo)
     assert neutral.shape == (68, 2)
     # The fit from the detector's own box is the same fit.
