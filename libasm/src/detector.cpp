@@ -129,8 +129,10 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
     upright_passes(fallback_);
     fallback = false;
   }
-  if (out.empty() && config_.border > 0.0)
-    image = padded_copy(), pad = {double(pad_x), double(pad_y)};
+  if (out.empty() && config_.border > 0.0) {
+    image = padded_copy();
+    pad = {double(pad_x), double(pad_y)};
+  }
   if (out.empty() && config_.roll_deg > 0.0) {
     const cv::Point2d centre(image.cols / 2.0, image.rows / 2.0);
     for (const double angle : {config_.roll_deg, -config_.roll_deg}) {

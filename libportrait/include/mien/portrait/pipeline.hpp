@@ -29,8 +29,9 @@ struct PipelineOptions {
   stylize::PortraitOptions portrait;
   // The landmarks are fitted from three start sizes (the detector's box, and it scaled by 0.8 and
   // 1.25 about its centre; the fit with the lowest profile cost kept): on the held-out HELEN
-  // split the failures at NME 0.08 fall from 10.3% to 4.6% for about 20 ms a face on one core
-  // (models/README.md), and one failed fit spoils every expression of the photo.
+  // split the failures at NME 0.08 fall from 9.2% to 3.4% (models/README.md), for about four
+  // times a fit's time (10 -> 40 ms a face), and one failed fit spoils every expression of the
+  // photo.
   shape::LocateOptions locate = [] {
     shape::LocateOptions o;
     o.fit.start_scales = {0.8, 1.25};
