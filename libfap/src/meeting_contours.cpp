@@ -143,6 +143,22 @@ shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape&
   return out;
 }
 
+shape::Shape narrow_inner_lips(const shape::Scheme& scheme, const shape::Shape& s, double keep) {
+  const shape::Contour* inner = contour_named(scheme, "inner_lips");
+  if (!inner || inner->points.size() < 4) return s;
+  const ContourFrame f = contour_frame(s, inner->points);
+  if (f.chain1.empty() || f.chain2.empty()) return s;
+  keep = std::clamp(keep, 0.0, 1.0);
+  // Both chains are read from `s`; each point moves towards the midline at its own u.
+  shape::Shape out = s;
+  const auto towards_mid = [keep](double v, double o) {
+    return 0.5 * (v + o) + keep * 0.5 * (v - o);
+  };
+  place_against(f, f.chain1, f.chain2, towards_mid, out);
+  place_against(f, f.chain2, f.chain1, towards_mid, out);
+  return out;
+}
+
 shape::Shape close_crossing_lids(const shape::Scheme& scheme, const shape::Shape& neutral,
                                  const shape::Shape& target) {
   shape::Shape out = target;

@@ -18,6 +18,10 @@ using detail::polygon;
 
 // Openings smaller than this (px^2), or not larger than the neutral's, are left as warped.
 constexpr double kMinOpeningArea = 4.0;
+// So are openings whose mean height (area / the inner-lip corners' distance) is under this (px):
+// the seam between meeting lips is in the warped texture already, and shading a sub-pixel band
+// drew a hard stepped black line between them.
+constexpr double kMinOpeningHeight = 1.5;
 // Interior colour of an open neutral mouth is used above this area (px^2).
 constexpr double kOpenNeutralArea = 30.0;
 // The lip tone is sampled this fraction of the way from the outer lip points to the mouth's
@@ -361,10 +365,29 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (r.expression_area < kMinOpeningArea || r.expression_area <= r.neutral_area) return r;
   if (!find_region(warped, photo, neutral, expressed, outer, m)) return r;
   const cv::Scalar tone = outer ? lip_tone(neutral, *outer, m) : cv::Scalar();
+  const bool inside_is_lip = !neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
+  // Inner-lip points placed apart on a closed mouth (the ASM does) enclose lip, not an opening:
+  // only the expression's growth of the polygon opens the mouth, in the middle between the lips.
+  // Taking the whole polygon made an expression that barely moves the lips (sad) cut a dark slit
+  // between them. The opening is the polygon narrowed to that growth.
+  shape::Shape opened = expressed;
+  if (inside_is_lip && r.neutral_area > 0) {
+    const double growth = r.expression_area - r.neutral_area;
+    if (growth < kMinOpeningArea) return r;
+    opened = narrow_inner_lips(scheme, expressed, growth / r.expression_area);
+    m.open_poly = polygon(opened, *inner);
+    m.opening.setTo(0);
+    cv::fillPoly(m.opening, fixed(m.open_poly, m.offset), cv::Scalar(255), cv::LINE_8, 4);
+  }
+  r.opening_area = std::abs(cv::contourArea(m.open_poly));
+  const auto [a, b] = detail::farthest_pair(opened, inner->points);
+  const double width =
+      (opened.points().row(inner->points[a]) - opened.points().row(inner->points[b])).norm();
+  if (width <= 0 || r.opening_area < kMinOpeningHeight * width) return r;
   // With a learned interior the whole opening is filled: what lies between slightly parted
   // neutral lips is a dark seam, not an interior to stretch.
   const bool learned = texture && texture->interior;
-  const bool neutral_open = !learned && neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
+  const bool neutral_open = !learned && !inside_is_lip;
   r.cavity = !neutral_open;
   const cv::Mat stretched = stretched_pixels(mesh, expressed, m, neutral_open);
   r.shaded_pixels = cv::countNonZero(stretched);
@@ -383,7 +406,7 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   }
   Interior interior;
   if (learned) {
-    interior = learned_interior(mesh, expressed, *texture, photo, scheme, neutral, tone, m);
+    interior = learned_interior(mesh, opened, *texture, photo, scheme, neutral, tone, m);
     r.learned = true;
   }
   shade(warped, m, stretched, fill_tone(r.cavity, m, photo, warped), r.cavity, interior);

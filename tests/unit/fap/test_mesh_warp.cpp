@@ -211,6 +211,59 @@ TEST(Mouth, CrossedInnerLipsAreMadeToMeet) {
   for (int i = 0; i < 60; ++i) EXPECT_EQ(fixed.point(i), crossed.point(i));
 }
 
+TEST(Mouth, NarrowedInnerLipsKeepTheirShareOfTheAreaAndTheirCorners) {
+  shape::Shape face = test::face68();
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 236);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 248);
+  const auto area = [](const shape::Shape& s) {
+    std::vector<cv::Point2f> p;
+    for (int i = 60; i < 68; ++i) p.emplace_back(float(s.x(i)), float(s.y(i)));
+    return std::abs(cv::contourArea(p));
+  };
+  for (double keep : {0.0, 0.25, 0.6, 1.0}) {
+    const shape::Shape n = narrow_inner_lips(test::ibug68(), face, keep);
+    EXPECT_NEAR(area(n), keep * area(face), 0.02 * area(face)) << keep;
+    EXPECT_EQ(n.point(60), face.point(60));
+    EXPECT_EQ(n.point(64), face.point(64));
+    for (int i = 0; i < 60; ++i) EXPECT_EQ(n.point(i), face.point(i));
+  }
+}
+
+// Red lips closed on y = 242, but the inner-lip points placed 8 px apart over the lips (as the
+// ASM places them on closed mouths): `grow` px more between them in the expression.
+Synthesis apart_lips_opened_by(double grow, cv::Mat& img) {
+  img = cv::Mat(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
+  shape::Shape face = test::face68();
+  std::vector<cv::Point> lips;
+  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 238);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 246);
+  shape::Shape expressed = face;
+  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) expressed.set(i, face.x(i), face.y(i) + grow);
+  return synthesise_expression(img, test::ibug68(), face, expressed);
+}
+
+TEST(Mouth, LipsPlacedApartOnAClosedMouthOpenOnlyByTheirGrowth) {
+  cv::Mat img;
+  // Barely more apart: the lips still meet, nothing is shaded (it was a dark slit as wide as the
+  // whole inner-lip polygon).
+  const Synthesis slight = apart_lips_opened_by(0.5, img);
+  EXPECT_FALSE(slight.mouth.applied);
+  EXPECT_EQ(slight.mouth.shaded_pixels, 0);
+  // 12 px more: the opening is the growth, about 12 / 20 of the polygon, in its middle.
+  const Synthesis wide = apart_lips_opened_by(12, img);
+  ASSERT_TRUE(wide.mouth.applied);
+  EXPECT_NEAR(wide.mouth.opening_area / wide.mouth.expression_area, 12.0 / 20.0, 0.05);
+  EXPECT_NEAR(wide.mouth.opening_area, wide.mouth.expression_area - wide.mouth.neutral_area,
+              1e-6 + 0.05 * wide.mouth.expression_area);
+  EXPECT_LT(wide.image.at<cv::Vec3b>(250, 200)[2], 70);  // the middle of the opening is dark
+  // Its top and bottom rows stay lip: the upper inner lip is at 238 px, the opening's top near
+  // 238 + 0.2 * 20.
+  EXPECT_GT(wide.image.at<cv::Vec3b>(239, 200)[2], 150);
+  EXPECT_GT(wide.image.at<cv::Vec3b>(257, 200)[2], 150);
+}
+
 TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   // Red lips around white teeth, but the inner-lip points placed together (as the ASM does on
   // smiling photos): the mouth is open already, its warped teeth stay unshaded.

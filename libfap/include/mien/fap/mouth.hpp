@@ -7,7 +7,9 @@
 // when it was open, else as an oral cavity (a dark tone of the lips, darkest in the middle); pixels
 // whose texture came from the neutral opening keep it, and so does a neutral mouth that shows teeth
 // (20% or more of the band between its lips brighter than the lips and the face, and nearly grey)
-// although its inner-lip points were placed together. Thread-safety: pure functions and value
+// although its inner-lip points were placed together. Inner-lip points placed apart over a closed
+// mouth (lip colour between them) open it only by the expression's growth of their polygon.
+// Thread-safety: pure functions and value
 // types; safe from any number of threads.
 #pragma once
 
@@ -23,7 +25,10 @@ namespace mien::fap {
 struct MouthFill {
   bool applied = false;
   double neutral_area = 0.0, expression_area = 0.0;  // inner-lip polygon areas, px^2
-  int shaded_pixels = 0;                             // pixels of the opening shaded
+  // The part of the expression's polygon taken as open, px^2: all of it, or (the neutral inner
+  // lips enclosing lip, not an opening) its growth over the neutral's.
+  double opening_area = 0.0;
+  int shaded_pixels = 0;        // pixels of the opening shaded
   double teeth_fraction = 0.0;  // of the neutral outer-lip area: >= 0.12 means an open mouth
   bool cavity = false;          // the neutral mouth was closed
   bool learned = false;         // filled with the learned interior
@@ -43,5 +48,12 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
 // contour's two ends along the mouth, the corners), so that the lips meet instead of crossing.
 // Shapes without crossings, or schemes without the contour, come back unchanged.
 shape::Shape uncross_inner_lips(const shape::Scheme& scheme, const shape::Shape& s);
+
+// The inner lips brought together: each point of the "inner_lips" contour moves across the mouth
+// towards the midline between the two lips at its place along the mouth, keeping `keep` (0..1) of
+// its distance from it, so that the polygon keeps about `keep` of its area and its corners stay.
+// Used where the neutral inner-lip points lie apart on a closed mouth: only the expression's growth
+// of the polygon is an opening. Shapes without the contour come back unchanged.
+shape::Shape narrow_inner_lips(const shape::Scheme& scheme, const shape::Shape& s, double keep);
 
 }  // namespace mien::fap
