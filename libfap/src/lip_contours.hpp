@@ -1,7 +1,9 @@
-// A scheme's contours (lips, eyes) by name and as polygons, and their corners: shared by the mouth
+// A scheme's contours (lips, eyes) by name and as polygons, their corners and their frames (along
+// the corners and across): shared by the mouth
 // shading, the contours that meet, the textures and the warp evaluation. Private to libfap.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
@@ -46,6 +48,106 @@ inline std::vector<std::vector<cv::Point>> fixed(const std::vector<cv::Point2f>&
     out.emplace_back(int(std::lround((q.x - offset.x) * 16)),
                      int(std::lround((q.y - offset.y) * 16)));
   return {out};
+}
+
+// The frame of a closed contour (inner lips, an eye): o at corner a, u along the corners a -> b
+// (the contour's two points farthest apart), v across; and the two chains between the corners.
+struct ContourFrame {
+  const shape::Shape* s = nullptr;
+  const std::vector<int>* idx = nullptr;
+  int a = 0, b = 0;
+  Eigen::RowVector2d o, u, v;
+  std::vector<int> chain1, chain2;  // chain1 runs forward from a to b, chain2 from b to a
+
+  Eigen::Vector2d uv(int k) const {
+    const Eigen::RowVector2d d = s->points().row((*idx)[k]) - o;
+    return Eigen::Vector2d(d.dot(u), d.dot(v));
+  }
+  double mean_v(const std::vector<int>& c) const {
+    double m = 0;
+    for (int k : c) m += uv(k).y();
+    return m / c.size();
+  }
+  // v at `at` along a chain, the corners closing it at v = 0.
+  double v_of(const std::vector<int>& c, double at) const {
+    std::vector<Eigen::Vector2d> p = {{0.0, 0.0}, uv(b)};
+    p[1].y() = 0.0;
+    for (int k : c) p.push_back(uv(k));
+    std::sort(p.begin(), p.end(), [](const auto& l, const auto& r) { return l.x() < r.x(); });
+    for (size_t i = 1; i < p.size(); ++i) {
+      if (at <= p[i].x()) {
+        const double span = p[i].x() - p[i - 1].x();
+        const double t = span > 1e-12 ? (at - p[i - 1].x()) / span : 0.0;
+        return p[i - 1].y() + t * (p[i].y() - p[i - 1].y());
+      }
+    }
+    return p.back().y();
+  }
+};
+
+// The frame with corners a and b (positions in `idx`).
+inline ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>& idx, int a,
+                                  int b) {
+  ContourFrame f;
+  f.s = &s;
+  f.idx = &idx;
+  const int n = int(idx.size());
+  f.a = a, f.b = b;
+  f.o = s.points().row(idx[f.a]);
+  f.u = (s.points().row(idx[f.b]) - f.o).normalized();
+  f.v = Eigen::RowVector2d(-f.u.y(), f.u.x());
+  for (int k = (f.a + 1) % n; k != f.b; k = (k + 1) % n) f.chain1.push_back(k);
+  for (int k = (f.b + 1) % n; k != f.a; k = (k + 1) % n) f.chain2.push_back(k);
+  return f;
+}
+
+// The frame whose corners are the contour's two points farthest apart in `s`.
+inline ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>& idx) {
+  const auto [a, b] = detail::farthest_pair(s, idx);
+  return contour_frame(s, idx, a, b);
+}
+
+// Each point of `moving` (positions in the frame's contour) is given the across-coordinate
+// place(its v, the v of the chain `other` at its u), keeping its u, in `out`.
+template <class Place>
+void place_against(const ContourFrame& f, const std::vector<int>& moving,
+                   const std::vector<int>& other, Place place, shape::Shape& out) {
+  for (int k : moving) {
+    const Eigen::Vector2d p = f.uv(k);
+    const double v = place(p.y(), f.v_of(other, p.x()));
+    if (v == p.y()) continue;
+    const Eigen::RowVector2d q = f.o + p.x() * f.u + v * f.v;
+    out.set((*f.idx)[k], q.x(), q.y());
+  }
+}
+
+// Which chain is the upper lip cannot be read from the inner points themselves (crossed, they
+// may lie the wrong way round). The outer lips, whose halves are well apart, tell which way
+// round the contours run: the scheme lists both in the same rotational direction. Without them,
+// the chain on the negative-v side (v points down the face for a level mouth).
+inline bool first_chain_is_upper(const ContourFrame& f, const shape::Shape& s,
+                                 const shape::Contour* outer) {
+  bool first_is_upper = f.mean_v(f.chain1) < f.mean_v(f.chain2);
+  if (!outer) return first_is_upper;
+  const auto& op = outer->points;
+  const int m = int(op.size());
+  int left = 0, right = 0;
+  for (int k = 0; k < m; ++k) {
+    const double pu = (s.points().row(op[k]) - f.o).dot(f.u);
+    if (pu < (s.points().row(op[left]) - f.o).dot(f.u)) left = k;
+    if (pu > (s.points().row(op[right]) - f.o).dot(f.u)) right = k;
+  }
+  double forward_v = 0;  // mean v of the outer chain from its left corner onwards
+  int count = 0;
+  for (int k = (left + 1) % m; k != right; k = (k + 1) % m)
+    forward_v += (s.points().row(op[k]) - f.o).dot(f.v), ++count;
+  if (count > 0 && left != right) {
+    const bool forward_is_upper = forward_v / count < 0;
+    // chain1 runs forward from corner a; it starts at the left corner when a's u is smaller.
+    const bool a_is_left = f.uv(f.a).x() < f.uv(f.b).x();
+    first_is_upper = (a_is_left == forward_is_upper);
+  }
+  return first_is_upper;
 }
 
 }  // namespace mien::fap::detail

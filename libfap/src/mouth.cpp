@@ -348,6 +348,112 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
   }
 }
 
+// Bilinear sample of an 8-bit image at q (clamped to the image).
+cv::Vec3d sample(const cv::Mat& image, double qx, double qy) {
+  qx = std::clamp(qx, 0.0, image.cols - 1.0), qy = std::clamp(qy, 0.0, image.rows - 1.0);
+  const int x0 = std::min(int(qx), image.cols - 2 < 0 ? 0 : image.cols - 2);
+  const int y0 = std::min(int(qy), image.rows - 2 < 0 ? 0 : image.rows - 2);
+  const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);
+  const double fx = qx - x0, fy = qy - y0;
+  const int n = image.channels();
+  cv::Vec3d v;
+  for (int c = 0; c < n && c < 3; ++c) {
+    const auto at = [&](int y, int x) { return double(image.ptr<uchar>(y)[x * n + c]); };
+    v[c] = (1 - fy) * ((1 - fx) * at(y0, x0) + fx * at(y0, x1)) +
+           fy * ((1 - fx) * at(y1, x0) + fx * at(y1, x1));
+  }
+  return v;
+}
+
+// The inner lips of `s` in a frame whose u runs from the mouth's left corner to its right (the
+// corners chosen on the neutral shape, so that both shapes' frames match), v down the face.
+struct LipFrame {
+  detail::ContourFrame f;
+  const std::vector<int>* upper = nullptr;
+  const std::vector<int>* lower = nullptr;
+  double length = 0;
+};
+
+LipFrame lip_frame(const shape::Shape& s, const std::vector<int>& idx, int a, int b,
+                   bool first_is_upper) {
+  LipFrame l;
+  l.f = detail::contour_frame(s, idx, a, b);
+  l.upper = first_is_upper ? &l.f.chain1 : &l.f.chain2;
+  l.lower = first_is_upper ? &l.f.chain2 : &l.f.chain1;
+  l.length = (s.points().row(idx[b]) - s.points().row(idx[a])).norm();
+  return l;
+}
+
+// A neutral mouth that shows its teeth, opened wider by the expression, keeps them as they are:
+// the neutral opening goes with the upper lip at its own height (stretched only along the mouth,
+// as it widens), as the upper teeth stay with the skull when the jaw drops, and where the
+// expression opens wider than the neutral, the rest down to the lower lip is the dark cavity.
+// Returns the pixels changed. Filling such a mouth with the learned interior replaced the person's
+// own teeth (the astronaut's surprise: a flat dark opening with a hard edge; her smile: the learned
+// teeth squeezed into a mottled band), and the plain warp stretched them to the new height.
+int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& neutral,
+                   const shape::Shape& expressed, const shape::Contour& inner,
+                   const shape::Contour* outer, const cv::Scalar& tone, const MouthRegion& m) {
+  const auto& idx = inner.points;
+  auto [a, b] = detail::farthest_pair(neutral, idx);
+  if (neutral.x(idx[a]) > neutral.x(idx[b])) std::swap(a, b);
+  const detail::ContourFrame probe = detail::contour_frame(neutral, idx, a, b);
+  if (probe.chain1.empty() || probe.chain2.empty()) return 0;
+  const bool first_is_upper = detail::first_chain_is_upper(probe, neutral, outer);
+  const LipFrame n = lip_frame(neutral, idx, a, b, first_is_upper);
+  const LipFrame e = lip_frame(expressed, idx, a, b, first_is_upper);
+  if (n.length <= 0 || e.length <= 0) return 0;
+  const int channels = warped.channels();
+  // The cavity's weight and its premultiplied colour, feathered before they are laid on.
+  cv::Mat alpha(m.box.size(), CV_32F, cv::Scalar(0)), dark(m.box.size(), CV_32FC3, cv::Scalar(0));
+  int changed = 0;
+  for (int y = 0; y < m.box.height; ++y) {
+    const uchar* open = m.opening.ptr<uchar>(y);
+    uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
+    for (int x = 0; x < m.box.width; ++x) {
+      if (!open[x]) continue;
+      const Eigen::RowVector2d d = Eigen::RowVector2d(x + m.box.x, y + m.box.y) - e.f.o;
+      const double u = d.dot(e.f.u), v = d.dot(e.f.v);
+      const double up_e = e.f.v_of(*e.upper, u), low_e = e.f.v_of(*e.lower, u);
+      const double un = std::clamp(u / e.length, 0.0, 1.0) * n.length;
+      const double up_n = n.f.v_of(*n.upper, un), low_n = n.f.v_of(*n.lower, un);
+      const double h_n = std::max(0.0, low_n - up_n), extra = (low_e - up_e) - h_n;
+      if (extra < kMinOpeningHeight) continue;  // hardly wider here: the warp is right
+      // The neutral opening at its own height under the upper lip, then the cavity down to the
+      // lower lip, reached over 1.5 px below the teeth.
+      const double below = v - up_e;
+      const double vn = up_n + std::clamp(below, 0.0, std::max(0.0, h_n - 0.5));
+      const Eigen::RowVector2d q = n.f.o + un * n.f.u + vn * n.f.v;
+      const cv::Vec3d teeth = sample(photo, q.x(), q.y());
+      for (int c = 0; c < channels; ++c)
+        px[x * channels + c] = cv::saturate_cast<uchar>(teeth[std::min(c, 2)]);
+      const double into = below - h_n;
+      const float w = float(std::clamp(into / 1.5, 0.0, 1.0));
+      const double middle = std::clamp(1.0 - std::abs(2.0 * into / extra - 1.0), 0.0, 1.0);
+      const double shade = kCavityShadeAtLips - kCavityShadeDrop * middle;
+      alpha.at<float>(y, x) = w;
+      for (int c = 0; c < 3; ++c) dark.at<cv::Vec3f>(y, x)[c] = float(w * tone[c] * shade);
+      ++changed;
+    }
+  }
+  cv::GaussianBlur(alpha, alpha, cv::Size(), kFeatherMinSigma);
+  cv::GaussianBlur(dark, dark, cv::Size(), kFeatherMinSigma);
+  for (int y = 0; y < m.box.height; ++y) {
+    uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
+    for (int x = 0; x < m.box.width; ++x) {
+      const float a = alpha.at<float>(y, x);
+      if (a <= 1e-3f) continue;
+      const cv::Vec3f colour = dark.at<cv::Vec3f>(y, x) / a;
+      const float weight = std::min(1.0f, a * float(kFeatherGain));
+      for (int c = 0; c < channels; ++c) {
+        uchar& value = px[x * channels + c];
+        value = cv::saturate_cast<uchar>((1 - weight) * value + weight * colour[std::min(c, 2)]);
+      }
+    }
+  }
+  return changed;
+}
+
 }  // namespace
 
 MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mesh,
@@ -366,6 +472,16 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (!find_region(warped, photo, neutral, expressed, outer, m)) return r;
   const cv::Scalar tone = outer ? lip_tone(neutral, *outer, m) : cv::Scalar();
   const bool inside_is_lip = !neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
+  if (outer) r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
+  const bool shows_teeth = r.teeth_fraction >= kTeethFraction;
+  // Teeth between inner lips placed apart: the person's own teeth stay, parted by the cavity
+  // where the expression opens wider (whether or not an interior was learned).
+  if (shows_teeth && r.neutral_area >= kOpenNeutralArea) {
+    r.opening_area = r.expression_area - r.neutral_area;
+    r.shaded_pixels = part_own_teeth(warped, photo, neutral, expressed, *inner, outer, tone, m);
+    r.own_teeth = r.applied = r.shaded_pixels > 0;
+    return r;
+  }
   // Inner-lip points placed apart on a closed mouth (the ASM does) enclose lip, not an opening:
   // only the expression's growth of the polygon opens the mouth, in the middle between the lips.
   // Taking the whole polygon made an expression that barely moves the lips (sad) cut a dark slit
@@ -384,26 +500,19 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   const double width =
       (opened.points().row(inner->points[a]) - opened.points().row(inner->points[b])).norm();
   if (width <= 0 || r.opening_area < kMinOpeningHeight * width) return r;
-  // With a learned interior the whole opening is filled: what lies between slightly parted
-  // neutral lips is a dark seam, not an interior to stretch.
+  // A neutral mouth that shows teeth although its inner-lip points were placed together (the
+  // ASM does that on smiling photos) is open: without a learned interior its warped texture,
+  // teeth, is the better picture. With one the opening is filled: the test cannot tell teeth from
+  // the light lower lip of some closed mouths (dark skin, a beard), and learned teeth stretched to
+  // the new opening look better than the neutral's teeth stretched. What lies between slightly
+  // parted neutral lips is a dark seam, not an interior to stretch.
   const bool learned = texture && texture->interior;
+  if (!learned && shows_teeth) return r;
   const bool neutral_open = !learned && !inside_is_lip;
   r.cavity = !neutral_open;
   const cv::Mat stretched = stretched_pixels(mesh, expressed, m, neutral_open);
   r.shaded_pixels = cv::countNonZero(stretched);
   if (r.shaded_pixels == 0) return r;
-  // A neutral mouth that shows teeth although its inner-lip points were placed together (the
-  // ASM does that on smiling photos) is open: its warped texture, teeth, is the better picture.
-  // With a learned interior the opening is always filled: the test cannot tell teeth from the
-  // light lower lip of some closed mouths (dark skin, a beard), and learned teeth stretched to the
-  // new opening look better than the neutral's teeth stretched.
-  if (outer) {
-    r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
-    if (!learned && r.teeth_fraction >= kTeethFraction) {
-      r.shaded_pixels = 0;
-      return r;
-    }
-  }
   Interior interior;
   if (learned) {
     interior = learned_interior(mesh, opened, *texture, photo, scheme, neutral, tone, m);

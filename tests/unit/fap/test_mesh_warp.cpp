@@ -282,6 +282,43 @@ TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   EXPECT_GE(s.mouth.teeth_fraction, 0.12);
 }
 
+TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow) {
+  // Red lips parted over white teeth: the inner lips 8 px apart (y 236 and 244), as the
+  // astronaut's.
+  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
+  shape::Shape face = test::face68();
+  std::vector<cv::Point> lips;
+  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 236);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 244);
+  std::vector<cv::Point> opening;
+  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, opening, cv::Scalar(235, 240, 240));
+  // The jaw drops: the lower lip 12 px down.
+  shape::Shape open = face;
+  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 12);
+  const Synthesis s = synthesise_expression(img, test::ibug68(), face, open);
+  ASSERT_TRUE(s.mouth.applied);
+  EXPECT_TRUE(s.mouth.own_teeth);
+  EXPECT_FALSE(s.mouth.learned);
+  // The teeth keep their height under the upper lip (the plain warp stretched them down to 256):
+  // white at 2 and 6 px below it, the dark cavity from the old teeth's edge (244) down to the lip.
+  EXPECT_GT(s.image.at<cv::Vec3b>(238, 200)[0], 200);
+  EXPECT_GT(s.image.at<cv::Vec3b>(242, 200)[0], 200);
+  EXPECT_LT(s.image.at<cv::Vec3b>(250, 200)[2], 70);
+  EXPECT_LT(s.image.at<cv::Vec3b>(250, 200)[0], 70);
+  // Outside the inner lips nothing changed but the lips' own move: the upper half of the
+  // picture is the plain warp's.
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const Synthesis warped = synthesise_expression(img, test::ibug68(), face, open, plain);
+  EXPECT_EQ(cv::norm(warped.image(cv::Rect(0, 0, 400, 230)), s.image(cv::Rect(0, 0, 400, 230)),
+                     cv::NORM_INF),
+            0.0);
+  EXPECT_GT(warped.image.at<cv::Vec3b>(250, 200)[0], 200);  // the plain warp's stretched teeth
+}
+
 TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
   const shape::Shape face = test::face68();
   // The nose tip dragged below the chin (it folds), and the mouth corners widened (they do not).

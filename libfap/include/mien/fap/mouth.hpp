@@ -32,6 +32,7 @@ struct MouthFill {
   double teeth_fraction = 0.0;  // of the neutral outer-lip area: >= 0.12 means an open mouth
   bool cavity = false;          // the neutral mouth was closed
   bool learned = false;         // filled with the learned interior
+  bool own_teeth = false;       // the neutral's teeth kept, parted by the cavity
 };
 
 // `warped` is `photo` warped by `mesh` to `expressed`. Uses the scheme's contours "inner_lips"
