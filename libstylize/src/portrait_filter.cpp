@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mien/core/error.hpp"
+#include "mien/core/gamut.hpp"
 
 namespace mien::stylize {
 namespace {
@@ -59,9 +60,18 @@ cv::Mat with_luma(const cv::Mat& bgr, const cv::Mat& filtered) {
       const float b = p[0] * (1.f / 255), g = p[1] * (1.f / 255), red = p[2] * (1.f / 255);
       const float y = kYb * b + kYg * g + kYr * red;
       const float cr = (red - y) * kCr, cb = (b - y) * kCb;
-      q[0] = cv::saturate_cast<uchar>((fy[x] + kBcb * cb) * 255.f);
-      q[1] = cv::saturate_cast<uchar>((fy[x] + kGcr * cr + kGcb * cb) * 255.f);
-      q[2] = cv::saturate_cast<uchar>((fy[x] + kRcr * cr) * 255.f);
+      const float vb = (fy[x] + kBcb * cb) * 255.f, vg = (fy[x] + kGcr * cr + kGcb * cb) * 255.f,
+                  vr = (fy[x] + kRcr * cr) * 255.f;
+      if (std::min({vb, vg, vr}) >= 0.f && std::max({vb, vg, vr}) <= 255.f) {
+        q[0] = cv::saturate_cast<uchar>(vb), q[1] = cv::saturate_cast<uchar>(vg);
+        q[2] = cv::saturate_cast<uchar>(vr);
+        continue;
+      }
+      // Out of gamut: the chroma shrinks until it fits, so that the hue stays (gamut.hpp).
+      const double luma = std::clamp(double(fy[x]) * 255.0, 0.0, 255.0);
+      const double diff[3] = {vb - fy[x] * 255.0, vg - fy[x] * 255.0, vr - fy[x] * 255.0};
+      const double k = chroma_fit(luma, diff, 3);
+      for (int c = 0; c < 3; ++c) q[c] = cv::saturate_cast<uchar>(luma + k * diff[c]);
     }
   }
   return out;
