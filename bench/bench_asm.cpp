@@ -54,22 +54,29 @@ void BM_Fit(benchmark::State& state) {
     state.SkipWithError("no face detected in the sample");
     return;
   }
-  // 0: profile search, robust shape fit; 1: profile search, classic fit; 2: the cascade.
+  // 0: profile search, robust shape fit; 1: profile search, classic fit; 2: the cascade;
+  // 3: the cascade and its profile cost (start sizes tried only above a cost no fit reaches);
+  // 4: the cascade from three start sizes (0.8, 1, 1.25), the lowest cost kept.
   FitOptions o;
   o.method = state.range(0) == 1 ? ShapeFitMethod::kClassic : ShapeFitMethod::kRobust;
-  o.search = state.range(0) == 2 ? SearchMethod::kCascade : SearchMethod::kProfile;
+  o.search = state.range(0) >= 2 ? SearchMethod::kCascade : SearchMethod::kProfile;
+  if (state.range(0) >= 3) o.start_scales = {0.8, 1.25};
+  if (state.range(0) == 3) o.start_scales_above = 1e6;
   if (o.search == SearchMethod::kCascade && f.model.cascade.empty()) {
     state.SkipWithError("the shipped model has no cascade");
     return;
   }
   const Shape start = initial_shape(f.model, f.box, BoxSource::kDetector);
   for (auto _ : state) benchmark::DoNotOptimize(fit(f.model, f.gray, start, o));
+  const std::string starts = state.range(0) == 3   ? ", its profile cost"
+                             : state.range(0) == 4 ? ", three start sizes"
+                                                   : "";
   state.SetLabel(o.search == SearchMethod::kCascade
                      ? "search only, " + std::to_string(f.model.cascade.stages.size()) +
-                           " cascade stages"
+                           " cascade stages" + starts
                      : std::string("search only, profile, ") + to_string(o.method) + " shape fit");
 }
-BENCHMARK(BM_Fit)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fit)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 void BM_Train100(benchmark::State& state) {
   const char* data = std::getenv("MIEN_DATA");

@@ -24,6 +24,8 @@ void FitOptions::validate() const {
         search_half_length, "0..30");
   check(levels >= 0 && levels <= 6, w, "levels", levels, "0..6");
   for (double k : start_scales) check(k >= 0.25 && k <= 4.0, w, "start_scales", k, "0.25..4");
+  check(start_scales_above >= 0.0 && start_scales_above <= 1e6, w, "start_scales_above",
+        start_scales_above, "0..1e6");
 }
 
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source) {
@@ -59,6 +61,8 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     one.start_scales.clear();
     FitResult best = fit(model, gray, start, one);
     double best_cost = profile_cost(model, gray, best.shape);
+    best.profile_cost = best_cost;
+    if (options.start_scales_above > 0 && best_cost <= options.start_scales_above) return best;
     const Eigen::RowVector2d c = start.centroid();
     for (double k : options.start_scales) {
       const Shape scaled =
@@ -68,6 +72,7 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
       if (cost < best_cost) {
         best = std::move(other);
         best_cost = cost;
+        best.profile_cost = cost;
       }
     }
     return best;

@@ -52,6 +52,9 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
       "start-scales", po::value(&g.start_scales),
       "comma-separated factors, e.g. 0.8,1.25: also fit from the start box scaled by each and "
       "keep the fit that looks most like a face (its profile cost; one fit more per factor)")(
+      "start-scales-above", defaulted(&f.start_scales_above),
+      "with --start-scales: try them only where the first fit's profile cost is above this "
+      "(0: always; the report gives each fit's cost)")(
       "fit-levels", defaulted(&f.levels),
       "pyramid levels the profile search uses, counted from the finest (0: all of the model's)")(
       "method", defaulted(&g.method),

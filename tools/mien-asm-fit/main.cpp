@@ -1,6 +1,8 @@
 // mien-asm-fit: finds the landmarks of faces with a trained ASM (docs/cli.md).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -32,6 +34,7 @@ struct ItemResult {
   std::string error;
   double detect_ms = 0.0, fit_ms = 0.0;
   int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
+  double profile_cost = std::numeric_limits<double>::quiet_NaN();  // the first face's, if known
   std::string status;
   std::vector<ImglabBox> fitted;  // each face's start box and points (for --imglab)
 };
@@ -95,6 +98,7 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
       r.iterations += located.fit->iterations;
       r.fitted.push_back({located.box.box, located.fit->shape, false});
       if (k == 0) r.status = to_string(located.fit->status);
+      if (k == 0) r.profile_cost = located.fit->profile_cost;
       const std::string stem = output_stem(e, rule, k);
       write_pts(out + "/" + stem + ".pts", located.fit->shape);
       if (overlay) {
@@ -212,6 +216,7 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
                       {"faces", r.faces},
                       {"detect_ms", r.detect_ms},
                       {"fit_ms", r.fit_ms}});
+    if (std::isfinite(r.profile_cost)) images.back()["profile_cost"] = r.profile_cost;
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");

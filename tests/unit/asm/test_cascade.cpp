@@ -2,6 +2,7 @@
 // closer to the corners, its model file reads back, and the search methods need what they use.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -233,6 +234,23 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
   EXPECT_LT(mean_point_distance(rescued, good), 0.5 * mean_point_distance(plain, good));
   EXPECT_LE(profile_cost(model, gray, rescued), profile_cost(model, gray, plain));
   o.start_scales = {5.0};
+  EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
+  // Tried only above a profile cost: the wrong-sized start's first fit costs more than the good
+  // one's, so a threshold between the two rescues it and one above both keeps the first fit.
+  o.start_scales = {0.7};
+  const double good_cost = profile_cost(model, gray, good);
+  const double plain_cost = profile_cost(model, gray, plain);
+  ASSERT_LT(good_cost, plain_cost);
+  o.start_scales_above = 0.5 * (good_cost + plain_cost);
+  const FitResult between = fit(model, gray, placed(1.0), o);
+  EXPECT_LT(mean_point_distance(between.shape, good), 0.5 * mean_point_distance(plain, good));
+  EXPECT_NEAR(between.profile_cost, profile_cost(model, gray, between.shape), 1e-9);
+  o.start_scales_above = 2 * plain_cost;
+  const FitResult above = fit(model, gray, placed(1.0), o);
+  EXPECT_EQ(mean_point_distance(above.shape, plain), 0.0);
+  EXPECT_NEAR(above.profile_cost, plain_cost, 1e-9);
+  EXPECT_TRUE(std::isnan(fit(model, gray, placed(1.0), FitOptions{}).profile_cost));
+  o.start_scales_above = -1;
   EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
 }
 

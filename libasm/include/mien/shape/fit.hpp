@@ -3,6 +3,7 @@
 // Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,9 @@ struct FitOptions {
   // holds only part of the face (or more than it) otherwise leaves the fit at the wrong size.
   // Each factor in [0.25, 4]; empty: the start alone.
   std::vector<double> start_scales;
+  // With start_scales: try them only where the first fit's profile cost is above this (0: always),
+  // so that a face the first start fits well costs one fit.
+  double start_scales_above = 0.0;
   void validate() const;
 };
 
@@ -71,6 +75,8 @@ struct FitResult {
   double mean_move_px = 0.0;          // last iteration's mean point move, image pixels
   Eigen::VectorXd b;                  // shape parameters
   std::vector<int> level_iterations;  // coarsest first
+  // profile_cost of `shape` where the fit computed it (with start_scales), else NaN.
+  double profile_cost = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Searches from `start` (image coordinates). `gray` is an 8-bit grey image.
