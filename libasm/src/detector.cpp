@@ -70,7 +70,7 @@ std::vector<cv::Rect> FaceDetector::run_cascade(cv::CascadeClassifier& cascade,
   return found;
 }
 
-std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
+std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray, bool past_first) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("FaceDetector::detect: needs a non-empty 8-bit grey image");
   }
@@ -123,7 +123,7 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray) {
       keep(run_cascade(cascade, padded_copy()), 0.0, {0, 0});
     }
   };
-  upright_passes(cascade_);
+  if (!past_first) upright_passes(cascade_);
   if (out.empty() && !config_.fallback_cascade.empty()) {
     fallback = true;
     upright_passes(fallback_);

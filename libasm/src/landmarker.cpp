@@ -1,6 +1,7 @@
 #include "mien/shape/landmarker.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace mien::shape {
 namespace {
@@ -31,11 +32,24 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
   r.box = faces.front();  // largest first
   if (options.start == StartBox::kMatchingDetection && truth) {
     const int k = match_detection(faces, *truth);
-    if (k < 0) {
-      r.failure = "no detected face matches its .pts";
-      return false;
+    if (k >= 0) {
+      r.box = faces[k];
+      return true;
     }
-    r.box = faces[k];
+    // None matches: with second opinions on, the detector's later passes may find the face.
+    if (options.second_opinion_above > 0) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::vector<FaceBox> later = detector.detect(gray, true);
+      r.detect_ms += ms_since(t1);
+      r.second_opinion = true;
+      const int m = match_detection(later, *truth);
+      if (m >= 0) {
+        r.box = later[m];
+        return true;
+      }
+    }
+    r.failure = "no detected face matches its .pts";
+    return false;
   }
   return true;
 }
@@ -58,6 +72,41 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
   r.fit_ms = ms_since(t0);
 }
 
+// The fit's profile cost, computed unless the fit did.
+double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit) {
+  return std::isfinite(fit.profile_cost) ? fit.profile_cost : profile_cost(model, gray, fit.shape);
+}
+
+// LocateOptions::second_opinion_above: a fit that looks unlike a face is compared with the fit
+// of the detector's later passes' box (matching the truth where the protocol asks), and the one
+// that costs less is kept.
+void second_opinion(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
+                    const LocateOptions& options, const std::optional<Shape>& truth,
+                    LocateResult& r) {
+  const double cost = cost_of(model, gray, *r.fit);
+  r.fit->profile_cost = cost;
+  // A box from the later passes already (the first cascade found nothing, or matched nothing).
+  if (r.second_opinion || r.box.from_fallback || r.box.roll_deg != 0.0) return;
+  if (cost <= options.second_opinion_above) return;
+  r.second_opinion = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<FaceBox> faces = detector.detect(gray, true);
+  r.detect_ms += ms_since(t0);
+  if (faces.empty()) return;
+  int k = 0;
+  if (options.start == StartBox::kMatchingDetection && truth) k = match_detection(faces, *truth);
+  if (k < 0) return;
+  LocateResult other;
+  other.box = faces[k];
+  fit_from_box(model, gray, BoxSource::kDetector, options.fit, other);
+  r.fit_ms += other.fit_ms;
+  other.fit->profile_cost = cost_of(model, gray, *other.fit);
+  if (other.fit->profile_cost < cost) {
+    r.fit = other.fit;
+    r.box = other.box;
+  }
+}
+
 }  // namespace
 
 LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
@@ -67,6 +116,8 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
   const BoxSource source =
       options.start == StartBox::kTruthBox ? BoxSource::kPoints : BoxSource::kDetector;
   fit_from_box(model, gray, source, options.fit, r);
+  if (source == BoxSource::kDetector && options.second_opinion_above > 0)
+    second_opinion(model, detector, gray, options, truth, r);
   return r;
 }
 

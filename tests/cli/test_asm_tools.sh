@@ -18,11 +18,16 @@ check "fit bad method" 2 "unknown value 'sideways'" -- "$tools/mien-asm-fit" --o
 check "eval unknown command" 2 "unknown command" -- "$tools/mien-eval" frobnicate
 check "fit bad --start-scales" 2 "--start-scales: 'abc' is not a number" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales abc "$sample"
 check "fit --start-scales out of range" 2 "start_scales out of range: 9 (0.25..4)" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales 0.8,9 "$sample"
+check "fit --start-scales-above negative" 2 "start_scales_above out of range: -1 (0..1e6)" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales 0.8 --start-scales-above -1 "$sample"
+check "fit --second-opinion-above negative" 2 "--second-opinion-above must be in 0..1e6" -- "$tools/mien-asm-fit" --out "$work/o" --second-opinion-above -1 "$sample"
 check "train --cascade-grid out of range" 2 "grid out of range: 9 (1..6)" -- "$tools/mien-asm-train" --data "$work" --cascade-stages 2 --cascade-grid 9 --out "$work/g.yml"
 
 # Good input: the sample face is found and fitted.
 check "fit sample" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit" --overlay "$sample"
 check "fit sample, three start scales, mirrored too" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit_scales" --start-scales 0.8,1.25 --mirror-average "$sample"
+check "fit sample, second opinions and start sizes above a cost" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit_opinion" --report "$work/fit_opinion.json" --second-opinion-above 0.01 --start-scales 0.8,1.25 --start-scales-above 0.01 "$sample"
+grep -q '"second_opinion": true' "$work/fit_opinion.json" || fail "the report does not say the second opinion was asked"
+grep -q '"profile_cost"' "$work/fit_opinion.json" || fail "the report gives no profile cost"
 expect_file "$work/fit_scales/astronaut.pts"
 expect_file "$work/fit/astronaut.pts"
 expect_file "$work/fit/astronaut_overlay.png"

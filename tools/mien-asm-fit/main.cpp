@@ -35,6 +35,7 @@ struct ItemResult {
   double detect_ms = 0.0, fit_ms = 0.0;
   int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
   double profile_cost = std::numeric_limits<double>::quiet_NaN();  // the first face's, if known
+  bool second_opinion = false;  // the detector's later passes were searched too
   std::string status;
   std::vector<ImglabBox> fitted;  // each face's start box and points (for --imglab)
 };
@@ -99,6 +100,7 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
       r.fitted.push_back({located.box.box, located.fit->shape, false});
       if (k == 0) r.status = to_string(located.fit->status);
       if (k == 0) r.profile_cost = located.fit->profile_cost;
+      if (k == 0) r.second_opinion = located.second_opinion;
       const std::string stem = output_stem(e, rule, k);
       write_pts(out + "/" + stem + ".pts", located.fit->shape);
       if (overlay) {
@@ -217,6 +219,7 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
                       {"detect_ms", r.detect_ms},
                       {"fit_ms", r.fit_ms}});
     if (std::isfinite(r.profile_cost)) images.back()["profile_cost"] = r.profile_cost;
+    if (r.second_opinion) images.back()["second_opinion"] = true;
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
@@ -229,6 +232,7 @@ int main(int argc, char** argv) {
                  "mien-asm-fit [--model MODEL.yml] --out DIR (IMAGE... | --list LIST) [options]");
   cli::FitOptionGroup fit_group;
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
+  double second_opinion = 0.0;
   std::string boxes_path, box_convention = "points", imglab_path;
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false, all_faces = false;
@@ -255,6 +259,10 @@ int main(int argc, char** argv) {
       "what the --boxes are: points (tight boxes around the landmarks, the 300-W ground-truth "
       "boxes) or detector (boxes like this model's Haar detector's)")(
       "report", po::value(&report_path), "write per-image status and timings as JSON here")(
+      "second-opinion-above", cli::defaulted(&second_opinion),
+      "from the detector: where the fit's profile cost is above this, also search the "
+      "detector's later passes (fallback cascade, turned) and keep the fit that costs less (0: "
+      "never)")(
       "variance", cli::defaulted(&variance),
       "keep only the model's first shape modes, those that hold this share of the variance (as "
       "if trained with --variance; 0: all the model keeps)")(
@@ -272,6 +280,9 @@ int main(int argc, char** argv) {
     StartRule rule;
     LocateOptions& lo = rule.locate;
     lo.fit = fit_group.resolve();
+    if (!(second_opinion >= 0.0 && second_opinion <= 1e6))
+      throw cli::UsageError("--second-opinion-above must be in 0..1e6");
+    lo.second_opinion_above = second_opinion;
     lo.start = box_from_pts  ? StartBox::kTruthBox
                : match_truth ? StartBox::kMatchingDetection
                              : StartBox::kLargestDetection;

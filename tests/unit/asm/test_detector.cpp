@@ -114,6 +114,28 @@ TEST(Detector, AFaceTheFirstCascadeMissesIsFoundByTheFallback) {
   EXPECT_THROW(FaceDetector{missing}, mien::IoError);
 }
 
+TEST(Detector, ASecondOpinionSearchesOnlyThePassesAfterTheFirstCascade) {
+  const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  DetectorConfig two;
+  two.fallback_cascade = "haarcascade_frontalface_default.xml";
+  const auto first = FaceDetector(two).detect(gray);
+  ASSERT_FALSE(first.empty());
+  EXPECT_FALSE(first[0].from_fallback);
+  // Past the first cascade: the fallback's boxes, as if the first had found nothing.
+  const auto later = FaceDetector(two).detect(gray, true);
+  ASSERT_FALSE(later.empty());
+  EXPECT_TRUE(later[0].from_fallback);
+  DetectorConfig only_fallback;
+  only_fallback.cascade = two.fallback_cascade;
+  const auto alone = FaceDetector(only_fallback).detect(gray);
+  ASSERT_EQ(alone.size(), later.size());
+  EXPECT_EQ(alone[0].box, later[0].box);
+  // Without a fallback only the turned passes remain: whatever they find is turned.
+  for (const auto& f : FaceDetector(DetectorConfig{}).detect(gray, true))
+    EXPECT_NE(f.roll_deg, 0.0);
+}
+
 TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
   DetectorConfig c;
   c.scale_factor = 3.0;

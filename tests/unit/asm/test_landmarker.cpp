@@ -61,6 +61,33 @@ TEST(Landmarker, MatchingDetectionFailsForAFaceNoDetectionCovers) {
   EXPECT_TRUE(no_truth.fit);  // without truth: the largest face
 }
 
+// A second opinion is asked only above its cost; the fit kept never costs more than the first.
+TEST(Landmarker, ASecondOpinionIsAskedAboveItsCostAndKeepsTheCheaperFit) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const LocateResult plain = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(plain.fit);
+  const double cost = profile_cost(f.model, f.gray, plain.fit->shape);
+  LocateOptions o;
+  o.second_opinion_above = 2 * cost;  // the face looks like a face: no second opinion
+  const LocateResult trusted = locate_landmarks(f.model, detector, f.gray, o);
+  EXPECT_FALSE(trusted.second_opinion);
+  EXPECT_EQ(mean_point_distance(trusted.fit->shape, plain.fit->shape), 0.0);
+  EXPECT_NEAR(trusted.fit->profile_cost, cost, 1e-9);
+  o.second_opinion_above = 0.5 * cost;  // asked: the later passes are searched
+  const LocateResult asked = locate_landmarks(f.model, detector, f.gray, o);
+  EXPECT_TRUE(asked.second_opinion);
+  ASSERT_TRUE(asked.fit);
+  EXPECT_LE(profile_cost(f.model, f.gray, asked.fit->shape), cost + 1e-9);
+  // A face the first cascade matches to no detection may be found by the later passes; one far
+  // from any face is still refused.
+  o.start = StartBox::kMatchingDetection;
+  const LocateResult far =
+      locate_landmarks(f.model, detector, f.gray, o, mien::test::face68(1000, 1000));
+  EXPECT_FALSE(far.fit);
+  EXPECT_TRUE(far.second_opinion);
+}
+
 }  // namespace
 
 namespace {

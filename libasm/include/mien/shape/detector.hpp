@@ -56,8 +56,10 @@ std::string resolve_cascade_path(const std::string& name_or_path);
 class FaceDetector {
  public:
   explicit FaceDetector(const DetectorConfig& config);
-  // Faces in image coordinates, largest first. `gray` is 8-bit single channel.
-  std::vector<FaceBox> detect(const cv::Mat& gray);
+  // Faces in image coordinates, largest first. `gray` is 8-bit single channel. `past_first`: the
+  // passes after the first cascade's upright ones only (the fallback cascade, then the turned
+  // passes), as if the first had found nothing: a second opinion where its face looks wrong.
+  std::vector<FaceBox> detect(const cv::Mat& gray, bool past_first = false);
   const DetectorConfig& config() const { return config_; }
 
  private:

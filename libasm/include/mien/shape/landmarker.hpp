@@ -21,13 +21,19 @@ enum class StartBox {
 struct LocateOptions {
   FitOptions fit;
   StartBox start = StartBox::kLargestDetection;
+  // From the detector: where the fit of the chosen box has a profile cost above this (0: never),
+  // the box may be a false detection (a nose and mouth taken for a face): the detector's later
+  // passes (its fallback cascade, then turned) are searched too and the fit that costs less kept.
+  double second_opinion_above = 0.0;
 };
 
 struct LocateResult {
   std::optional<FitResult> fit;  // empty when no start box was found: `failure` says why
   std::string failure;
-  FaceBox box;      // the start box used
-  int n_faces = 0;  // faces detected (0 with kTruthBox)
+  FaceBox box;                  // the start box used
+  int n_faces = 0;              // faces detected (0 with kTruthBox)
+  bool second_opinion = false;  // the detector's later passes were searched (and their box kept
+                                // when `box` came from them: box.from_fallback or a roll)
   double detect_ms = 0, fit_ms = 0;
 };
 
