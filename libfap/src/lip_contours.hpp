@@ -68,12 +68,18 @@ struct ContourFrame {
     for (int k : c) m += uv(k).y();
     return m / c.size();
   }
-  // v at `at` along a chain, the corners closing it at v = 0.
-  double v_of(const std::vector<int>& c, double at) const {
+  // A chain's (u, v) points with the corners closing it at v = 0, sorted along u: what v_of reads.
+  std::vector<Eigen::Vector2d> profile(const std::vector<int>& c) const {
     std::vector<Eigen::Vector2d> p = {{0.0, 0.0}, uv(b)};
     p[1].y() = 0.0;
     for (int k : c) p.push_back(uv(k));
     std::sort(p.begin(), p.end(), [](const auto& l, const auto& r) { return l.x() < r.x(); });
+    return p;
+  }
+  // v at `at` along a chain, the corners closing it at v = 0.
+  double v_of(const std::vector<int>& c, double at) const { return v_at(profile(c), at); }
+  // v at `at` of a profile (linear between its points, constant beyond its ends).
+  static double v_at(const std::vector<Eigen::Vector2d>& p, double at) {
     for (size_t i = 1; i < p.size(); ++i) {
       if (at <= p[i].x()) {
         const double span = p[i].x() - p[i - 1].x();

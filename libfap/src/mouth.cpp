@@ -403,6 +403,12 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
   const LipFrame n = lip_frame(neutral, idx, a, b, first_is_upper);
   const LipFrame e = lip_frame(expressed, idx, a, b, first_is_upper);
   if (n.length <= 0 || e.length <= 0) return 0;
+  using detail::ContourFrame;
+  const auto n_upper = n.f.profile(*n.upper), n_lower = n.f.profile(*n.lower);
+  const auto e_upper = e.f.profile(*e.upper), e_lower = e.f.profile(*e.lower);
+  const auto v_at = [](const std::vector<Eigen::Vector2d>& p, double at) {
+    return ContourFrame::v_at(p, at);
+  };
   const int channels = warped.channels();
   // The cavity's weight and its premultiplied colour, feathered before they are laid on.
   cv::Mat alpha(m.box.size(), CV_32F, cv::Scalar(0)), dark(m.box.size(), CV_32FC3, cv::Scalar(0));
@@ -414,9 +420,9 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
       if (!open[x]) continue;
       const Eigen::RowVector2d d = Eigen::RowVector2d(x + m.box.x, y + m.box.y) - e.f.o;
       const double u = d.dot(e.f.u), v = d.dot(e.f.v);
-      const double up_e = e.f.v_of(*e.upper, u), low_e = e.f.v_of(*e.lower, u);
+      const double up_e = v_at(e_upper, u), low_e = v_at(e_lower, u);
       const double un = std::clamp(u / e.length, 0.0, 1.0) * n.length;
-      const double up_n = n.f.v_of(*n.upper, un), low_n = n.f.v_of(*n.lower, un);
+      const double up_n = v_at(n_upper, un), low_n = v_at(n_lower, un);
       const double h_n = std::max(0.0, low_n - up_n), extra = (low_e - up_e) - h_n;
       if (extra < kMinOpeningHeight) continue;  // hardly wider here: the warp is right
       // The neutral opening at its own height under the upper lip, then the cavity down to the
