@@ -15,12 +15,14 @@
 #include "mien/core/image_io.hpp"
 #include "mien/core/shipped_files.hpp"
 #include "mien/core/version.hpp"
+#include "mien/fap/expression_set.hpp"
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/labelled_set.hpp"
 #include "mien/fap/mu.hpp"
 #include "mien/fap/synthesis.hpp"
 #include "mien/fap/texture_apply.hpp"
+#include "mien/portrait/pipeline.hpp"
 #include "mien/shape/asm_model.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
@@ -96,12 +98,23 @@ class Landmarker {
   // 1 when the fallback cascade found it]]) given in the detector's convention; None when no face
   // is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
+  // `start_scales`, `start_scales_above`, `second_opinion_above` and `mirror_average` as
+  // mien-asm-fit's options of those names.
   std::optional<PointArray> fit(const ImageArray& image,
                                 const std::optional<std::vector<double>>& box,
-                                const std::string& search) {
+                                const std::string& search, const std::vector<double>& start_scales,
+                                double start_scales_above, double second_opinion_above,
+                                bool mirror_average) {
     const cv::Mat grey = grey_of(to_mat(image));
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
+    o.fit.start_scales = start_scales;
+    o.fit.start_scales_above = start_scales_above;
+    o.fit.mirror_average = mirror_average;
+    o.fit.validate();
+    if (!(second_opinion_above >= 0.0 && second_opinion_above <= 1e6))
+      throw InvalidArgument("second_opinion_above must be in 0..1e6");
+    o.second_opinion_above = second_opinion_above;
     if (box) {
       if (box->size() < 4 || box->size() > 6)
         throw InvalidArgument(
@@ -193,9 +206,12 @@ PYBIND11_MODULE(mien, m) {
            "face boxes as (x, y, w, h, roll, fallback): roll is the face's turn in degrees, "
            "counter-clockwise on screen; fallback 1 where the model's second cascade found it")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
-           py::arg("search") = "auto",
+           py::arg("search") = "auto", py::arg("start_scales") = std::vector<double>{},
+           py::arg("start_scales_above") = 0.0, py::arg("second_opinion_above") = 0.0,
+           py::arg("mirror_average") = false,
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
-           "search: auto, profile (the paper's), cascade or both")
+           "search: auto, profile (the paper's), cascade or both; the rest as mien-asm-fit's "
+           "--start-scales, --start-scales-above, --second-opinion-above, --mirror-average")
       .def_property_readonly("points", [](const Landmarker& l) { return l.scheme().n_points; });
 
   py::class_<fap::FapTable>(m, "FapTable", "expression displacements in FAPU (eq 5-8)")
@@ -239,6 +255,28 @@ PYBIND11_MODULE(mien, m) {
       py::arg("photo"), py::arg("neutral"), py::arg("target"), py::arg("scheme") = "ibug68",
       "the photo moved from its neutral landmarks to the target ones (mesh, piecewise-affine "
       "warp)");
+  m.def(
+      "synthesise",
+      [](const ImageArray& photo, const PointArray& neutral, const std::string& expression,
+         const std::optional<fap::FapTable>& table, double mu, const std::string& texture) {
+        const fap::FapTable t = table ? *table : fap::load_fap_table(shipped("fap_default.yml"));
+        portrait::PipelineOptions o;
+        o.expressions = {fap::normalise_expression(expression)};
+        o.mu.mu_x = o.mu.mu_y = mu;
+        o.texture = fap::texture_mode_from_string(texture);
+        o.stylize = false;
+        portrait::Pipeline pipeline(t, nullptr, o);
+        const cv::Mat bgr = to_mat(photo);
+        if (bgr.channels() != 3) throw InvalidArgument("synthesise needs an H x W x 3 BGR photo");
+        const portrait::PipelineResult r = pipeline.run(bgr, to_shape(neutral));
+        const portrait::Frame& f = r.frames.back();
+        return py::make_tuple(to_array(f.photo), to_points(f.shape));
+      },
+      py::arg("photo"), py::arg("neutral"), py::arg("expression"), py::arg("table") = py::none(),
+      py::arg("mu") = 1.0, py::arg("texture") = "all",
+      "the expression photo as mien-portrait makes it (eq 8-11, the fold limit, the learned ratio "
+      "image and mouth interior; texture: all, ratio, mouth or none) and its landmarks, from the "
+      "neutral photo and its landmarks (default table: the shipped fap_default.yml)");
   m.def(
       "stylize",
       [](const ImageArray& image, const std::string& style) {

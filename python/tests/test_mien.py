@@ -74,6 +74,30 @@ def test_fit_expressions_warp_and_portrait_on_the_sample():
     assert portrait.shape == photo.shape
 
 
+def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options():
+    photo = mien.read_image(str(SAMPLE))
+    landmarker = mien.Landmarker()
+    neutral = landmarker.fit(photo, start_scales=[0.8, 1.25])
+    # Start sizes tried only above a cost no fit reaches: the plain fit.
+    np.testing.assert_allclose(landmarker.fit(photo, start_scales=[0.8, 1.25], start_scales_above=1e6),
+                               landmarker.fit(photo), atol=1e-9)
+    assert landmarker.fit(photo, second_opinion_above=1e6).shape == (68, 2)
+    with pytest.raises(ValueError, match="start_scales"):
+        landmarker.fit(photo, start_scales=[9.0])
+    happy, points = mien.synthesise(photo, neutral, "happy")
+    assert happy.shape == photo.shape and points.shape == (68, 2)
+    np.testing.assert_allclose(points, mien.load_fap_table().apply(neutral, "happy"), atol=1e-6)
+    # Its textures change the picture beyond the geometry alone: teeth in the opened mouth.
+    geometry, _ = mien.synthesise(photo, neutral, "happy", texture="none")
+    mouth = points[48:60]
+    x0, y0 = mouth.min(axis=0).astype(int)
+    x1, y1 = mouth.max(axis=0).astype(int)
+    luma = lambda im: im[y0:y1, x0:x1].astype(float).mean()
+    assert luma(happy) > luma(geometry) + 5
+    with pytest.raises(ValueError, match="texture mode"):
+        mien.synthesise(photo, neutral, "happy", texture="paint")
+
+
 def test_constant_images_stay_constant():
     grey = np.full((120, 160, 3), 77, np.uint8)
     assert (mien.stylize(grey) == 77).all()
