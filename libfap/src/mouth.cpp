@@ -351,8 +351,8 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
 // Bilinear sample of an 8-bit image at q (clamped to the image).
 cv::Vec3d sample(const cv::Mat& image, double qx, double qy) {
   qx = std::clamp(qx, 0.0, image.cols - 1.0), qy = std::clamp(qy, 0.0, image.rows - 1.0);
-  const int x0 = std::min(int(qx), image.cols - 2 < 0 ? 0 : image.cols - 2);
-  const int y0 = std::min(int(qy), image.rows - 2 < 0 ? 0 : image.rows - 2);
+  const int x0 = std::min(int(qx), std::max(0, image.cols - 2));
+  const int y0 = std::min(int(qy), std::max(0, image.rows - 2));
   const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);
   const double fx = qx - x0, fy = qy - y0;
   const int n = image.channels();
@@ -403,12 +403,9 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
   const LipFrame n = lip_frame(neutral, idx, a, b, first_is_upper);
   const LipFrame e = lip_frame(expressed, idx, a, b, first_is_upper);
   if (n.length <= 0 || e.length <= 0) return 0;
-  using detail::ContourFrame;
   const auto n_upper = n.f.profile(*n.upper), n_lower = n.f.profile(*n.lower);
   const auto e_upper = e.f.profile(*e.upper), e_lower = e.f.profile(*e.lower);
-  const auto v_at = [](const std::vector<Eigen::Vector2d>& p, double at) {
-    return ContourFrame::v_at(p, at);
-  };
+  const auto v_at = &detail::ContourFrame::v_at;
   const int channels = warped.channels();
   // The cavity's weight and its premultiplied colour, feathered before they are laid on.
   cv::Mat alpha(m.box.size(), CV_32F, cv::Scalar(0)), dark(m.box.size(), CV_32FC3, cv::Scalar(0));
