@@ -350,7 +350,8 @@ void shade(cv::Mat& warped, const MouthRegion& m, const cv::Mat& stretched, cons
 
 // Bilinear sample of an 8-bit image at q (clamped to the image).
 cv::Vec3d sample(const cv::Mat& image, double qx, double qy) {
-  qx = std::clamp(qx, 0.0, image.cols - 1.0), qy = std::clamp(qy, 0.0, image.rows - 1.0);
+  qx = std::clamp(qx, 0.0, image.cols - 1.0);
+  qy = std::clamp(qy, 0.0, image.rows - 1.0);
   const int x0 = std::min(int(qx), std::max(0, image.cols - 2));
   const int y0 = std::min(int(qy), std::max(0, image.rows - 2));
   const int x1 = std::min(x0 + 1, image.cols - 1), y1 = std::min(y0 + 1, image.rows - 1);

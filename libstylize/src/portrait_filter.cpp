@@ -63,7 +63,8 @@ cv::Mat with_luma(const cv::Mat& bgr, const cv::Mat& filtered) {
       const float vb = (fy[x] + kBcb * cb) * 255.f, vg = (fy[x] + kGcr * cr + kGcb * cb) * 255.f,
                   vr = (fy[x] + kRcr * cr) * 255.f;
       if (std::min({vb, vg, vr}) >= 0.f && std::max({vb, vg, vr}) <= 255.f) {
-        q[0] = cv::saturate_cast<uchar>(vb), q[1] = cv::saturate_cast<uchar>(vg);
+        q[0] = cv::saturate_cast<uchar>(vb);
+        q[1] = cv::saturate_cast<uchar>(vg);
         q[2] = cv::saturate_cast<uchar>(vr);
         continue;
       }
