@@ -29,6 +29,15 @@ cv::Mat test_image(cv::Size size) {
   return m;
 }
 
+// Pale skin with the outer lips of `face` (points 48-59) filled red.
+cv::Mat red_lips_photo(const shape::Shape& face) {
+  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
+  std::vector<cv::Point> lips;
+  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  return img;
+}
+
 }  // namespace
 
 TEST(Mesh, CoversTheImageWithPositiveTriangles) {
@@ -145,12 +154,9 @@ TEST(Mesh, FoldOverIsCaughtAndLimited) {
 
 TEST(Mouth, OpenedMouthIsShadedNotStretched) {
   // Pale skin with red lips, the mouth closed: the inner lips meet on y = 240.
-  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
   shape::Shape face = test::face68();
   for (int i : {61, 62, 63, 65, 66, 67}) face.set(i, face.x(i), 240);
-  std::vector<cv::Point> lips;
-  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  cv::Mat img = red_lips_photo(face);
   shape::Shape open = face;
   for (int i : {61, 62, 63}) open.set(i, face.x(i), face.y(i) - 4);   // upper inner lip up
   for (int i : {65, 66, 67}) open.set(i, face.x(i), face.y(i) + 10);  // lower inner lip down
@@ -232,11 +238,8 @@ TEST(Mouth, NarrowedInnerLipsKeepTheirShareOfTheAreaAndTheirCorners) {
 // Red lips closed on y = 242, but the inner-lip points placed 8 px apart over the lips (as the
 // ASM places them on closed mouths): `grow` px more between them in the expression.
 Synthesis apart_lips_opened_by(double grow, cv::Mat& img) {
-  img = cv::Mat(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
   shape::Shape face = test::face68();
-  std::vector<cv::Point> lips;
-  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  img = red_lips_photo(face);
   for (int i : {61, 62, 63}) face.set(i, face.x(i), 238);
   for (int i : {65, 66, 67}) face.set(i, face.x(i), 246);
   shape::Shape expressed = face;
@@ -267,11 +270,8 @@ TEST(Mouth, LipsPlacedApartOnAClosedMouthOpenOnlyByTheirGrowth) {
 TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   // Red lips around white teeth, but the inner-lip points placed together (as the ASM does on
   // smiling photos): the mouth is open already, its warped teeth stay unshaded.
-  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
   shape::Shape face = test::face68();
-  std::vector<cv::Point> lips;
-  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  cv::Mat img = red_lips_photo(face);
   cv::rectangle(img, cv::Rect(182, 236, 36, 9), cv::Scalar(235, 240, 240), cv::FILLED);
   for (int i : {61, 62, 63, 65, 66, 67}) face.set(i, face.x(i), 240);
   shape::Shape open = face;
@@ -285,11 +285,8 @@ TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
 TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow) {
   // Red lips parted over white teeth: the inner lips 8 px apart (y 236 and 244), as the
   // astronaut's.
-  cv::Mat img(400, 400, CV_8UC3, cv::Scalar(170, 190, 230));
   shape::Shape face = test::face68();
-  std::vector<cv::Point> lips;
-  for (int i = 48; i < 60; ++i) lips.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, lips, cv::Scalar(60, 60, 180));
+  cv::Mat img = red_lips_photo(face);
   for (int i : {61, 62, 63}) face.set(i, face.x(i), 236);
   for (int i : {65, 66, 67}) face.set(i, face.x(i), 244);
   std::vector<cv::Point> opening;
