@@ -268,7 +268,12 @@ PYBIND11_MODULE(mien, m) {
         portrait::Pipeline pipeline(t, nullptr, o);
         const cv::Mat bgr = to_mat(photo);
         if (bgr.channels() != 3) throw InvalidArgument("synthesise needs an H x W x 3 BGR photo");
-        const portrait::PipelineResult r = pipeline.run(bgr, to_shape(neutral));
+        portrait::PipelineResult r;
+        try {
+          r = pipeline.run(bgr, to_shape(neutral));
+        } catch (const portrait::StageError& e) {
+          throw InvalidArgument(e.what());  // landmarks outside the photo, a fold it cannot limit
+        }
         const portrait::Frame& f = r.frames.back();
         return py::make_tuple(to_array(f.photo), to_points(f.shape));
       },

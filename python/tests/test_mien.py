@@ -96,6 +96,10 @@ def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options
     assert luma(happy) > luma(geometry) + 5
     with pytest.raises(ValueError, match="texture mode"):
         mien.synthesise(photo, neutral, "happy", texture="paint")
+    with pytest.raises(ValueError, match="outside the photo"):
+        mien.synthesise(photo, neutral + 5000, "happy")
+    with pytest.raises(ValueError, match="5 points"):
+        mien.synthesise(photo, neutral[:5], "happy")
 
 
 def test_constant_images_stay_constant():
