@@ -1,6 +1,6 @@
 // A scheme's contours (lips, eyes) by name and as polygons, their corners and their frames (along
-// the corners and across): shared by the mouth
-// shading, the contours that meet, the textures and the warp evaluation. Private to libfap.
+// the corners and across): shared by the mouth shading, the contours that meet, the textures and
+// the warp evaluation. Private to libfap.
 #pragma once
 
 #include <algorithm>
@@ -98,7 +98,8 @@ inline ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>&
   f.s = &s;
   f.idx = &idx;
   const int n = int(idx.size());
-  f.a = a, f.b = b;
+  f.a = a;
+  f.b = b;
   f.o = s.points().row(idx[f.a]);
   f.u = (s.points().row(idx[f.b]) - f.o).normalized();
   f.v = Eigen::RowVector2d(-f.u.y(), f.u.x());
@@ -145,8 +146,10 @@ inline bool first_chain_is_upper(const ContourFrame& f, const shape::Shape& s,
   }
   double forward_v = 0;  // mean v of the outer chain from its left corner onwards
   int count = 0;
-  for (int k = (left + 1) % m; k != right; k = (k + 1) % m)
-    forward_v += (s.points().row(op[k]) - f.o).dot(f.v), ++count;
+  for (int k = (left + 1) % m; k != right; k = (k + 1) % m) {
+    forward_v += (s.points().row(op[k]) - f.o).dot(f.v);
+    ++count;
+  }
   if (count > 0 && left != right) {
     const bool forward_is_upper = forward_v / count < 0;
     // chain1 runs forward from corner a; it starts at the left corner when a's u is smaller.

@@ -370,8 +370,7 @@ cv::Vec3d sample(const cv::Mat& image, double qx, double qy) {
 // corners chosen on the neutral shape, so that both shapes' frames match), v down the face.
 struct LipFrame {
   detail::ContourFrame f;
-  const std::vector<int>* upper = nullptr;
-  const std::vector<int>* lower = nullptr;
+  std::vector<Eigen::Vector2d> upper, lower;  // the lips' (u, v) profiles (ContourFrame::profile)
   double length = 0;
 };
 
@@ -379,8 +378,8 @@ LipFrame lip_frame(const shape::Shape& s, const std::vector<int>& idx, int a, in
                    bool first_is_upper) {
   LipFrame l;
   l.f = detail::contour_frame(s, idx, a, b);
-  l.upper = first_is_upper ? &l.f.chain1 : &l.f.chain2;
-  l.lower = first_is_upper ? &l.f.chain2 : &l.f.chain1;
+  l.upper = l.f.profile(first_is_upper ? l.f.chain1 : l.f.chain2);
+  l.lower = l.f.profile(first_is_upper ? l.f.chain2 : l.f.chain1);
   l.length = (s.points().row(idx[b]) - s.points().row(idx[a])).norm();
   return l;
 }
@@ -404,8 +403,6 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
   const LipFrame n = lip_frame(neutral, idx, a, b, first_is_upper);
   const LipFrame e = lip_frame(expressed, idx, a, b, first_is_upper);
   if (n.length <= 0 || e.length <= 0) return 0;
-  const auto n_upper = n.f.profile(*n.upper), n_lower = n.f.profile(*n.lower);
-  const auto e_upper = e.f.profile(*e.upper), e_lower = e.f.profile(*e.lower);
   const auto v_at = &detail::ContourFrame::v_at;
   const int channels = warped.channels();
   // The cavity's weight and its premultiplied colour, feathered before they are laid on.
@@ -418,9 +415,9 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
       if (!open[x]) continue;
       const Eigen::RowVector2d d = Eigen::RowVector2d(x + m.box.x, y + m.box.y) - e.f.o;
       const double u = d.dot(e.f.u), v = d.dot(e.f.v);
-      const double up_e = v_at(e_upper, u), low_e = v_at(e_lower, u);
+      const double up_e = v_at(e.upper, u), low_e = v_at(e.lower, u);
       const double un = std::clamp(u / e.length, 0.0, 1.0) * n.length;
-      const double up_n = v_at(n_upper, un), low_n = v_at(n_lower, un);
+      const double up_n = v_at(n.upper, un), low_n = v_at(n.lower, un);
       const double h_n = std::max(0.0, low_n - up_n), extra = (low_e - up_e) - h_n;
       if (extra < kMinOpeningHeight) continue;  // hardly wider here: the warp is right
       // The neutral opening at its own height under the upper lip, then the cavity down to the
