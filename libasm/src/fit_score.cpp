@@ -1,8 +1,10 @@
 // How well a fitted shape agrees with the image: the profile models' cost at its points.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "mien/core/error.hpp"
+#include "mien/shape/descriptor.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/working_frame.hpp"
 
@@ -16,9 +18,24 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   const WorkingFrame frame = make_working_frame(gray, shape, pm.options.face_rms_px, roll);
   const Descriptor& kind = descriptor(pm.options.kind);
   const int k = pm.options.half_length;
-  const FeatureImage features = kind.prepare(build_pyramid(frame.image, 1)[0], k);
+  // The features are prepared only around the points, as far as a descriptor reads (a HOG one two
+  // cells either side of its point, a profile k pixels; Sobel one more): every filter there reads
+  // the crop's own pixels around that box (an ROI's filters read its parent's), so the values at
+  // the points are the whole crop's, for about half the work.
+  const Shape at = frame.to_working(shape);
+  const Eigen::Array2d lo = at.points().colwise().minCoeff().transpose().array();
+  const Eigen::Array2d hi = at.points().colwise().maxCoeff().transpose().array();
+  const int reach = 2 * std::max(k, 2 * hog_cell_size(k)) + 4;
+  const int x0 = int(std::floor(lo.x())) - reach, y0 = int(std::floor(lo.y())) - reach;
+  const cv::Rect around = cv::Rect(x0, y0, int(std::ceil(hi.x())) + reach + 1 - x0,
+                                   int(std::ceil(hi.y())) + reach + 1 - y0) &
+                          cv::Rect(0, 0, frame.image.cols, frame.image.rows);
+  if (around.area() == 0) throw InvalidArgument("profile_cost: the shape lies outside the image");
+  const FeatureImage features = kind.prepare(frame.image(around), k);
+  Shape in_box = at;
+  for (int p = 0; p < in_box.size(); ++p) in_box.set(p, at.x(p) - around.x, at.y(p) - around.y);
   Eigen::MatrixXd rows;
-  kind.sample(features, frame.to_working(shape), model.scheme, k, rows);
+  kind.sample(features, in_box, model.scheme, k, rows);
   // The median point: a few points on hair or a hand do not decide.
   std::vector<double> costs(rows.rows());
   for (int p = 0; p < rows.rows(); ++p)

@@ -1,9 +1,12 @@
 // Landmark location with its start-box rules, with the shipped model on the shipped sample face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
+#include "mien/shape/descriptor.hpp"
 #include "mien/shape/landmarker.hpp"
+#include "mien/shape/working_frame.hpp"
 #include "shipped.hpp"
 #include "synthetic.hpp"
 
@@ -106,6 +109,34 @@ TEST(Landmarker, TheProfileCostIsLowestOnTheFace) {
     moved.col(1).array() += d.y * eyes / 3;
     EXPECT_GT(profile_cost(f.model, f.gray, Shape(moved)), 1.2 * on_face) << d;
   }
+}
+
+// The cost prepares its features only around the points; it is the cost of the whole crop's
+// features, to the bit, for the fitted face and for shapes near the crop's edges.
+TEST(Landmarker, TheProfileCostIsTheWholeCropsCost) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const Shape fitted = locate_landmarks(f.model, detector, f.gray).fit.value().shape;
+  const ProfileModel& pm = f.model.profiles;
+  const auto whole_crop_cost = [&](const Shape& s) {
+    const double roll = pm.options.upright ? eye_roll(s, f.model.scheme) : 0.0;
+    const WorkingFrame frame = make_working_frame(f.gray, s, pm.options.face_rms_px, roll);
+    const Descriptor& kind = descriptor(pm.options.kind);
+    const FeatureImage features = kind.prepare(frame.image, pm.options.half_length);
+    Eigen::MatrixXd rows;
+    kind.sample(features, frame.to_working(s), f.model.scheme, pm.options.half_length, rows);
+    std::vector<double> costs(rows.rows());
+    for (int p = 0; p < rows.rows(); ++p)
+      costs[p] = pm.models[0][p].mahalanobis(rows.row(p).transpose()) / double(rows.cols());
+    std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
+    return costs[costs.size() / 2];
+  };
+  EXPECT_EQ(profile_cost(f.model, f.gray, fitted), whole_crop_cost(fitted));
+  // Moved to the photo's corner, half of the face off it: the crop and its border are cut.
+  Points corner = fitted.points();
+  corner.col(0).array() -= fitted.centroid()(0);
+  corner.col(1).array() -= fitted.centroid()(1);
+  EXPECT_EQ(profile_cost(f.model, f.gray, Shape(corner)), whole_crop_cost(Shape(corner)));
 }
 
 TEST(Landmarker, AFaceBoxTurnedTheWrongWayEndsOnTheUprightFace) {
