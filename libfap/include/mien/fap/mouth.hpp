@@ -9,8 +9,7 @@
 // (20% or more of the band between its lips brighter than the lips and the face, and nearly grey)
 // although its inner-lip points were placed together. Inner-lip points placed apart over a closed
 // mouth (lip colour between them) open it only by the expression's growth of their polygon.
-// Thread-safety: pure functions and value
-// types; safe from any number of threads.
+// Thread-safety: pure functions and value types; safe from any number of threads.
 #pragma once
 
 #include <opencv2/core.hpp>
