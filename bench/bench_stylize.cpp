@@ -15,13 +15,15 @@ namespace {
 
 const std::string kSource = MIEN_SOURCE_DIR;
 
+cv::Mat sample_scaled(cv::Size size) {
+  cv::Mat in = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_COLOR), out;
+  cv::resize(in, out, size, 0, 0, cv::INTER_CUBIC);
+  return out;
+}
+
 // The sample scaled to about 1 MP (1000 x 1000).
 const cv::Mat& megapixel() {
-  static const cv::Mat m = [] {
-    cv::Mat in = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_COLOR), out;
-    cv::resize(in, out, cv::Size(1000, 1000), 0, 0, cv::INTER_CUBIC);
-    return out;
-  }();
+  static const cv::Mat m = sample_scaled({1000, 1000});
   return m;
 }
 
@@ -39,6 +41,17 @@ void BM_StylizeDct(benchmark::State& state) {
                     "1 MP colour, luminance");
 }
 BENCHMARK(BM_StylizeDct)->Unit(benchmark::kMillisecond);
+
+// A 3:2 photo of 1024 x 683: 683 is prime, a length cv::dct is slow on (doubled, 1366 = 2 x 683:
+// 30 times a row of 1024), so the solve runs on a mirrored pad to 720 rows.
+void BM_StylizeDctAwkwardSize(benchmark::State& state) {
+  static const cv::Mat photo = sample_scaled({1024, 683});
+  mien::stylize::PortraitOptions o;
+  o.solver.kind = mien::stylize::SolverKind::kDct;
+  for (auto _ : state) benchmark::DoNotOptimize(mien::stylize::stylize(photo, o));
+  state.SetLabel("1024 x 683 colour, luminance");
+}
+BENCHMARK(BM_StylizeDctAwkwardSize)->Unit(benchmark::kMillisecond);
 
 void BM_StylizeDctPerChannel(benchmark::State& state) {
   stylize_megapixel(state, mien::stylize::SolverKind::kDct, mien::stylize::ColourMode::kPerChannel,

@@ -86,22 +86,53 @@ cv::Mat diagonal(const Constraints& c) {
   return diag;
 }
 
-// Screened Poisson in the DCT-II basis (Neumann boundary). cv::dct needs even sizes: an odd side
-// is solved on its mirror-extended image, whose symmetric solution restricted to the original
-// half is exactly the original problem's solution.
+// cv::dct transforms an even length n through a complex DFT of n / 2, fast where n / 2 has no
+// prime factor above 5 (1024: 6.7 us a row; 998, n / 2 = 499 prime: 108 us; 1366: 200 us;
+// measured 2026-12-18, one core). Up to kShortLength any length is cheap.
+constexpr int kShortLength = 128;
+
+bool fast_dct_length(int n) {
+  if (n % 2 == 1) return false;
+  if (n <= kShortLength) return true;
+  int m = n / 2;
+  for (int p : {2, 3, 5})
+    while (m % p == 0) m /= p;
+  return m == 1;
+}
+
+// The length a side of n pixels is solved on: n where cv::dct is fast on it; else its mirror
+// image doubled, 2 n, where that is short or no longer than the next choice (both exact: the
+// symmetric solution of the doubled problem is the original's); else n plus a mirrored pad of at
+// least `reach` pixels, up to a fast length (close, not exact: below).
+int solve_length(int n, double reach) {
+  if (fast_dct_length(n)) return n;
+  const int doubled = 2 * n;
+  if (doubled <= kShortLength) return doubled;
+  const int needed = reach < n ? n + int(std::ceil(reach)) : doubled;
+  return std::min(doubled, 2 * cv::getOptimalDFTSize((needed + 1) / 2));
+}
+
+// Screened Poisson in the DCT-II basis (Neumann boundary), on a padded size that cv::dct is fast
+// on. The pad is the right-hand side's mirror image: the problem on n + p pixels is then the
+// doubled problem (whose symmetric solution is exact) cut at n + p, and the cut's boundary
+// reaches back into the image as exp(-p sqrt(w^d / w)), the screened Poisson equation's Green's
+// function. `reach` p = 5 sqrt(w / w^d) keeps that below e^-5 = 0.7% of the step at the cut
+// (tests/unit/stylize/test_gradient_domain.cpp measures it against a dense solve); without a
+// data term there is no decay and only the exact lengths are used.
 cv::Mat solve_dct(const Constraints& c) {
   const double wd = value_of(c.wd), wx = value_of(c.wx), wy = value_of(c.wy);
   cv::Mat b = right_hand_side(c);
   const int h0 = b.rows, w0 = b.cols;
-  if (w0 % 2 == 1) {
-    cv::Mat flipped;
-    cv::flip(b, flipped, 1);
-    cv::hconcat(b, flipped, b);
-  }
-  if (h0 % 2 == 1) {
-    cv::Mat flipped;
-    cv::flip(b, flipped, 0);
-    cv::vconcat(b, flipped, b);
+  const double unbounded = 1e18;
+  const double reach_x = wd > 0 ? 5.0 * std::sqrt(wx / wd) : unbounded;
+  const double reach_y = wd > 0 ? 5.0 * std::sqrt(wy / wd) : unbounded;
+  const int w1 = solve_length(w0, reach_x), h1 = solve_length(h0, reach_y);
+  if (w1 > w0 || h1 > h0) {
+    // BORDER_REFLECT repeats the edge pixel (... c b a | a b c ...): the mirror image about the
+    // border line, as the doubled problem is.
+    cv::Mat reflected;
+    cv::copyMakeBorder(b, reflected, 0, h1 - h0, 0, w1 - w0, cv::BORDER_REFLECT);
+    b = reflected;
   }
   // Single precision: the transform's relative error (~1e-6) is far below 8-bit output steps.
   // Its rows are 16 floats longer than the image's: cv::dct's column pass reads one float per row,

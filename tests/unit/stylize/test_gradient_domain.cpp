@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <iostream>
 #include <opencv2/imgproc.hpp>
 
 #include "mien/core/error.hpp"
@@ -86,6 +88,25 @@ TEST_P(SolverSizes, DctAndPcgAgreeWithDenseSolve) {
 INSTANTIATE_TEST_SUITE_P(EvenAndOdd, SolverSizes,
                          ::testing::Values(cv::Size(8, 6), cv::Size(9, 7), cv::Size(6, 11),
                                            cv::Size(1, 9), cv::Size(13, 1)));
+
+// Sides on which cv::dct is slow (longer than 128, n / 2 with a prime factor above 5, doubling
+// no better) are solved with a mirrored pad up to a fast length: close to the exact solve, not
+// equal. With w^d = 0.3 the pad reaches 5 sqrt(1 / 0.3) = 9.1 px, so the cut's influence in the
+// image is at most e^-5 of the solution's range (values of order 1): 166 = 2 x 83 is solved on
+// 180 (166 + 10, rounded up to 2 x 90), 134 = 2 x 67 on 144.
+TEST(Solver, DctOnAPaddedSideIsCloseToTheDenseSolve) {
+  for (const cv::Size size : {cv::Size(166, 5), cv::Size(5, 166), cv::Size(134, 7)}) {
+    const Constraints c = random_constraints(size, true, 7);
+    SolverOptions dct;
+    dct.kind = SolverKind::kDct;
+    const cv::Mat dense = dense_solve(c);
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(dense, &lo, &hi);
+    const double error = cv::norm(solve(c, dct), dense, cv::NORM_INF);
+    EXPECT_LT(error, std::exp(-5.0) * (hi - lo)) << size;
+    std::cout << size << ": largest difference " << error << " over a range of " << hi - lo << "\n";
+  }
+}
 
 TEST(Solver, PcgWithVaryingWeightsMatchesDenseAndLowersEnergyEveryStep) {
   const Constraints c = random_constraints({10, 9}, false, 2);
