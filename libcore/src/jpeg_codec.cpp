@@ -2,10 +2,14 @@
 // (modules/imgcodecs/src/grfmt_jpeg.cpp, OpenCV 4.6): libjpeg's defaults, BGR or grey out, so that
 // the pixels are cv::imdecode's. libjpeg reports errors by longjmp: every function with a setjmp
 // holds only C objects.
+// jpeglib.h uses size_t and FILE without declaring them: a build without unity batches failed.
+// clang-format off
+#include <cstddef>
+#include <cstdio>
 #include <jpeglib.h>
+// clang-format on
 
 #include <csetjmp>
-#include <cstdio>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>  // the IMREAD_* flags only (an enum: nothing is linked)
 
