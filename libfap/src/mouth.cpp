@@ -24,6 +24,14 @@ constexpr double kMinOpeningArea = 4.0;
 constexpr double kMinOpeningHeight = 1.5;
 // Interior colour of an open neutral mouth is used above this area (px^2).
 constexpr double kOpenNeutralArea = 30.0;
+// A neutral mouth open (its inside not lip-coloured) over at least this share of the
+// expression's opening keeps its own interior (part_own_teeth), even where one was learned.
+constexpr double kOwnInteriorShare = 0.5;
+// Such a mouth opened by at most 1 / kStretchShare is left as warped (its interior stretched).
+constexpr double kStretchShare = 0.75;
+// Inner lips enclosing at least this share of the outer lips' area are apart (a closed mouth's
+// inner-lip points placed apart by the ASM enclose about 0.2 of it).
+constexpr double kOpenShareOfLips = 0.4;
 // The lip tone is sampled this fraction of the way from the outer lip points to the mouth's
 // centre (3x3 px each): lip even when teeth show.
 constexpr double kLipToneInset = 0.15;
@@ -155,6 +163,9 @@ bool neutral_is_open(double neutral_area, const MouthRegion& m, const cv::Scalar
                      bool have_outer) {
   if (neutral_area < kOpenNeutralArea) return false;
   if (!have_outer) return true;
+  // Inner lips enclosing this much of the mouth are apart whatever is inside: a tongue has the
+  // lips' colour (a laughing HELEN face's mouth, 0.6 of its outer-lip area, passed for closed).
+  if (neutral_area >= kOpenShareOfLips * std::abs(cv::contourArea(m.neutral_lips))) return true;
   cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
   cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
   const cv::Scalar interior = cv::mean(m.neutral_mouth, inside);
@@ -475,12 +486,23 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   const bool inside_is_lip = !neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
   if (outer) r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
   const bool shows_teeth = r.teeth_fraction >= kTeethFraction;
-  // Teeth between inner lips placed apart: the person's own teeth stay, parted by the cavity
-  // where the expression opens wider (whether or not an interior was learned).
-  if (shows_teeth && r.neutral_area >= kOpenNeutralArea) {
+  // Teeth between inner lips placed apart, or a mouth already open over half the expression's
+  // opening: the person's own teeth (and tongue) stay, parted by the cavity where the expression
+  // opens wider (whether or not an interior was learned). The learned interior laid over a
+  // laughing HELEN face (its neutral opening 0.79 of the smile's, teeth over a tongue the lips'
+  // colour) painted a grey crescent across the tongue under its own teeth.
+  r.own_interior =
+      !shows_teeth && !inside_is_lip && r.neutral_area >= kOwnInteriorShare * r.expression_area;
+  if ((shows_teeth || r.own_interior) && r.neutral_area >= kOpenNeutralArea) {
     r.opening_area = r.expression_area - r.neutral_area;
+    // Opened a little more (up to a third): the warp's stretch of the person's own interior is the
+    // better picture. Parted, the same laughing face's tongue floated over a dark V along the
+    // lower lip, where a dropping jaw would open the gap under the upper teeth.
+    if (r.own_interior && r.neutral_area >= kStretchShare * r.expression_area) return r;
     r.shaded_pixels = part_own_teeth(warped, photo, neutral, expressed, *inner, outer, tone, m);
-    r.own_teeth = r.applied = r.shaded_pixels > 0;
+    r.applied = r.shaded_pixels > 0;
+    r.own_teeth = r.applied && shows_teeth;
+    r.own_interior = r.own_interior && r.applied;
     return r;
   }
   // Inner-lip points placed apart on a closed mouth (the ASM does) enclose lip, not an opening:

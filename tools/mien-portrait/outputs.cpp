@@ -63,6 +63,7 @@ std::string report_json(const RunFacts& facts, const PipelineResult& r, const Pi
                                  {{"filled", f.mouth.applied},
                                   {"learned_interior", f.mouth.learned},
                                   {"own_teeth", f.mouth.own_teeth},
+                                  {"own_interior", f.mouth.own_interior},
                                   {"shaded_pixels", f.mouth.shaded_pixels},
                                   {"opening_area", f.mouth.opening_area},
                                   {"neutral_teeth_fraction", f.mouth.teeth_fraction}}}});

@@ -316,6 +316,45 @@ TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow
   EXPECT_GT(warped.image.at<cv::Vec3b>(250, 200)[0], 200);  // the plain warp's stretched teeth
 }
 
+// A mouth open wide on a tongue of nearly the lips' colour (no teeth): inner lips 12 px apart,
+// 0.6 of the outer lips' area, so open whatever the colour inside.
+Synthesis tongue_mouth_dropped_by(double drop, cv::Mat& img, SynthesisOptions options = {}) {
+  shape::Shape face = test::face68();
+  img = red_lips_photo(face);
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 235);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 247);
+  std::vector<cv::Point> opening;
+  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, opening, cv::Scalar(75, 75, 190));  // 23 from the lips' (60, 60, 180)
+  shape::Shape open = face;
+  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + drop);
+  return synthesise_expression(img, test::ibug68(), face, open, options);
+}
+
+TEST(Mouth, AMouthOpenWideKeepsItsOwnInterior) {
+  cv::Mat img;
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  // Opened by a quarter: the warp's stretch of its own interior, nothing shaded (the narrowed
+  // growth of a closed mouth was shaded before, a dark band across the tongue).
+  const Synthesis little = tongue_mouth_dropped_by(3, img);
+  EXPECT_TRUE(little.mouth.own_interior);
+  EXPECT_FALSE(little.mouth.applied);
+  EXPECT_EQ(cv::norm(little.image, tongue_mouth_dropped_by(3, img, plain).image, cv::NORM_INF), 0);
+  // Opened to twice its height: the tongue stays under the upper lip at its own height (it filled
+  // 235-247; the plain warp stretches it to 259), the cavity opens below it.
+  const Synthesis wide = tongue_mouth_dropped_by(12, img);
+  ASSERT_TRUE(wide.mouth.applied);
+  EXPECT_TRUE(wide.mouth.own_interior);
+  EXPECT_FALSE(wide.mouth.own_teeth);
+  const cv::Vec3b tongue = wide.image.at<cv::Vec3b>(239, 200),
+                  cavity = wide.image.at<cv::Vec3b>(252, 200);
+  EXPECT_GT(tongue[2], 170);
+  EXPECT_GT(tongue[0], 65);
+  EXPECT_LT(cavity[2], 70);
+  EXPECT_GT(tongue_mouth_dropped_by(12, img, plain).image.at<cv::Vec3b>(252, 200)[2], 170);
+}
+
 TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
   const shape::Shape face = test::face68();
   // The nose tip dragged below the chin (it folds), and the mouth corners widened (they do not).
