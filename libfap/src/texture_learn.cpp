@@ -211,9 +211,16 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   const cv::Mat var = cv::max(sum2 / n - mean.mul(mean), 0.0);
   const cv::Mat m2 = mean.mul(mean);
   mean = mean.mul(m2 / (m2 + kShrinkWeight * var / n + 1e-12));
-  mean.setTo(0, count < kMinCoverage * std::max(1, e.n_pairs));
+  // Where fewer pairs covered the pixel (Yale's photos end above some foreheads), the ratio fades
+  // to 0 as it does at the hull: cut there, the forehead's brightening of a surprise (at its bound
+  // of 0.1) ended in a straight hard edge across the brows of a new face.
+  const cv::Mat covered = count >= kMinCoverage * std::max(1, e.n_pairs);
+  cv::Mat coverage;
+  cv::erode(covered, coverage, cv::Mat(), cv::Point(-1, -1), int(kFeather));
+  coverage.convertTo(coverage, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(coverage, coverage, cv::Size(), kFeather / 2);
   mean = cv::min(cv::max(mean, -options.max_darken), options.max_brighten);
-  e.log_ratio = mean.mul(canvas.weight);
+  e.log_ratio = mean.mul(canvas.weight).mul(coverage);
   if (e.n_open >= kMinOpenMouths) {
     e.interior_box = canvas.interior;
     e.interior = interior / double(e.n_open);

@@ -158,6 +158,57 @@ TEST(Texture, TheMedoidInteriorIsOneSubjectsTheMeanTheirAverage) {
   EXPECT_EQ(InteriorRule::kMedoid, TextureLearnOptions().interior);
 }
 
+// Three subjects whose "happy" photo is the neutral one brightened by 1.1 above the face centre
+// (brows, eyes: less than half the face, so that the pair's median, a change of lighting, stays
+// 0); two of them photographed with the frame 34 px above the face centre (through the brows),
+// as Yale's photos end above some foreheads. Above that row fewer than half the pairs cover the
+// face, and the ratio must fade there, not stop: cut, a surprise's brightened forehead ended in a
+// straight hard edge across the brows of a new face.
+TEST(Texture, TheRatioFadesWhereFewPairsCoverTheFace) {
+  std::vector<LabelledShape> shapes;
+  std::vector<TexturePhoto> photos;
+  const double centres[3][2] = {{200, 200}, {196, 204}, {205, 198}};
+  for (int k = 0; k < 3; ++k) {
+    const std::string subject = "s" + std::to_string(k);
+    shape::Shape n = closed_mouth(centres[k][0], centres[k][1]);
+    cv::Mat neutral = smooth_photo(), brighter = neutral.clone();
+    const int centre = int(centres[k][1]);
+    neutral.rowRange(0, centre).convertTo(brighter.rowRange(0, centre), -1, 1.1);
+    if (k > 0) {
+      const int top = centre - 34;
+      neutral = neutral.rowRange(top, neutral.rows).clone();
+      brighter = brighter.rowRange(top, brighter.rows).clone();
+      for (int i = 0; i < n.size(); ++i) n.set(i, n.x(i), n.y(i) - top);
+    }
+    shapes.push_back({subject, "neutral", n});
+    shapes.push_back({subject, "happy", n});
+    photos.push_back({subject, "neutral", neutral, n});
+    photos.push_back({subject, "happy", brighter, n});
+  }
+  LearnOptions lo;
+  lo.fapu = FapuMode::kPixels;
+  FapTable table = learn_fap_table(test::ibug68(), shapes, lo);
+  learn_textures(table, photos);
+  const cv::Mat& ratio = table.textures.expressions.front().log_ratio;
+  // Down the face's middle column (frame y: photo pixels below the eye line, times 100 / 88):
+  // the brightening 12 px above the face centre, nothing at the top of the brows (42 px above),
+  // and between them no step from one row to the next (the Gaussian ramp's steepest is
+  // 0.095 / (4 sqrt(2 pi)) = 0.01 a pixel; cut, the step was 0.095 at 34 px above).
+  const TextureFrame& f = table.textures.frame;
+  const double units = 100.0 / 88.0;  // frame units per photo pixel (eye corners 88 px apart)
+  const auto row = [&](double above_centre) {
+    return int(std::lround(((25 - above_centre) * units - f.y0) * f.scale));
+  };
+  const int column = int(std::lround(-f.x0 * f.scale));
+  EXPECT_GT(ratio.at<float>(row(12), column), 0.06);
+  EXPECT_NEAR(ratio.at<float>(row(42), column), 0.0, 0.01);
+  double steepest = 0;
+  for (int y = row(42) + 1; y <= row(12); ++y)
+    steepest = std::max(
+        steepest, double(std::abs(ratio.at<float>(y, column) - ratio.at<float>(y - 1, column))));
+  EXPECT_LT(steepest, 0.02);
+}
+
 TEST(Texture, AppliedToANewFaceDarkensTheCheekAndFillsTheMouth) {
   const FapTable table = textured_table();
   const shape::Shape face = closed_mouth(210, 190);
