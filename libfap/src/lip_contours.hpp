@@ -144,14 +144,19 @@ inline bool first_chain_is_upper(const ContourFrame& f, const shape::Shape& s,
     if (pu < (s.points().row(op[left]) - f.o).dot(f.u)) left = k;
     if (pu > (s.points().row(op[right]) - f.o).dot(f.u)) right = k;
   }
-  double forward_v = 0;  // mean v of the outer chain from its left corner onwards
-  int count = 0;
-  for (int k = (left + 1) % m; k != right; k = (k + 1) % m) {
-    forward_v += (s.points().row(op[k]) - f.o).dot(f.v);
-    ++count;
-  }
-  if (count > 0 && left != right) {
-    const bool forward_is_upper = forward_v / count < 0;
+  // The mean v of the outer chain from its left corner onwards against the other chain's: against
+  // v = 0 (the inner corners' line) a smiling child's rolled face, whose outer upper lip dips
+  // below that line, read the lips the wrong way round and left its crossed inner lips crossed.
+  const auto mean_v = [&](int from, int to) {
+    double sum = 0;
+    int count = 0;
+    for (int k = (from + 1) % m; k != to; k = (k + 1) % m, ++count)
+      sum += (s.points().row(op[k]) - f.o).dot(f.v);
+    return count > 0 ? sum / count : 0.0;
+  };
+  const bool chains = left != right && (left + 1) % m != right && (right + 1) % m != left;
+  if (chains) {
+    const bool forward_is_upper = mean_v(left, right) < mean_v(right, left);
     // chain1 runs forward from corner a; it starts at the left corner when a's u is smaller.
     const bool a_is_left = f.uv(f.a).x() < f.uv(f.b).x();
     first_is_upper = (a_is_left == forward_is_upper);

@@ -217,6 +217,23 @@ TEST(Mouth, CrossedInnerLipsAreMadeToMeet) {
   for (int i = 0; i < 60; ++i) EXPECT_EQ(fixed.point(i), crossed.point(i));
 }
 
+// A smiling mouth whose inner corners are raised to the outer upper lip's height (a HELEN child,
+// her face rolled): the outer upper lip lies on average below the inner corners' line, which made
+// the lips read the wrong way round, and the crossed inner lips stayed crossed (every opening move
+// then folded the lip triangles and the whole face was held back to 0.6 of its move).
+TEST(Mouth, CrossedInnerLipsMeetWhenTheOuterUpperLipDipsBelowTheCorners) {
+  shape::Shape face = test::face68();
+  for (int i : {60, 64}) face.set(i, face.x(i), 232);
+  for (int i : {49, 50, 51, 52, 53}) face.set(i, face.x(i), 234);
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 240);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 237);
+  const shape::Shape fixed = uncross_inner_lips(test::ibug68(), face);
+  for (auto [up, low] : {std::pair{61, 67}, {62, 66}, {63, 65}}) {
+    EXPECT_LE(fixed.y(up), fixed.y(low) + 1e-9) << up;
+    EXPECT_NEAR(fixed.y(up), 238.5, 0.6) << up;
+  }
+}
+
 TEST(Mouth, NarrowedInnerLipsKeepTheirShareOfTheAreaAndTheirCorners) {
   shape::Shape face = test::face68();
   for (int i : {61, 62, 63}) face.set(i, face.x(i), 236);
