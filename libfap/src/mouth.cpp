@@ -29,6 +29,10 @@ constexpr double kOpenNeutralArea = 30.0;
 constexpr double kOwnInteriorShare = 0.5;
 // Such a mouth opened by at most 1 / kStretchShare is left as warped (its interior stretched).
 constexpr double kStretchShare = 0.75;
+// An opening lighter than the lips by this (luma, 8-bit) where the teeth test finds some teeth
+// (this share of its band, short of kTeethFraction) shows teeth.
+constexpr double kLightInsideMargin = 20.0;
+constexpr double kSomeTeeth = 0.02;
 // Inner lips enclosing at least this share of the outer lips' area are apart (a closed mouth's
 // inner-lip points placed apart by the ASM enclose about 0.2 of it).
 constexpr double kOpenShareOfLips = 0.4;
@@ -212,6 +216,18 @@ cv::Mat stretched_pixels(const Mesh& mesh, const shape::Shape& expressed, const 
     }
   }
   return stretched;
+}
+
+// Whether the neutral opening is on average lighter than the lips by kLightInsideMargin (teeth,
+// a tongue), not a dark seam. (A beard darkens the lip tone, and its closed lips pass too: hence
+// the teeth the caller asks for as well.)
+bool light_inside(const MouthRegion& m, const cv::Scalar& tone) {
+  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  if (cv::countNonZero(inside) == 0) return false;
+  const int channels = m.neutral_mouth.channels();
+  return luma(cv::mean(m.neutral_mouth, inside), channels) >=
+         luma(tone, channels) + kLightInsideMargin;
 }
 
 // The share of the band where teeth show between the neutral lips that looks like teeth: the
@@ -491,8 +507,13 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   // opens wider (whether or not an interior was learned). The learned interior laid over a
   // laughing HELEN face (its neutral opening 0.79 of the smile's, teeth over a tongue the lips'
   // colour) painted a grey crescent across the tongue under its own teeth.
-  r.own_interior =
-      !shows_teeth && !inside_is_lip && r.neutral_area >= kOwnInteriorShare * r.expression_area;
+  // So does an open mouth lighter inside than its lips with some teeth found (teeth the test
+  // mostly missed: yellow, warm-lit, on very light skin), however far it opens: the learned
+  // surprise laid a dark opening over a HELEN smile's own upper teeth. A dark seam between
+  // slightly parted lips takes the learned interior.
+  r.own_interior = !shows_teeth && !inside_is_lip &&
+                   (r.neutral_area >= kOwnInteriorShare * r.expression_area ||
+                    (r.teeth_fraction >= kSomeTeeth && light_inside(m, tone)));
   if ((shows_teeth || r.own_interior) && r.neutral_area >= kOpenNeutralArea) {
     r.opening_area = r.expression_area - r.neutral_area;
     // Opened a little more (up to a third): the warp's stretch of the person's own interior is the

@@ -212,11 +212,13 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   const cv::Mat m2 = mean.mul(mean);
   mean = mean.mul(m2 / (m2 + kShrinkWeight * var / n + 1e-12));
   // Where fewer pairs covered the pixel (Yale's photos end above some foreheads), the ratio fades
-  // to 0 as it does at the hull: cut there, the forehead's brightening of a surprise (at its bound
-  // of 0.1) ended in a straight hard edge across the brows of a new face.
+  // to 0, over half the hull's feather inside the covered part: cut there, the forehead's
+  // brightening of a surprise (at its bound of 0.1) ended in a hard straight edge across the
+  // brows of a new face. (The whole feather fades the Yale surprise's brows more than it helps:
+  // the eyes' held-out figure 0.864 -> 0.874; half of it 0.870; none, a blur alone, left the edge.)
   const cv::Mat covered = count >= kMinCoverage * std::max(1, e.n_pairs);
   cv::Mat coverage;
-  cv::erode(covered, coverage, cv::Mat(), cv::Point(-1, -1), int(kFeather));
+  cv::erode(covered, coverage, cv::Mat(), cv::Point(-1, -1), int(kFeather / 2));
   coverage.convertTo(coverage, CV_32F, 1.0 / 255);
   cv::GaussianBlur(coverage, coverage, cv::Size(), kFeather / 2);
   mean = cv::min(cv::max(mean, -options.max_darken), options.max_brighten);

@@ -90,8 +90,9 @@ TEST(TextureData, YaleExpressionsLookMoreLikeTheRealOnes) {
     EXPECT_LT(a.at(e).lower, a.at(e).lower_geometry) << e;
   }
   for (const char* e : {"happy", "sad", "surprised"}) EXPECT_LT(a.at(e).lower, 1.0) << e;
-  // The eyes: sleepiness and surprise are where they act (measured 0.817 and 0.864, geometry
-  // alone 0.865 and 0.871, 2026-12-17).
+  // The eyes: sleepiness and surprise are where they act (measured 0.818 and 0.870, geometry
+  // alone 0.865 and 0.871, 2026-12-18: the surprise's textures barely help its eyes since the
+  // ratio image fades where Yale's photos end above the forehead).
   for (const char* e : {"sleepy", "surprised"}) {
     EXPECT_LT(a.at(e).eyes, a.at(e).eyes_geometry) << e;
     EXPECT_LT(a.at(e).eyes, 0.9) << e;

@@ -372,6 +372,31 @@ TEST(Mouth, AMouthOpenWideKeepsItsOwnInterior) {
   EXPECT_GT(tongue_mouth_dropped_by(12, img, plain).image.at<cv::Vec3b>(252, 200)[2], 170);
 }
 
+// Warm-lit teeth between lips 6 px apart: yellow (too saturated for the teeth test) but for a
+// strip of grey-white ones, so the test finds some teeth and not enough. The jaw drops 12 px, the
+// opening grows 3 times: the teeth stay under the upper lip, the cavity opens below them (the
+// plain warp stretches them to the lower lip; the learned surprise covered them).
+TEST(Mouth, WarmLitTeethTheTestMostlyMissesStayUnderTheUpperLip) {
+  shape::Shape face = test::face68();
+  cv::Mat img = red_lips_photo(face);
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 237);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 243);
+  std::vector<cv::Point> opening;
+  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::fillConvexPoly(img, opening, cv::Scalar(150, 215, 235));
+  cv::rectangle(img, cv::Rect(196, 238, 5, 4), cv::Scalar(235, 240, 240), cv::FILLED);
+  shape::Shape open = face;
+  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 12);
+  const Synthesis s = synthesise_expression(img, test::ibug68(), face, open);
+  EXPECT_GT(s.mouth.teeth_fraction, 0.02);
+  EXPECT_LT(s.mouth.teeth_fraction, 0.2);
+  ASSERT_TRUE(s.mouth.applied);
+  EXPECT_TRUE(s.mouth.own_interior);
+  const cv::Vec3b teeth = s.image.at<cv::Vec3b>(239, 185), cavity = s.image.at<cv::Vec3b>(250, 185);
+  EXPECT_GT(teeth[1], 190);
+  EXPECT_LT(cavity[1], 70);
+}
+
 TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
   const shape::Shape face = test::face68();
   // The nose tip dragged below the chin (it folds), and the mouth corners widened (they do not).
