@@ -435,6 +435,7 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
   // The cavity's weight and its premultiplied colour, feathered before they are laid on.
   cv::Mat alpha(m.box.size(), CV_32F, cv::Scalar(0)), dark(m.box.size(), CV_32FC3, cv::Scalar(0));
   int changed = 0;
+  double deepest = 0;  // the cavity's largest height, px
   for (int y = 0; y < m.box.height; ++y) {
     const uchar* open = m.opening.ptr<uchar>(y);
     uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
@@ -447,6 +448,7 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
       const double up_n = v_at(n.upper, un), low_n = v_at(n.lower, un);
       const double h_n = std::max(0.0, low_n - up_n), extra = (low_e - up_e) - h_n;
       if (extra < kMinOpeningHeight) continue;  // hardly wider here: the warp is right
+      deepest = std::max(deepest, extra);
       // The neutral opening at its own height under the upper lip, then the cavity down to the
       // lower lip, reached over 1.5 px below the teeth.
       const double below = v - up_e;
@@ -464,8 +466,11 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
       ++changed;
     }
   }
-  cv::GaussianBlur(alpha, alpha, cv::Size(), kFeatherMinSigma);
-  cv::GaussianBlur(dark, dark, cv::Size(), kFeatherMinSigma);
+  // Feathered as shade() feathers a filled opening, by its depth (half the cavity's height): at
+  // 0.7 px everywhere a large cavity's edge on the lower lip was a cut-out's.
+  const double sigma = std::max(kFeatherMinSigma, kFeatherSigmaPerDepth * deepest / 2);
+  cv::GaussianBlur(alpha, alpha, cv::Size(), sigma);
+  cv::GaussianBlur(dark, dark, cv::Size(), sigma);
   for (int y = 0; y < m.box.height; ++y) {
     uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
     for (int x = 0; x < m.box.width; ++x) {
