@@ -32,7 +32,7 @@ struct MouthFill {
   bool cavity = false;          // the neutral mouth was closed
   bool learned = false;         // filled with the learned interior
   bool own_teeth = false;       // the neutral's teeth kept, parted by the cavity
-  bool own_interior = false;    // no teeth, but open over half the opening: kept, parted
+  bool own_interior = false;    // teeth missed, but open: its inside kept (or just stretched)
 };
 
 // `warped` is `photo` warped by `mesh` to `expressed`. Uses the scheme's contours "inner_lips"
