@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "mien/core/error.hpp"
 #include "mien/core/image_codecs.hpp"
 #include "mien/core/memory_policy.hpp"
 
