@@ -216,10 +216,11 @@ std::vector<double> local_move_fractions(const Mesh& mesh, const std::vector<cv:
                                          const std::vector<char>* ignore) {
   // Shortening by kShrink per step, kMaxSteps steps reach 0.95^300 < 1e-6: the rest position,
   // which folds nothing once its own degenerate triangles are left out. kSlope: how much more of
-  // its move a point may make than its neighbour (the taper around a held-back point).
+  // its move a point may make than its neighbour (the taper around a held-back point; at 0.25 a
+  // fold at the lips held most of a face back).
   constexpr double kShrink = 0.95;
   constexpr int kMaxSteps = 300;
-  constexpr double kSlope = 0.25;
+  constexpr double kSlope = 0.5;
   std::vector<char> skip = ignore ? *ignore : std::vector<char>(mesh.triangles.size(), 0);
   for (int t : folded_triangles(mesh, mesh.vertices, nullptr)) skip[t] = 1;
   std::vector<double> fraction(to.size(), 1.0);
