@@ -299,20 +299,34 @@ TEST(Mouth, ANeutralMouthShowingTeethKeepsItsTexture) {
   EXPECT_GE(s.mouth.teeth_fraction, 0.12);
 }
 
+// The test face with its inner lips apart (the upper at `upper`, the lower at `lower` px), the
+// opening between them painted `inside` over red lips, and the same face with the jaw dropped by
+// `drop` px (the lower lip, inner and outer, moved down).
+struct PartedMouth {
+  shape::Shape face, open;
+  cv::Mat photo;
+};
+
+PartedMouth parted_mouth(double upper, double lower, cv::Scalar inside, double drop) {
+  PartedMouth m;
+  m.face = test::face68();
+  m.photo = red_lips_photo(m.face);
+  for (int i : {61, 62, 63}) m.face.set(i, m.face.x(i), upper);
+  for (int i : {65, 66, 67}) m.face.set(i, m.face.x(i), lower);
+  std::vector<cv::Point> opening;
+  for (int i = 60; i < 68; ++i) opening.emplace_back(int(m.face.x(i)), int(m.face.y(i)));
+  cv::fillConvexPoly(m.photo, opening, inside);
+  m.open = m.face;
+  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) m.open.set(i, m.face.x(i), m.face.y(i) + drop);
+  return m;
+}
+
 TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow) {
   // Red lips parted over white teeth: the inner lips 8 px apart (y 236 and 244), as the
   // astronaut's.
-  shape::Shape face = test::face68();
-  cv::Mat img = red_lips_photo(face);
-  for (int i : {61, 62, 63}) face.set(i, face.x(i), 236);
-  for (int i : {65, 66, 67}) face.set(i, face.x(i), 244);
-  std::vector<cv::Point> opening;
-  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, opening, cv::Scalar(235, 240, 240));
   // The jaw drops: the lower lip 12 px down.
-  shape::Shape open = face;
-  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 12);
-  const Synthesis s = synthesise_expression(img, test::ibug68(), face, open);
+  const PartedMouth m = parted_mouth(236, 244, cv::Scalar(235, 240, 240), 12);
+  const Synthesis s = synthesise_expression(m.photo, test::ibug68(), m.face, m.open);
   ASSERT_TRUE(s.mouth.applied);
   EXPECT_TRUE(s.mouth.own_teeth);
   EXPECT_FALSE(s.mouth.learned);
@@ -326,7 +340,7 @@ TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow
   // picture is the plain warp's.
   SynthesisOptions plain;
   plain.fill_mouth = false;
-  const Synthesis warped = synthesise_expression(img, test::ibug68(), face, open, plain);
+  const Synthesis warped = synthesise_expression(m.photo, test::ibug68(), m.face, m.open, plain);
   EXPECT_EQ(cv::norm(warped.image(cv::Rect(0, 0, 400, 230)), s.image(cv::Rect(0, 0, 400, 230)),
                      cv::NORM_INF),
             0.0);
@@ -335,32 +349,24 @@ TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow
 
 // A mouth open wide on a tongue of nearly the lips' colour (no teeth): inner lips 12 px apart,
 // 0.6 of the outer lips' area, so open whatever the colour inside.
-Synthesis tongue_mouth_dropped_by(double drop, cv::Mat& img, SynthesisOptions options = {}) {
-  shape::Shape face = test::face68();
-  img = red_lips_photo(face);
-  for (int i : {61, 62, 63}) face.set(i, face.x(i), 235);
-  for (int i : {65, 66, 67}) face.set(i, face.x(i), 247);
-  std::vector<cv::Point> opening;
-  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, opening, cv::Scalar(75, 75, 190));  // 23 from the lips' (60, 60, 180)
-  shape::Shape open = face;
-  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + drop);
-  return synthesise_expression(img, test::ibug68(), face, open, options);
+Synthesis tongue_mouth_dropped_by(double drop, SynthesisOptions options = {}) {
+  // The tongue 23 from the lips' (60, 60, 180).
+  const PartedMouth m = parted_mouth(235, 247, cv::Scalar(75, 75, 190), drop);
+  return synthesise_expression(m.photo, test::ibug68(), m.face, m.open, options);
 }
 
 TEST(Mouth, AMouthOpenWideKeepsItsOwnInterior) {
-  cv::Mat img;
   SynthesisOptions plain;
   plain.fill_mouth = false;
   // Opened by a quarter: the warp's stretch of its own interior, nothing shaded (the narrowed
   // growth of a closed mouth was shaded before, a dark band across the tongue).
-  const Synthesis little = tongue_mouth_dropped_by(3, img);
+  const Synthesis little = tongue_mouth_dropped_by(3);
   EXPECT_TRUE(little.mouth.own_interior);
   EXPECT_FALSE(little.mouth.applied);
-  EXPECT_EQ(cv::norm(little.image, tongue_mouth_dropped_by(3, img, plain).image, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(little.image, tongue_mouth_dropped_by(3, plain).image, cv::NORM_INF), 0);
   // Opened to twice its height: the tongue stays under the upper lip at its own height (it filled
   // 235-247; the plain warp stretches it to 259), the cavity opens below it.
-  const Synthesis wide = tongue_mouth_dropped_by(12, img);
+  const Synthesis wide = tongue_mouth_dropped_by(12);
   ASSERT_TRUE(wide.mouth.applied);
   EXPECT_TRUE(wide.mouth.own_interior);
   EXPECT_FALSE(wide.mouth.own_teeth);
@@ -369,7 +375,7 @@ TEST(Mouth, AMouthOpenWideKeepsItsOwnInterior) {
   EXPECT_GT(tongue[2], 170);
   EXPECT_GT(tongue[0], 65);
   EXPECT_LT(cavity[2], 70);
-  EXPECT_GT(tongue_mouth_dropped_by(12, img, plain).image.at<cv::Vec3b>(252, 200)[2], 170);
+  EXPECT_GT(tongue_mouth_dropped_by(12, plain).image.at<cv::Vec3b>(252, 200)[2], 170);
 }
 
 // Warm-lit teeth between lips 6 px apart: yellow (too saturated for the teeth test) but for a
@@ -377,17 +383,9 @@ TEST(Mouth, AMouthOpenWideKeepsItsOwnInterior) {
 // opening grows 3 times: the teeth stay under the upper lip, the cavity opens below them (the
 // plain warp stretches them to the lower lip; the learned surprise covered them).
 TEST(Mouth, WarmLitTeethTheTestMostlyMissesStayUnderTheUpperLip) {
-  shape::Shape face = test::face68();
-  cv::Mat img = red_lips_photo(face);
-  for (int i : {61, 62, 63}) face.set(i, face.x(i), 237);
-  for (int i : {65, 66, 67}) face.set(i, face.x(i), 243);
-  std::vector<cv::Point> opening;
-  for (int i = 60; i < 68; ++i) opening.emplace_back(int(face.x(i)), int(face.y(i)));
-  cv::fillConvexPoly(img, opening, cv::Scalar(150, 215, 235));
-  cv::rectangle(img, cv::Rect(196, 238, 5, 4), cv::Scalar(235, 240, 240), cv::FILLED);
-  shape::Shape open = face;
-  for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) open.set(i, face.x(i), face.y(i) + 12);
-  const Synthesis s = synthesise_expression(img, test::ibug68(), face, open);
+  PartedMouth m = parted_mouth(237, 243, cv::Scalar(150, 215, 235), 12);
+  cv::rectangle(m.photo, cv::Rect(196, 238, 5, 4), cv::Scalar(235, 240, 240), cv::FILLED);
+  const Synthesis s = synthesise_expression(m.photo, test::ibug68(), m.face, m.open);
   EXPECT_GT(s.mouth.teeth_fraction, 0.02);
   EXPECT_LT(s.mouth.teeth_fraction, 0.2);
   ASSERT_TRUE(s.mouth.applied);
