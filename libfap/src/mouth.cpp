@@ -507,15 +507,13 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   const bool inside_is_lip = !neutral_is_open(r.neutral_area, m, tone, outer != nullptr);
   if (outer) r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
   const bool shows_teeth = r.teeth_fraction >= kTeethFraction;
-  // Teeth between inner lips placed apart, or a mouth already open over half the expression's
-  // opening: the person's own teeth (and tongue) stay, parted by the cavity where the expression
-  // opens wider (whether or not an interior was learned). The learned interior laid over a
-  // laughing HELEN face (its neutral opening 0.79 of the smile's, teeth over a tongue the lips'
-  // colour) painted a grey crescent across the tongue under its own teeth.
-  // So does an open mouth lighter inside than its lips with some teeth found (teeth the test
-  // mostly missed: yellow, warm-lit, on very light skin), however far it opens: the learned
-  // surprise laid a dark opening over a HELEN smile's own upper teeth. A dark seam between
-  // slightly parted lips takes the learned interior.
+  // The person's own teeth (and tongue) stay, parted by the cavity where the expression opens
+  // wider, whether or not an interior was learned, where the neutral shows teeth between inner
+  // lips placed apart, or is open over half the expression's opening, or is open, lighter inside
+  // than its lips and shows some teeth (teeth the test mostly misses: yellow, warm-lit, on very
+  // light skin). The learned interior painted a grey crescent across a laughing HELEN face's
+  // tongue under its own teeth, and laid a dark opening over other smiles' upper teeth. A dark
+  // seam between slightly parted lips still takes the learned interior.
   r.own_interior = !shows_teeth && !inside_is_lip &&
                    (r.neutral_area >= kOwnInteriorShare * r.expression_area ||
                     (r.teeth_fraction >= kSomeTeeth && light_inside(m, tone)));
