@@ -161,6 +161,13 @@ cv::Scalar lip_tone(const shape::Shape& neutral, const shape::Contour& outer,
   return median_colour(m.neutral_mouth, spots);
 }
 
+// The mean colour inside the neutral inner-lip polygon (0 where it covers no pixel).
+cv::Scalar neutral_inside_colour(const MouthRegion& m) {
+  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  return cv::mean(m.neutral_mouth, inside);
+}
+
 // Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a closed
 // mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
 bool neutral_is_open(double neutral_area, const MouthRegion& m, const cv::Scalar& tone,
@@ -170,9 +177,7 @@ bool neutral_is_open(double neutral_area, const MouthRegion& m, const cv::Scalar
   // Inner lips enclosing this much of the mouth are apart whatever is inside: a tongue has the
   // lips' colour (a laughing HELEN face's mouth, 0.6 of its outer-lip area, passed for closed).
   if (neutral_area >= kOpenShareOfLips * std::abs(cv::contourArea(m.neutral_lips))) return true;
-  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
-  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
-  const cv::Scalar interior = cv::mean(m.neutral_mouth, inside);
+  const cv::Scalar interior = neutral_inside_colour(m);
   double d2 = 0;
   for (int c = 0; c < m.neutral_mouth.channels(); ++c) d2 += std::pow(interior[c] - tone[c], 2);
   return d2 > kLipColourDistance * kLipColourDistance;
@@ -222,12 +227,8 @@ cv::Mat stretched_pixels(const Mesh& mesh, const shape::Shape& expressed, const 
 // a tongue), not a dark seam. (A beard darkens the lip tone, and its closed lips pass too: hence
 // the teeth the caller asks for as well.)
 bool light_inside(const MouthRegion& m, const cv::Scalar& tone) {
-  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
-  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
-  if (cv::countNonZero(inside) == 0) return false;
   const int channels = m.neutral_mouth.channels();
-  return luma(cv::mean(m.neutral_mouth, inside), channels) >=
-         luma(tone, channels) + kLightInsideMargin;
+  return luma(neutral_inside_colour(m), channels) >= luma(tone, channels) + kLightInsideMargin;
 }
 
 // The share of the band where teeth show between the neutral lips that looks like teeth: the
