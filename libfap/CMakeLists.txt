@@ -10,6 +10,7 @@ add_library(mien_fap
   src/mesh.cpp
   src/mu.cpp
   src/labelled_set.cpp
+  src/lid_refinement.cpp
   src/meeting_contours.cpp
   src/mouth.cpp
   src/synthesis.cpp

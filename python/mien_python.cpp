@@ -19,6 +19,7 @@
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/labelled_set.hpp"
+#include "mien/fap/lid_refinement.hpp"
 #include "mien/fap/mu.hpp"
 #include "mien/fap/synthesis.hpp"
 #include "mien/fap/texture_apply.hpp"
@@ -137,10 +138,16 @@ class Landmarker {
 };
 
 fap::FapTable learn_table(const std::vector<std::string>& sets, const std::string& scheme_name,
-                          const std::string& rule, const std::string& fapu) {
+                          const std::string& rule, const std::string& fapu,
+                          const std::vector<std::string>& refine_lids) {
   const shape::Scheme scheme = shape::find_scheme(scheme_name);
-  const auto samples =
+  auto samples =
       fap::load_expression_sets(sets, fap::SetLayout::kAuto, scheme, shipped("asm_helen68.yml"), 0);
+  if (!refine_lids.empty()) {
+    fap::LidRefinementOptions lids;
+    for (const auto& e : refine_lids) lids.expressions.push_back(fap::normalise_expression(e));
+    fap::refine_lids(scheme, samples, lids, 0);
+  }
   std::vector<fap::LabelledShape> shapes;
   for (const auto& s : samples)
     if (s.shape) shapes.push_back({s.sample.subject, s.sample.expression, *s.shape});
@@ -243,7 +250,10 @@ PYBIND11_MODULE(mien, m) {
       py::arg("path") = py::none(), "a FAP table file (default: the shipped fap_default.yml)");
   m.def("learn_fap_table", &learn_table, py::arg("sets"), py::arg("scheme") = "ibug68",
         py::arg("rule") = "mean-shape", py::arg("fapu") = "paper",
-        "learns the table's geometry from expression sets (JAFFE names, folders or a manifest)");
+        py::arg("refine_lids") = std::vector<std::string>(),
+        "learns the table's geometry from expression sets (JAFFE names, folders or a manifest); "
+        "refine_lids: expressions whose eyelids are re-placed from the photos first (as "
+        "mien-fap-learn --refine-lids)");
   m.def(
       "warp",
       [](const ImageArray& photo, const PointArray& neutral, const PointArray& target,

@@ -82,8 +82,13 @@ std::vector<LosoCase> table_cases(const FapTable& table, const std::vector<Label
 
 std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
                                             const std::vector<LabelledShape>& set,
-                                            const LosoOptions& options) {
+                                            const LosoOptions& options,
+                                            const std::vector<LabelledShape>* learn_from) {
   options.apply.validate();
+  if (learn_from && learn_from->size() != set.size())
+    throw InvalidArgument("leave-one-subject-out: " + std::to_string(learn_from->size()) +
+                          " shapes to learn from for " + std::to_string(set.size()) + " samples");
+  const std::vector<LabelledShape>& teaching = learn_from ? *learn_from : set;
   std::set<std::string> subjects;
   for (const auto& s : set) subjects.insert(s.subject);
   std::vector<LosoCase> cases;
@@ -93,7 +98,7 @@ std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
     std::vector<LabelledShape> others;
     for (size_t i = 0; i < set.size(); ++i) {
       if (set[i].subject != subject) {
-        others.push_back(set[i]);
+        others.push_back(teaching[i]);
       } else if (set[i].expression == "neutral") {
         if (neutral < 0) neutral = int(i);
       } else {

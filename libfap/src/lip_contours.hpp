@@ -114,6 +114,23 @@ inline ContourFrame contour_frame(const shape::Shape& s, const std::vector<int>&
   return contour_frame(s, idx, a, b);
 }
 
+// The region around one eye that its lids' place is judged on (lid_refinement.cpp) and its
+// appearance scored (warp_evaluation.cpp), from the eye's corners alone, which the lids do not
+// move: the eye, the lid skin up to below the brow, a little of the cheek below, the corners'
+// creases; in shares of the corners' distance w, w / 5 beyond each corner, w / 2 above their
+// midpoint and 0.4 w below it. Cut to `size`; empty when that leaves under 16 pixels.
+inline cv::Rect eye_region(const shape::Shape& s, const shape::Contour& eye, cv::Size size) {
+  const auto [a, b] = farthest_pair(s, eye.points);
+  const Eigen::RowVector2d p = s.points().row(eye.points[a]), q = s.points().row(eye.points[b]);
+  const double w = (q - p).norm(), cy = 0.5 * (p.y() + q.y());
+  const cv::Rect r = cv::Rect(cv::Point(int(std::floor(std::min(p.x(), q.x()) - 0.2 * w)),
+                                        int(std::floor(cy - 0.5 * w))),
+                              cv::Point(int(std::ceil(std::max(p.x(), q.x()) + 0.2 * w)),
+                                        int(std::ceil(cy + 0.4 * w)))) &
+                     cv::Rect(cv::Point(0, 0), size);
+  return r.area() < 16 ? cv::Rect() : r;
+}
+
 // Each point of `moving` (positions in the frame's contour) is given the across-coordinate
 // place(its v, the v of the chain `other` at its u), keeping its u, in `out`.
 template <class Place>

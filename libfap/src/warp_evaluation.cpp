@@ -129,6 +129,18 @@ ImageScore score_case_images(const shape::Scheme& scheme, const LosoCase& c, con
     s.eyes_mad = masked_normalised_mad(syn.image, real_aligned, eyes);
     s.eyes_mad_baseline = masked_normalised_mad(neutral, real_aligned, eyes);
   }
+  int k = 0;
+  for (const char* name : {"right_eye", "left_eye"}) {
+    const shape::Contour* eye = detail::contour_named(scheme, name);
+    const int side = k++;
+    if (!eye || eye->points.size() < 2) continue;
+    const cv::Rect r = detail::eye_region(c.real_aligned, *eye, neutral.size());
+    if (r.empty()) continue;
+    cv::Mat region(neutral.size(), CV_8U, cv::Scalar(0));
+    region(r).setTo(255);
+    s.eye_mad[side] = masked_normalised_mad(syn.image, real_aligned, region);
+    s.eye_mad_baseline[side] = masked_normalised_mad(neutral, real_aligned, region);
+  }
   const cv::Rect box = cv::boundingRect(hull) & cv::Rect(0, 0, neutral.cols, neutral.rows);
   s.neutral = neutral(box).clone();
   s.synthesised = syn.image(box).clone();
@@ -181,8 +193,8 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
   for (const ApplyOptions& mu : options.mu) {
     LosoOptions lo = options.loso;
     lo.apply = mu;
-    const auto cases =
-        table ? table_cases(*table, set, lo) : leave_one_subject_out(scheme, set, lo);
+    const auto cases = table ? table_cases(*table, set, lo)
+                             : leave_one_subject_out(scheme, set, lo, options.learn_from);
     for (const auto& c : cases) scored.push_back({c, mu, ImageScore(), "", int(scored.size()), 0});
   }
   for (ScoredCase& s : scored) s.places = int(scored.size());
@@ -204,7 +216,8 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
   });
   TexturedTables textured;
   if (!table && options.texture != TextureMode::kNone)
-    textured = learn_held_out_textures(scored, set, photos, options);
+    textured = learn_held_out_textures(scored, options.learn_from ? *options.learn_from : set,
+                                       photos, options);
   SynthesisOptions synthesis;
   synthesis.fill_mouth = options.texture != TextureMode::kNone;
   parallel_for_progress(
@@ -287,6 +300,10 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.eyes_mad += s.image.eyes_mad, m.eyes_mad_baseline += s.image.eyes_mad_baseline;
     v.eyes.push_back(s.image.eyes_mad);
     v.eyes_baseline.push_back(s.image.eyes_mad_baseline);
+    for (int e = 0; e < 2; ++e) {
+      m.eye_mad[e] += s.image.eye_mad[e];
+      m.eye_mad_baseline[e] += s.image.eye_mad_baseline[e];
+    }
   }
   std::vector<WarpSummary> out;
   for (auto& [key, m] : sums) {
@@ -302,6 +319,7 @@ std::vector<WarpSummary> summarise_warps(const std::vector<ScoredCase>& cases,
     m.lower_mad_sd = sample_sd(v.lower);
     m.lower_mad_ratio_ci = bootstrap_ratio_interval(v.lower, v.lower_baseline);
     m.eyes_mad /= k, m.eyes_mad_baseline /= k;
+    for (int e = 0; e < 2; ++e) m.eye_mad[e] /= k, m.eye_mad_baseline[e] /= k;
     m.eyes_mad_ratio_ci = bootstrap_ratio_interval(v.eyes, v.eyes_baseline);
     out.push_back(std::move(m));
   }

@@ -133,6 +133,28 @@ def test_learn_a_table_from_london():
 
 
 @needs_data
+def test_a_wink_learned_from_lids_found_in_the_photos_shuts_one_eye(tmp_path):
+    yale = pathlib.Path(DATA) / "yale"
+    rows = ["image,subject,expression"]
+    for s in range(1, 13):
+        for e in ("normal", "wink"):
+            rows.append(f"{yale}/subject{s:02d}_{e}.png,subject{s:02d},{e}")
+    manifest = tmp_path / "winks.csv"
+    manifest.write_text("\n".join(rows) + "\n")
+    neutral = mien.read_pts(str(pathlib.Path(DATA) / "london" / "neutral" / "001.pts"))
+
+    def lids_down(table):  # each eye's upper lid move (px, +y): the photo's left eye, then right
+        wink = table.apply(neutral, "wink")
+        return [float((wink[i, 1] - neutral[i, 1]).sum()) for i in ([37, 38], [43, 44])]
+
+    given = lids_down(mien.learn_fap_table([str(manifest)]))
+    found = lids_down(mien.learn_fap_table([str(manifest)], refine_lids=["wink"]))
+    # Every Yale wink shuts the photo's right eye: from the photos it closes far more than the left.
+    assert found[1] > 1.5 * found[0], (given, found)
+    assert found[1] / found[0] > given[1] / given[0], (given, found)
+
+
+@needs_data
 def test_the_ced_example_draws_its_plot(tmp_path):
     pytest.importorskip("matplotlib")
     import subprocess

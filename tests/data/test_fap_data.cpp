@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -13,6 +14,8 @@
 #include "mien/fap/face_frame.hpp"
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/image_similarity.hpp"
+#include "mien/fap/labelled_set.hpp"
+#include "mien/fap/lid_refinement.hpp"
 #include "mien/fap/synthesis.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "synthetic.hpp"
@@ -169,4 +172,46 @@ TEST(FapData, WarpOnRealPhotosMovesTowardsTheRealSmile) {
   std::cout << "London, 8 subjects: SSIM in the face hull " << ssim / 8 << " (neutral photo "
             << ssim_baseline / 8 << ")\n";
   EXPECT_GT(ssim, ssim_baseline);
+}
+
+// Yale's winks shut the photo's right eye (the scheme's left_eye, 42-47) and keep the other open,
+// but its landmarks (dlib's) close both by about as much. The lids found from the photos close
+// the winking eye by much more than the open one, and so does the table learned from them.
+TEST(FapData, YaleWinkLidsFromThePhotosCloseOneEye) {
+  const std::string root = test::data_root();
+  if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
+  const LoadedSet set = load(yale(root));
+  std::vector<LoadedSample> samples;
+  for (size_t i = 0; i < set.shapes.size(); ++i)
+    samples.push_back({{set.images[i], set.shapes[i].subject, set.shapes[i].expression, ""},
+                       set.shapes[i].shape,
+                       "pts",
+                       ""});
+  LidRefinementOptions o;
+  o.expressions = {"wink"};
+  const auto fits = refine_lids(shape::find_scheme("ibug68"), samples, o, 0);
+  ASSERT_EQ(fits.size(), 24u);  // 12 winks, 2 eyes
+  std::map<std::string, double> given, found;
+  for (const LidFit& f : fits) {
+    given[f.eye] += (1 - f.given_opening) / 12;
+    found[f.eye] += (1 - f.fitted_opening) / 12;
+  }
+  // Measured (closed shares of the neutral opening): given 0.43 and 0.32, found 0.70 and 0.38.
+  std::cout << "Yale wink, closed share of the opening: winking eye " << given["left_eye"]
+            << " given, " << found["left_eye"] << " found; open eye " << given["right_eye"]
+            << " given, " << found["right_eye"] << " found\n";
+  EXPECT_GT(found["left_eye"], given["left_eye"] + 0.15);
+  EXPECT_GT(found["left_eye"], 1.5 * found["right_eye"]);
+  // The tables: each eye's upper lid move (+y, FAPU), from the given and the found lids.
+  auto upper_lid_moves = [](const std::vector<LabelledShape>& shapes) {
+    const FapTable t = learn_fap_table(shape::find_scheme("ibug68"), shapes, {});
+    const auto& w = t.find("wink");
+    return std::pair{w.ty[37] + w.ty[38], w.ty[43] + w.ty[44]};  // open eye, winking eye
+  };
+  const auto [open_given, wink_given] = upper_lid_moves(set.shapes);
+  const auto [open_found, wink_found] = upper_lid_moves(labelled_shapes(samples));
+  std::cout << "Yale wink table, upper lid moves: open eye " << open_given << " -> " << open_found
+            << ", winking eye " << wink_given << " -> " << wink_found << "\n";
+  EXPECT_GT(wink_found, 1.5 * open_found);
+  EXPECT_GT(wink_found / open_found, wink_given / open_given);
 }

@@ -1,5 +1,6 @@
 #include "option_groups.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "cli.hpp"
@@ -124,7 +125,26 @@ void add_learn_options(po::options_description& desc, LearnOptionGroup& g,
       "shrink", defaulted(&g.learn.shrink),
       (prefix + "shrink each point's mean move towards 0 where the subjects' own moves disagree: "
                 "T * T^2 / (T^2 + shrink * spread^2 / n); 0: the paper's plain mean")
+          .c_str())(
+      "refine-lids", po::value(&g.refine_lids),
+      (prefix + "comma-separated expressions whose eyelids are re-placed from the photos before "
+                "learning (e.g. wink: the landmarks of a shape-prior landmarker close both eyes), "
+                "each eye's lids searched by warping the subject's neutral photo "
+                "(docs/design-notes.md, \"Lids from the photo\")")
           .c_str());
+}
+
+fap::LidRefinementOptions LearnOptionGroup::lid_refinement() const {
+  fap::LidRefinementOptions o;
+  std::string item;
+  for (size_t start = 0; start <= refine_lids.size();) {
+    const size_t comma = std::min(refine_lids.find(',', start), refine_lids.size());
+    item = refine_lids.substr(start, comma - start);
+    if (!item.empty()) o.expressions.push_back(fap::normalise_expression(item));
+    start = comma + 1;
+  }
+  o.validate();
+  return o;
 }
 
 const fap::LearnOptions& LearnOptionGroup::resolve() {

@@ -11,6 +11,7 @@
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table.hpp"
+#include "mien/fap/lid_refinement.hpp"
 #include "mien/fap/mu.hpp"
 #include "mien/fap/texture_learn.hpp"
 #include "mien/shape/fit.hpp"
@@ -40,11 +41,14 @@ struct MuOptionGroup {
 };
 void add_mu_options(po::options_description& desc, MuOptionGroup& group, bool lists);
 
-// --rule, --fapu, --min-subjects; `prefix` starts each help line (e.g. "--learn: ").
+// --rule, --fapu, --min-subjects, --shrink, --refine-lids; `prefix` starts each help line (e.g.
+// "--learn: ").
 struct LearnOptionGroup {
   fap::LearnOptions learn;
   std::string rule = fap::to_string(learn.rule), fapu = fap::to_string(learn.fapu);
+  std::string refine_lids;  // comma-separated expressions (empty: the lids as given)
   const fap::LearnOptions& resolve();
+  fap::LidRefinementOptions lid_refinement() const;  // the expressions' names normalised
 };
 void add_learn_options(po::options_description& desc, LearnOptionGroup& group,
                        const std::string& prefix = "");

@@ -39,7 +39,8 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
   for (const auto& r : kRegions) out << ",error_" << r << ",baseline_" << r;
   out << ",ssim,ssim_baseline,psnr,psnr_baseline,lower_mad,lower_mad_baseline,lower_ssim,"
          "lower_ssim_baseline,eyes_mad,eyes_mad_baseline,ratio_applied,interior_applied,folded,"
-         "step,error,limited\n";
+         "step,error,limited,right_eye_mad,right_eye_mad_baseline,left_eye_mad,"
+         "left_eye_mad_baseline\n";
   for (const auto& s : scored) {
     out << s.mu.mu_x << "," << s.mu.mu_y << "," << s.c.subject << "," << s.c.expression;
     for (const auto& r : kRegions) out << "," << s.c.error.at(r) << "," << s.c.baseline.at(r);
@@ -51,7 +52,8 @@ std::string cases_csv(const std::vector<ScoredCase>& scored) {
         << s.error << "\",\"";
     for (size_t k = 0; k < i.limited.size(); ++k)
       out << (k ? " " : "") << i.limited[k].first << ":" << i.limited[k].second;
-    out << "\"\n";
+    out << "\"," << i.eye_mad[0] << "," << i.eye_mad_baseline[0] << "," << i.eye_mad[1] << ","
+        << i.eye_mad_baseline[1] << "\n";
   }
   return out.str();
 }
@@ -64,6 +66,11 @@ double eyes_mad_ratio(const WarpSummary& m) {
   return m.eyes_mad_baseline > 0 ? m.eyes_mad / m.eyes_mad_baseline : 0.0;
 }
 
+// One eye's figure ([0]: the scheme's right eye, the photo's left).
+double eye_mad_ratio(const WarpSummary& m, int eye) {
+  return m.eye_mad_baseline[eye] > 0 ? m.eye_mad[eye] / m.eye_mad_baseline[eye] : 0.0;
+}
+
 std::string summary_csv(const std::vector<WarpSummary>& summary) {
   std::ostringstream out;
   out << "expression,mu_x,mu_y,cases";
@@ -73,7 +80,9 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
   for (const auto& r : kRegions)
     out << ",error_sd_" << r << ",ratio_" << r << "_ci_low,ratio_" << r << "_ci_high";
   out << ",lower_mad_sd,lower_mad_ratio_ci_low,lower_mad_ratio_ci_high,eyes_mad,eyes_mad_baseline,"
-         "eyes_mad_ratio,eyes_mad_ratio_ci_low,eyes_mad_ratio_ci_high\n";
+         "eyes_mad_ratio,eyes_mad_ratio_ci_low,eyes_mad_ratio_ci_high,right_eye_mad,"
+         "right_eye_mad_baseline,right_eye_mad_ratio,left_eye_mad,left_eye_mad_baseline,"
+         "left_eye_mad_ratio\n";
   for (const auto& m : summary) {
     out << m.expression << "," << m.mu.mu_x << "," << m.mu.mu_y << "," << m.cases;
     for (const auto& r : kRegions) {
@@ -87,8 +96,10 @@ std::string summary_csv(const std::vector<WarpSummary>& summary) {
       out << "," << m.error_sd.at(r) << "," << m.ratio_ci.at(r).low << "," << m.ratio_ci.at(r).high;
     out << "," << m.lower_mad_sd << "," << m.lower_mad_ratio_ci.low << ","
         << m.lower_mad_ratio_ci.high << "," << m.eyes_mad << "," << m.eyes_mad_baseline << ","
-        << eyes_mad_ratio(m) << "," << m.eyes_mad_ratio_ci.low << "," << m.eyes_mad_ratio_ci.high
-        << "\n";
+        << eyes_mad_ratio(m) << "," << m.eyes_mad_ratio_ci.low << "," << m.eyes_mad_ratio_ci.high;
+    for (int e = 0; e < 2; ++e)
+      out << "," << m.eye_mad[e] << "," << m.eye_mad_baseline[e] << "," << eye_mad_ratio(m, e);
+    out << "\n";
   }
   return out.str();
 }
@@ -119,6 +130,13 @@ nlohmann::json summary_json(const std::vector<WarpSummary>& summary) {
     row["eyes_mad_baseline"] = m.eyes_mad_baseline;
     row["eyes_mad_ratio"] = eyes_mad_ratio(m);
     row["eyes_mad_ratio_ci95"] = {m.eyes_mad_ratio_ci.low, m.eyes_mad_ratio_ci.high};
+    int e = 0;
+    for (const char* eye : {"right_eye", "left_eye"}) {
+      row[std::string(eye) + "_mad"] = m.eye_mad[e];
+      row[std::string(eye) + "_mad_baseline"] = m.eye_mad_baseline[e];
+      row[std::string(eye) + "_mad_ratio"] = eye_mad_ratio(m, e);
+      ++e;
+    }
     row["foldovers"] = m.foldovers;
     row["limited_cases"] = m.limited_cases;
     rows.push_back(row);
@@ -131,7 +149,7 @@ void print_summary(const std::vector<WarpSummary>& summary) {
             << std::setw(6) << "cases" << std::setw(22) << "mouth err (baseline)" << std::setw(22)
             << "brows err (baseline)" << std::setw(22) << "all err (baseline)" << std::setw(18)
             << "SSIM (baseline)" << std::setw(24) << "lower face MAD (ratio)" << std::setw(18)
-            << "eyes MAD (ratio)"
+            << "eyes MAD (ratio)" << std::setw(18) << "R/L eye ratio"
             << "folds\n";
   for (const auto& m : summary) {
     auto cell = [&](const std::string& r) {
@@ -146,10 +164,13 @@ void print_summary(const std::vector<WarpSummary>& summary) {
     mad << std::fixed << std::setprecision(3) << m.lower_mad << " (" << lower_mad_ratio(m) << ")";
     std::ostringstream eyes;
     eyes << std::fixed << std::setprecision(3) << m.eyes_mad << " (" << eyes_mad_ratio(m) << ")";
+    std::ostringstream each;
+    each << std::fixed << std::setprecision(3) << eye_mad_ratio(m, 0) << "/" << eye_mad_ratio(m, 1);
     std::cout << std::left << std::setw(11) << m.expression << std::setw(11) << mu.str()
               << std::setw(6) << m.cases << std::setw(22) << cell("mouth") << std::setw(22)
               << cell("brows") << std::setw(22) << cell("all") << std::setw(18) << ss.str()
-              << std::setw(24) << mad.str() << std::setw(18) << eyes.str() << m.foldovers << "\n";
+              << std::setw(24) << mad.str() << std::setw(18) << eyes.str() << std::setw(18)
+              << each.str() << m.foldovers << "\n";
   }
 }
 
@@ -450,6 +471,22 @@ int eval_warp(int argc, char** argv) {
     std::vector<LabelledShape> set;
     std::vector<std::string> images;
     usable_samples(samples, set, images);
+    // Lids re-placed from the photos teach the tables; the held-out subjects are scored on the
+    // landmarks as given.
+    std::vector<LabelledShape> learn_from;
+    const auto lids = learn_group.lid_refinement();
+    if (learn && !lids.expressions.empty()) {
+      auto refined = samples;
+      const auto fits = mien::fap::refine_lids(scheme, refined, lids, options.threads);
+      for (const auto& s : refined)
+        if (s.skipped.empty())
+          learn_from.push_back({s.sample.subject, s.sample.expression, *s.shape});
+      options.learn_from = &learn_from;
+      std::set<std::string> faces;
+      for (const auto& f : fits) faces.insert(f.image);
+      if (!tool.common().quiet)
+        std::cerr << "mien-eval: lids re-placed from the photos on " << faces.size() << " faces\n";
+    }
     const auto scored =
         evaluate_warps(scheme, set, images, learn ? nullptr : &table, options, std::ref(progress));
     nlohmann::json j;

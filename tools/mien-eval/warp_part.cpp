@@ -82,6 +82,9 @@ json case_json(const ScoredCase& s, bool cropped) {
             {"lower_ssim_baseline", number(i.lower_ssim_baseline)},
             {"eyes_mad", number(i.eyes_mad)},
             {"eyes_mad_baseline", number(i.eyes_mad_baseline)},
+            {"eye_mad", json::array({number(i.eye_mad[0]), number(i.eye_mad[1])})},
+            {"eye_mad_baseline",
+             json::array({number(i.eye_mad_baseline[0]), number(i.eye_mad_baseline[1])})},
             {"ratio_applied", i.ratio_applied},
             {"interior_applied", i.interior_applied},
             {"folded", i.folded},
@@ -112,6 +115,10 @@ ScoredCase case_of(const json& j, const std::string& dir) {
   i.lower_ssim_baseline = number_of(im.at("lower_ssim_baseline"));
   i.eyes_mad = number_of(im.at("eyes_mad"));
   i.eyes_mad_baseline = number_of(im.at("eyes_mad_baseline"));
+  for (int e = 0; e < 2; ++e) {
+    i.eye_mad[e] = number_of(im.at("eye_mad").at(e));
+    i.eye_mad_baseline[e] = number_of(im.at("eye_mad_baseline").at(e));
+  }
   i.ratio_applied = im.at("ratio_applied").get<bool>();
   i.interior_applied = im.at("interior_applied").get<bool>();
   i.folded = im.at("folded").get<int>();

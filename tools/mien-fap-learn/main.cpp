@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -181,8 +182,29 @@ void print_textures(const TextureModel& textures) {
               << " open mouths" << (t.interior.empty() ? ", 3 needed)\n" : "\n");
 }
 
+// What the lid search found, per expression and eye: the mean opening (a share of the neutral's) as
+// given and as found.
+void print_lids(const std::vector<mien::fap::LidFit>& lids) {
+  using Key = std::pair<std::string, std::string>;  // expression, eye
+  std::map<Key, std::pair<double, double>> sums;
+  std::map<Key, int> counts;
+  for (const auto& f : lids) {
+    const Key key{f.expression, f.eye};
+    sums[key].first += f.given_opening;
+    sums[key].second += f.fitted_opening;
+    ++counts[key];
+  }
+  for (const auto& [key, s] : sums) {
+    const int n = counts[key];
+    std::cout << "lids from the photos, " << key.first << ", " << key.second << ": " << n
+              << " photos, mean opening " << std::fixed << std::setprecision(2) << s.first / n
+              << " of the neutral's as given, " << s.second / n << " as found\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+}
+
 void write_report(const std::string& path, const std::vector<LoadedSample>& samples,
-                  nlohmann::json run) {
+                  const std::vector<mien::fap::LidFit>& lids, nlohmann::json run) {
   nlohmann::json images = nlohmann::json::array();
   for (const auto& s : samples) {
     images.push_back({{"image", s.sample.image},
@@ -191,7 +213,20 @@ void write_report(const std::string& path, const std::vector<LoadedSample>& samp
                       {"source", s.source},
                       {"skipped", s.skipped}});
   }
-  const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
+  nlohmann::json lid_fits = nlohmann::json::array();
+  for (const auto& f : lids) {
+    lid_fits.push_back({{"image", f.image},
+                        {"expression", f.expression},
+                        {"eye", f.eye},
+                        {"upper_closed", f.upper},
+                        {"lower_closed", f.lower},
+                        {"given_opening", f.given_opening},
+                        {"fitted_opening", f.fitted_opening},
+                        {"given_cost", f.given_cost},
+                        {"fitted_cost", f.fitted_cost}});
+  }
+  const nlohmann::json j = {
+      {"run", std::move(run)}, {"images", std::move(images)}, {"lids", std::move(lid_fits)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
 }
 
@@ -259,9 +294,15 @@ int main(int argc, char** argv) {
     check_outputs({out, report_path, groups_path, table1_path, texture_sheet_path}, sets,
                   set_layout, pattern, model_path, scheme_name);
     cli::Progress progress(tool.name(), tool.common().quiet);
-    const auto samples = load_expression_sets(sets, set_layout, scheme, model_path,
-                                              tool.common().threads, std::ref(progress), pattern);
+    auto samples = load_expression_sets(sets, set_layout, scheme, model_path, tool.common().threads,
+                                        std::ref(progress), pattern);
     const int skipped = print_sources(tool.name(), samples, model_path, show_sources);
+    const auto lid_options = learn.lid_refinement();
+    std::vector<mien::fap::LidFit> lids;
+    if (!lid_options.expressions.empty()) {
+      lids = mien::fap::refine_lids(scheme, samples, lid_options, tool.common().threads);
+      print_lids(lids);
+    }
     mien::fap_learn::check_saved_outputs(save_landmarks_dir, overlay_dir, samples, sets);
     FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
     table.provenance =
@@ -280,7 +321,7 @@ int main(int argc, char** argv) {
     if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
     std::cout << "wrote " << out << "\n";
     if (!report_path.empty())
-      write_report(report_path, samples,
+      write_report(report_path, samples, lids,
                    cli::report_header(tool.name(), vm, {"set", "model", "scheme", "config"}));
     if (!save_landmarks_dir.empty()) {
       mien::fap_learn::save_landmarks(save_landmarks_dir, samples);

@@ -105,10 +105,20 @@ TEST(WarpEvaluation, TheEyesFigureSeesAnEyeThatCloses) {
     EXPECT_GT(s.image.eyes_mad_baseline, 0.01);
     EXPECT_LT(s.image.eyes_mad, 0.2 * s.image.eyes_mad_baseline);
     EXPECT_LT(s.image.lower_mad_baseline, 0.2 * s.image.eyes_mad_baseline);  // the mouth is still
+    // Each eye alone: only the photo's right eye (the scheme's left_eye, [1]) closed.
+    EXPECT_GT(s.image.eye_mad_baseline[1], 0.01);
+    EXPECT_LT(s.image.eye_mad[1], 0.2 * s.image.eye_mad_baseline[1]);
+    EXPECT_LT(s.image.eye_mad_baseline[0], 0.2 * s.image.eye_mad_baseline[1]);
   }
   const auto summary = summarise_warps(scored, {"eyes"});
   ASSERT_EQ(summary.size(), 1u);
   EXPECT_LT(summary[0].eyes_mad, 0.2 * summary[0].eyes_mad_baseline);
+  EXPECT_NEAR(summary[0].eye_mad_baseline[1],
+              (scored[0].image.eye_mad_baseline[1] + scored[1].image.eye_mad_baseline[1] +
+               scored[2].image.eye_mad_baseline[1]) /
+                  3,
+              1e-12);
+  EXPECT_LT(summary[0].eye_mad_baseline[0], 0.2 * summary[0].eye_mad_baseline[1]);
   EXPECT_LE(summary[0].eyes_mad_ratio_ci.low, summary[0].eyes_mad_ratio_ci.high);
 }
 

@@ -35,10 +35,13 @@ struct LosoCase {
 
 // One case per subject and expression (the subject's first neutral and first expressed image).
 // Subjects whose held-out training set lacks the expression (fewer than min_subjects others) are
-// left out. Throws InvalidArgument when no case can be made.
+// left out. Throws InvalidArgument when no case can be made. `learn_from`, when given, holds the
+// same samples in the same order with the landmarks the tables learn from (lids re-placed from
+// the photos: lid_refinement.hpp); the held-out subject is still scored against `set`.
 std::vector<LosoCase> leave_one_subject_out(const shape::Scheme& scheme,
                                             const std::vector<LabelledShape>& set,
-                                            const LosoOptions& options = {});
+                                            const LosoOptions& options = {},
+                                            const std::vector<LabelledShape>* learn_from = nullptr);
 
 // Cases for a given table (no hold-out): every subject with a neutral face and an expression the
 // table has (its first image of each). Throws InvalidArgument when no case can be made.

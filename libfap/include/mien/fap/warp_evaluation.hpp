@@ -5,6 +5,7 @@
 // `threads` workers and its result does not depend on their number.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <opencv2/core/mat.hpp>
@@ -29,6 +30,9 @@ struct ImageScore {
   // their height, for the skin under the lower lids), the photos aligned on the rigid points (eye
   // corners and nose, which the lids do not move): where sleepiness, a wink and surprise act.
   double eyes_mad = 0, eyes_mad_baseline = 0;
+  // Each eye alone ([0]: the scheme's "right_eye", the photo's left; [1]: "left_eye"), its region
+  // from its corners (the eye, the lid skin up to below the brow): a wink closes one of them.
+  std::array<double, 2> eye_mad{}, eye_mad_baseline{};
   bool ratio_applied = false, interior_applied = false;  // which learned textures acted
   int folded = 0;                                        // triangles the synthesised shape folds
   double step = 1;  // the smallest fraction of a point's move the fold limit kept
@@ -65,6 +69,9 @@ struct WarpEvaluationOptions {
   // Which held-out subjects to warp and score (null: all): a part of a sharded run. The others
   // still teach the tables and textures, so a case scores as in a run of all subjects.
   std::function<bool(const std::string& subject)> holds_subject;
+  // Leave one subject out: the landmarks the tables and textures learn from, the evaluated set's
+  // samples in its order (null: the set's own); the held-out subject is scored on the set's.
+  const std::vector<LabelledShape>* learn_from = nullptr;
 };
 
 // `table` null: leave one subject out (learn on the others); else the table on every subject.
@@ -98,7 +105,8 @@ struct WarpSummary {
   double lower_mad_sd = 0;
   Interval lower_mad_ratio_ci;  // of mean lower_mad / mean lower_mad_baseline
   double eyes_mad = 0, eyes_mad_baseline = 0;
-  Interval eyes_mad_ratio_ci;  // of mean eyes_mad / mean eyes_mad_baseline
+  Interval eyes_mad_ratio_ci;                           // of mean eyes_mad / mean eyes_mad_baseline
+  std::array<double, 2> eye_mad{}, eye_mad_baseline{};  // each eye alone, as in ImageScore
 };
 
 // The 95% percentile-bootstrap interval of sum(a) / sum(b) over resampled indices (pairs kept
