@@ -85,6 +85,11 @@ double luma(const cv::Scalar& c, int channels) {
   return channels == 3 ? 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] : c[0];
 }
 
+// The luma of a colour made for a photo of `channels` (a grey photo takes the channels' mean).
+double luma3(const cv::Vec3d& v, int channels) {
+  return channels >= 3 ? 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2] : (v[0] + v[1] + v[2]) / 3;
+}
+
 // Teeth at `q`: brighter than the lip tone by kTeethLumaMargin and than the face by
 // kTeethOverFace, and (in a colour photo) nearly grey. Without the last two, the highlight on the
 // lips of a closed mouth passed for teeth, on dark skin most of all (then the opened mouth kept the
@@ -272,8 +277,9 @@ cv::Scalar fill_tone(bool cavity, const MouthRegion& m, const cv::Mat& photo,
 // A learned interior (texture_apply.hpp) in the mouth's box, the face luma it is scaled by, and
 // how it is coloured on this face.
 struct Interior {
-  FrameWarp colour;  // colour / the reference luma (interior_luma); empty when none was learned
-  double luma = 0;
+  FrameWarp colour;  // colour / the reference (interior_reference_colour); empty when none learned
+  cv::Vec3d reference{0, 0, 0};  // this face's reference, per channel (B, G, R)
+  double luma = 0;               // the reference's luma
   // Learned from grey photos (Yale's) and put on a colour face: its dark parts take the lips'
   // chromaticity, as the tongue, gums and the cavity's shade are red, while parts as light as the
   // eye whites (teeth) stay grey; and it is made no darker than the shaded cavity (the floor:
@@ -301,8 +307,12 @@ Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
                           const cv::Scalar& tone, const MouthRegion& m) {
   Interior in;
   in.colour = interior_in_photo(mesh, expressed, texture, m.box);
-  in.luma = interior_luma(texture.interior_reference, photo, scheme, neutral);
+  const cv::Scalar ref =
+      interior_reference_colour(texture.interior_reference, photo, scheme, neutral);
   const int channels = photo.channels();
+  in.reference = cv::Vec3d(ref[0], ref[1], ref[2]);
+  if (channels < 3) in.reference = cv::Vec3d(ref[0], ref[0], ref[0]);
+  in.luma = luma3(in.reference, channels);
   const double lip = luma(tone, channels);
   // A grey photo read as colour has equal channels: its lip tone too.
   const bool colour_face =
@@ -317,21 +327,22 @@ Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
 }
 
 // The learned interior's colour at one pixel `depth` (0 at the lips, 1 in the middle) into the
-// opening, on this face: scaled to its luma, lifted to the floor (all channels alike) and tinted
-// when it came from grey photos.
+// opening, on this face: its relative colour times the face's reference, channel by channel,
+// lifted to the floor (its chromaticity kept) and, when it came from grey photos, its dark parts
+// given the lips' chromaticity.
 cv::Vec3d interior_colour(const Interior& in, const cv::Vec3f& rel, int channels, double depth) {
-  cv::Vec3d v(rel[0] * in.luma, rel[1] * in.luma, rel[2] * in.luma);
-  const double y =
-      channels >= 3 ? 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2] : (v[0] + v[1] + v[2]) / 3;
+  const cv::Vec3d v(rel[0] * in.reference[0], rel[1] * in.reference[1], rel[2] * in.reference[2]);
+  const double y = luma3(v, channels);
   // A smooth floor: sqrt(y^2 + floor^2) is y where y is well above the floor.
   const double floor = in.lip_luma * (kCavityShadeAtLips - kCavityShadeDrop * depth);
   const double lifted = std::sqrt(y * y + floor * floor);
-  const double gain = y > 1e-6 ? lifted / y : 0.0;
-  for (int c = 0; c < 3; ++c) v[c] = y > 1e-6 ? v[c] * gain : lifted;
-  if (!in.tint) return v;
-  const double w = std::clamp(1.0 - lifted / std::max(1.0, in.luma), 0.0, 1.0);
-  for (int c = 0; c < 3; ++c) v[c] *= 1.0 + w * (in.lip_chroma[c] - 1.0);
-  return v;
+  // The colour per unit of luma: the pixel's, or where it is black the reference's.
+  cv::Vec3d chroma = y > 1e-6 ? v / y : in.reference / std::max(1e-6, in.luma);
+  if (in.tint) {
+    const double w = std::clamp(1.0 - lifted / std::max(1.0, in.luma), 0.0, 1.0);
+    chroma = (1.0 - w) * chroma + w * in.lip_chroma;
+  }
+  return chroma * lifted;
 }
 
 // Shades the stretched pixels with the learned interior where there is one, else with `tone`,

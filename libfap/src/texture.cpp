@@ -35,20 +35,17 @@ double face_luma(const cv::Mat& photo, const shape::Shape& face) {
   return photo.channels() >= 3 ? 0.114 * m[0] + 0.587 * m[1] + 0.299 * m[2] : m[0];
 }
 
-double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const shape::Shape& face) {
-  if (photo.empty() || face.empty()) throw InvalidArgument("eye_white_luma: empty photo or face");
-  cv::Mat grey;
-  if (photo.channels() >= 3)
-    cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
-  else
-    grey = photo;
-  std::vector<uchar> values;
+namespace {
+
+// The grey values inside the scheme's eye contours, with their pixels' places.
+void eye_pixels(const cv::Mat& grey, const shape::Scheme& scheme, const shape::Shape& face,
+                const char* who, std::vector<uchar>& values, std::vector<cv::Point>& places) {
   for (const auto& c : scheme.contours) {
     if (c.name != "right_eye" && c.name != "left_eye") continue;
     std::vector<cv::Point> poly;
     for (int i : c.points) {
       if (i < 0 || i >= face.size())
-        throw InvalidArgument("eye_white_luma: the scheme does not fit the face");
+        throw InvalidArgument(std::string(who) + ": the scheme does not fit the face");
       poly.emplace_back(int(std::clamp(face.x(i), -1e6, 1e6)),
                         int(std::clamp(face.y(i), -1e6, 1e6)));
     }
@@ -59,18 +56,80 @@ double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const s
     cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255));
     for (int y = 0; y < box.height; ++y)
       for (int x = 0; x < box.width; ++x)
-        if (mask.at<uchar>(y, x)) values.push_back(grey.at<uchar>(y + box.y, x + box.x));
+        if (mask.at<uchar>(y, x)) {
+          values.push_back(grey.at<uchar>(y + box.y, x + box.x));
+          places.emplace_back(x + box.x, y + box.y);
+        }
   }
-  if (values.size() < 12) return face_luma(photo, face);
-  const auto k = values.begin() + std::ptrdiff_t(0.8 * double(values.size() - 1));
-  std::nth_element(values.begin(), k, values.end());
-  return double(*k);
 }
 
-double interior_luma(InteriorReference reference, const cv::Mat& photo, const shape::Scheme& scheme,
-                     const shape::Shape& face) {
-  return reference == InteriorReference::kEyeWhites ? eye_white_luma(photo, scheme, face)
-                                                    : face_luma(photo, face);
+cv::Mat grey_of(const cv::Mat& photo) {
+  if (photo.channels() < 3) return photo;
+  cv::Mat grey;
+  cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
+// The 80th percentile of `values` (not empty).
+uchar upper_fifth(std::vector<uchar> values) {
+  const auto k = values.begin() + std::ptrdiff_t(0.8 * double(values.size() - 1));
+  std::nth_element(values.begin(), k, values.end());
+  return *k;
+}
+
+}  // namespace
+
+double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const shape::Shape& face) {
+  if (photo.empty() || face.empty()) throw InvalidArgument("eye_white_luma: empty photo or face");
+  std::vector<uchar> values;
+  std::vector<cv::Point> places;
+  eye_pixels(grey_of(photo), scheme, face, "eye_white_luma", values, places);
+  if (values.size() < 12) return face_luma(photo, face);
+  return double(upper_fifth(values));
+}
+
+cv::Scalar eye_white_colour(const cv::Mat& photo, const shape::Scheme& scheme,
+                            const shape::Shape& face) {
+  if (photo.empty() || face.empty()) throw InvalidArgument("eye_white_colour: empty photo or face");
+  std::vector<uchar> values;
+  std::vector<cv::Point> places;
+  eye_pixels(grey_of(photo), scheme, face, "eye_white_colour", values, places);
+  if (values.size() < 12) {
+    const double l = face_luma(photo, face);
+    if (photo.channels() < 3) return cv::Scalar(l, l, l);
+    std::vector<cv::Point> pts, hull;
+    for (int i = 0; i < face.size(); ++i)
+      pts.emplace_back(int(std::clamp(face.x(i), -1e6, 1e6)),
+                       int(std::clamp(face.y(i), -1e6, 1e6)));
+    cv::convexHull(pts, hull);
+    cv::Mat mask(photo.size(), CV_8U, cv::Scalar(0));
+    cv::fillConvexPoly(mask, hull, cv::Scalar(255));
+    return cv::mean(photo, mask);
+  }
+  const uchar threshold = upper_fifth(values);
+  cv::Vec3d sum(0, 0, 0);
+  int n = 0;
+  for (size_t k = 0; k < values.size(); ++k) {
+    if (values[k] < threshold) continue;
+    const cv::Point& p = places[k];
+    if (photo.channels() >= 3) {
+      const cv::Vec3b& v = photo.at<cv::Vec3b>(p);
+      sum += cv::Vec3d(v[0], v[1], v[2]);
+    } else {
+      const double g = photo.at<uchar>(p);
+      sum += cv::Vec3d(g, g, g);
+    }
+    ++n;
+  }
+  return cv::Scalar(sum[0] / n, sum[1] / n, sum[2] / n);
+}
+
+cv::Scalar interior_reference_colour(InteriorReference reference, const cv::Mat& photo,
+                                     const shape::Scheme& scheme, const shape::Shape& face) {
+  if (reference == InteriorReference::kEyeWhiteColour) return eye_white_colour(photo, scheme, face);
+  const double l = reference == InteriorReference::kEyeWhites ? eye_white_luma(photo, scheme, face)
+                                                              : face_luma(photo, face);
+  return cv::Scalar(l, l, l);
 }
 
 }  // namespace mien::fap

@@ -55,7 +55,9 @@ void write_textures(cv::FileStorage& fs, const TextureModel& t) {
      << t.frame.size.width << "height" << t.frame.size.height;
   // Absent in tables written before it: their interiors are relative to the face's mean luma.
   fs << "interior_reference"
-     << (t.interior_reference == InteriorReference::kEyeWhites ? "eye_whites" : "face");
+     << (t.interior_reference == InteriorReference::kEyeWhiteColour ? "eye_white_colour"
+         : t.interior_reference == InteriorReference::kEyeWhites    ? "eye_whites"
+                                                                    : "face");
   // Absent in tables written before it: they were learned with TextureModel's defaults.
   fs << "ratio_max_darken" << t.max_darken << "ratio_max_brighten" << t.max_brighten;
   fs << "expressions"
@@ -94,11 +96,14 @@ TextureModel read_textures(const cv::FileNode& node, const std::string& path) {
   t.interior_reference = InteriorReference::kFace;
   if (!node["interior_reference"].empty()) {
     const std::string ref = r.str("interior_reference");
-    if (ref == "eye_whites")
+    if (ref == "eye_white_colour")
+      t.interior_reference = InteriorReference::kEyeWhiteColour;
+    else if (ref == "eye_whites")
       t.interior_reference = InteriorReference::kEyeWhites;
     else if (ref != "face")
       throw FormatError(path +
-                        ": key 'textures.interior_reference' must be eye_whites or face, not '" +
+                        ": key 'textures.interior_reference' must be eye_white_colour, eye_whites "
+                        "or face, not '" +
                         ref + "'");
   }
   if (!node["ratio_max_darken"].empty() || !node["ratio_max_brighten"].empty()) {

@@ -166,7 +166,13 @@ PairTexture pair_texture(const FapTable& table, const Canvas& canvas, const Text
       cv::cvtColor(wx.image(canvas.interior), g, cv::COLOR_GRAY2BGR);
       g.convertTo(colour, CV_32FC3);
     }
-    t.interior = colour / std::max(1.0, eye_white_luma(neutral.photo, table.scheme, neutral.shape));
+    // Relative to the neutral photo's eye whites, channel by channel (InteriorReference).
+    const cv::Scalar white = interior_reference_colour(InteriorReference::kEyeWhiteColour,
+                                                       neutral.photo, table.scheme, neutral.shape);
+    cv::divide(
+        colour,
+        cv::Scalar(std::max(1.0, white[0]), std::max(1.0, white[1]), std::max(1.0, white[2])),
+        t.interior);
   }
   return t;
 }
@@ -279,6 +285,7 @@ void learn_textures(FapTable& table, const std::vector<TexturePhoto>& photos,
   table.textures.frame = texture_frame_for(table, options.scale);
   table.textures.max_darken = options.max_darken;
   table.textures.max_brighten = options.max_brighten;
+  table.textures.interior_reference = InteriorReference::kEyeWhiteColour;  // as pair_texture
   const TextureFrame& frame = table.textures.frame;
   for (const auto& e : table.expressions) {
     std::vector<std::pair<int, int>> pairs;

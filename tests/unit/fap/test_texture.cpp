@@ -131,11 +131,12 @@ TEST(Texture, LearnsTheKnownRatioAndInterior) {
   // Elsewhere on the face the geometry cancels: no change.
   const cv::Point other(int(std::lround((40 * units - f.x0) * f.scale)), cheek.y);
   EXPECT_NEAR(t.log_ratio.at<float>(other), 0.0, 0.01);
-  // The interior: light grey over the subject's eye-white luma.
+  // The interior: light grey over the subject's eye-white colour, channel by channel.
   ASSERT_FALSE(t.interior.empty());
+  EXPECT_EQ(table.textures.interior_reference, InteriorReference::kEyeWhiteColour);
   const cv::Vec3f mid = t.interior.at<cv::Vec3f>(t.interior.rows / 2, t.interior.cols / 2);
-  const double luma = eye_white_luma(smooth_photo(), test::ibug68(), closed_mouth(200, 200));
-  EXPECT_NEAR(mid[1] * luma, 210.0, 12.0);
+  const cv::Scalar white = eye_white_colour(smooth_photo(), test::ibug68(), closed_mouth(200, 200));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mid[c] * white[c], 210.0, 12.0) << c;
 }
 
 // Three open mouths painted 150, 200 and 215: their mean is 188, the medoid (the one nearest the
@@ -283,7 +284,7 @@ TEST(Texture, AGreyInteriorOnAColourFaceTakesTheLipsHueAndIsNoHole) {
   cv::cvtColor(grey, grey, cv::COLOR_GRAY2BGR);  // a grey photo read as colour, as imread does
   const cv::Vec3b g = synthesise_expression(grey, test::ibug68(), face, target, {}, &mouth)
                           .image.at<cv::Vec3b>(centre);
-  const double white = eye_white_luma(grey, test::ibug68(), face);
+  const double white = eye_white_colour(grey, test::ibug68(), face)[1];
   EXPECT_NEAR(g[1], kDark * white, 1.5);
   EXPECT_EQ(g[0], g[2]);
 }
@@ -354,7 +355,7 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
   EXPECT_LE(cv::norm(a.log_ratio, b.log_ratio, cv::NORM_INF), 1.0 / 4096 + 1e-6);
   EXPECT_LE(cv::norm(a.interior, b.interior, cv::NORM_INF), 1.0 / 64 + 1e-6);
   EXPECT_EQ(a.interior_box, b.interior_box);
-  EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhites);
+  EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhiteColour);
   EXPECT_EQ(back.textures.max_darken, table.textures.max_darken);
   EXPECT_EQ(back.textures.max_brighten, table.textures.max_brighten);
 
@@ -402,6 +403,54 @@ TEST(Texture, EyeWhiteLumaIsTheEyeWhitesNotTheSkin) {
     no_eyes.contours.clear();
     EXPECT_DOUBLE_EQ(eye_white_luma(photo, no_eyes, face), face_luma(photo, face));
   }
+}
+
+// The eye whites' colour, channel by channel: warm whites under a warm light, not the skin's or
+// the irises' colour; the face's mean colour where the scheme has no eyes.
+TEST(Texture, EyeWhiteColourIsTheWhitesColour) {
+  const shape::Shape face = test::face68();
+  cv::Mat photo(400, 400, CV_8UC3, cv::Scalar(90, 130, 200));  // skin
+  const cv::Scalar whites(170, 200, 235);
+  for (int first : {36, 42}) {
+    std::vector<cv::Point> eye;
+    for (int i = first; i < first + 6; ++i)
+      eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
+    cv::fillConvexPoly(photo, eye, whites);
+    const cv::Rect box = cv::boundingRect(eye);
+    cv::circle(photo, (box.tl() + box.br()) / 2, box.height / 2, cv::Scalar(30, 40, 60),
+               cv::FILLED);
+  }
+  const cv::Scalar c = eye_white_colour(photo, test::ibug68(), face);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], whites[k], 1.0) << k;
+  shape::Scheme no_eyes = test::ibug68();
+  no_eyes.contours.clear();
+  const cv::Scalar f = eye_white_colour(photo, no_eyes, face);
+  EXPECT_GT(f[2] - f[0], 30.0);  // mostly skin
+  const cv::Scalar luma_reference =
+      interior_reference_colour(InteriorReference::kEyeWhites, photo, test::ibug68(), face);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(luma_reference[k], eye_white_luma(photo, test::ibug68(), face)) << k;
+}
+
+// Teeth learned under a white light take the new face's light: on the same face under an orange
+// cast (blue 0.8, red 1.2), the filled mouth's red over blue grows by that cast's 1.5, as the eye
+// whites' does, instead of staying white (which read as blue-grey on faces lit orange).
+TEST(Texture, ALearnedInteriorTakesTheLightsColourFromTheEyeWhites) {
+  const FapTable table = textured_table();
+  const shape::Shape face = closed_mouth(210, 190);
+  const shape::Shape target = apply_expression(table, table.find("happy"), face);
+  const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
+  const cv::Point centre(int(std::lround(target.x(66))),
+                         int(std::lround((target.y(62) + target.y(66)) / 2)));
+  const cv::Mat white_light = smooth_photo();
+  cv::Mat orange;
+  cv::multiply(white_light, cv::Scalar(0.8, 1.0, 1.2), orange);
+  const cv::Vec3b a = synthesise_expression(white_light, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  const cv::Vec3b b = synthesise_expression(orange, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  const double before = double(a[2]) / a[0], after = double(b[2]) / b[0];
+  EXPECT_NEAR(after / before, 1.5, 0.08);
 }
 
 // A one-sided expression keeps its side: the learned table moves the left eye's lids and leaves

@@ -51,19 +51,22 @@ struct ExpressionTexture {
   // inside the inner lips.
   cv::Mat log_ratio;
   // The interior in the box of the canonical inner lips: CV_32FC3 colour / the subject's
-  // reference luma (interior_luma); empty when no pair has an open mouth.
+  // reference (interior_reference_colour); empty when no pair has an open mouth.
   cv::Rect interior_box;
   cv::Mat interior;
 };
 
 // What a mouth interior is measured against (the tables' key textures.interior_reference; tables
-// written before 2026-12-15 have none and are read as kFace, relative to face_luma).
-enum class InteriorReference { kFace, kEyeWhites };
+// written before 2026-12-15 have none and are read as kFace, relative to face_luma): the face's
+// mean luma, the eye whites' luma (tables of 2026-12-15 to 2026-12-18), or since 2026-12-19 the
+// eye whites' colour, channel by channel, so that the teeth take the light's colour on the new
+// face as the eye whites do (white teeth from a studio set looked blue-grey on a face lit orange).
+enum class InteriorReference { kFace, kEyeWhites, kEyeWhiteColour };
 
 struct TextureModel {
   TextureFrame frame;
   std::vector<ExpressionTexture> expressions;
-  InteriorReference interior_reference = InteriorReference::kEyeWhites;
+  InteriorReference interior_reference = InteriorReference::kEyeWhiteColour;
   // The bounds of the log ratio as learned (TextureLearnOptions) and as applied at any mu: a
   // ratio image at mu 3 darkens and brightens no further than at mu 1 where it reached them.
   // Tables written before the keys textures.ratio_max_darken/_brighten were learned with these.
@@ -82,8 +85,15 @@ double face_luma(const cv::Mat& photo, const shape::Shape& face);
 // interior measured against the face's mean luma came out grey on dark skin.
 double eye_white_luma(const cv::Mat& photo, const shape::Scheme& scheme, const shape::Shape& face);
 
-// The luma a mouth interior is relative to, in `photo`.
-double interior_luma(InteriorReference reference, const cv::Mat& photo, const shape::Scheme& scheme,
-                     const shape::Shape& face);
+// The colour of the eye whites (B, G, R; equal channels for a grey photo): the mean colour of the
+// pixels inside the eye contours whose luma is at least eye_white_luma's 80th percentile; the
+// face's mean colour over the hull of `face` where the eyes cover fewer than 12 pixels.
+cv::Scalar eye_white_colour(const cv::Mat& photo, const shape::Scheme& scheme,
+                            const shape::Shape& face);
+
+// What a mouth interior is relative to in `photo`, per channel (B, G, R): the reference luma in
+// every channel (kFace, kEyeWhites) or the eye whites' colour (kEyeWhiteColour).
+cv::Scalar interior_reference_colour(InteriorReference reference, const cv::Mat& photo,
+                                     const shape::Scheme& scheme, const shape::Shape& face);
 
 }  // namespace mien::fap

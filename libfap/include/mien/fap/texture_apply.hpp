@@ -23,7 +23,7 @@ struct TextureRequest {
   double strength = 1.0;                         // the log ratio's factor: mu
   double max_darken = 0.15, max_brighten = 0.1;  // the table's bounds of the applied log ratio
   bool ratio = false, interior = false;
-  InteriorReference interior_reference = InteriorReference::kEyeWhites;
+  InteriorReference interior_reference = InteriorReference::kEyeWhiteColour;
 };
 
 // What `mode` asks of the table's texture of `expression` at `mu` (strength (mu_x + mu_y) / 2).
