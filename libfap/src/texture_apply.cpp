@@ -6,7 +6,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mien/core/error.hpp"
-#include "mien/core/gamut.hpp"
 #include "mien/fap/texture_learn.hpp"
 
 namespace mien::fap {
@@ -68,17 +67,20 @@ int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& exp
       // on every channel), so that shading keeps the skin's colour. Scaling every channel alike
       // turned shaded skin grey-green.
       const double luma = channels >= 3 ? 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2] : double(p[0]);
-      const double offset = (f - 1.0) * luma;
-      // Where a channel would leave [0, 255], the colour differences shrink instead, so that the
-      // hue stays (gamut.hpp): a brightened highlight came out cyan.
-      const double target = std::clamp(luma + offset, 0.0, 255.0);
-      double diff[3] = {0, 0, 0};
-      for (int c = 0; c < channels && c < 3; ++c) diff[c] = p[c] - luma;
-      const double k = chroma_fit(target, diff, std::min(channels, 3));
+      double diff[3] = {0, 0, 0}, low = 0, high = 255;
+      for (int c = 0; c < channels && c < 3; ++c) {
+        diff[c] = p[c] - luma;
+        low = std::max(low, -diff[c]);
+        high = std::min(high, 255 - diff[c]);
+      }
+      // The new luma stops where a channel would leave [0, 255], so that the colour stays whole:
+      // clipping that channel alone turned a brightened highlight cyan, and shrinking the colour
+      // differences to fit (gamut.hpp) turned Yale's surprise brightening on warm, light skin
+      // into pale patches (HELEN 1063957157_1's upper lip, 2026-12-19).
+      const double target = std::clamp(f * luma, std::min(low, luma), std::max(high, luma));
       bool any = false;
       for (int c = 0; c < channels; ++c) {
-        const uchar nv =
-            cv::saturate_cast<uchar>(k < 1.0 ? target + k * diff[std::min(c, 2)] : p[c] + offset);
+        const uchar nv = cv::saturate_cast<uchar>(target + diff[std::min(c, 2)]);
         any |= nv != p[c];
         p[c] = nv;
       }

@@ -333,6 +333,30 @@ TEST(Texture, ARatioOfOnesChangesNothing) {
             0.0);
 }
 
+// A brightening ratio on warm, light skin raises the luma only as far as the red channel allows,
+// and keeps the colour differences whole: no channel clipped alone (a hue shift), no colour
+// differences shrunk (a pale patch). On mid-tone skin the luma is scaled as learned.
+TEST(Texture, BrighteningStopsAtTheGamutAndKeepsTheColour) {
+  FapTable table = textured_table();
+  cv::Mat& ratio_image = table.textures.expressions.front().log_ratio;
+  ratio_image.setTo(0.08, ratio_image != 0);  // inside the face: brighten by e^0.08 = 1.083
+  const shape::Shape face = closed_mouth(200, 200);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
+  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
+  const cv::Point cheek(int(200 + kCheek.x), int(200 + kCheek.y));
+  for (const cv::Vec3b& skin : {cv::Vec3b(170, 200, 245), cv::Vec3b(90, 110, 150)}) {
+    const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(skin[0], skin[1], skin[2]));
+    const cv::Vec3b out = synthesise_expression(flat, test::ibug68(), face, face, plain, &ratio)
+                              .image.at<cv::Vec3b>(cheek);
+    const double before = luma(skin), headroom = 255 - (double(skin[2]) - before);
+    EXPECT_NEAR(luma(out), std::min(std::exp(0.08) * before, headroom), 1.0) << skin;
+    EXPECT_NEAR(int(out[2]) - int(out[1]), int(skin[2]) - int(skin[1]), 1) << skin;
+    EXPECT_NEAR(int(out[1]) - int(out[0]), int(skin[1]) - int(skin[0]), 1) << skin;
+  }
+}
+
 TEST(Texture, ModeNoneAsksForNothing) {
   const FapTable table = textured_table();
   EXPECT_EQ(texture_request(table, "happy", {}, TextureMode::kNone).texture, nullptr);
