@@ -25,7 +25,7 @@ struct Eye {
   const shape::Contour* contour = nullptr;
   int a = 0, b = 0;  // corner positions in the contour (from the neutral, where the eye is open)
   bool first_is_upper = true;
-  cv::Mat mask;  // the region judged, in the neutral photo
+  cv::Rect region;  // the region judged, in the neutral photo
 };
 
 std::vector<Eye> eyes_of(const shape::Scheme& scheme, const Shape& neutral, cv::Size size) {
@@ -42,8 +42,7 @@ std::vector<Eye> eyes_of(const shape::Scheme& scheme, const Shape& neutral, cv::
     e.first_is_upper = f.mean_v(f.chain1) < f.mean_v(f.chain2);
     const cv::Rect box = detail::eye_region(neutral, *c, size);
     if (box.empty()) continue;
-    e.mask = cv::Mat(size, CV_8U, cv::Scalar(0));
-    e.mask(box).setTo(255);
+    e.region = box;
     eyes.push_back(std::move(e));
   }
   return eyes;
@@ -98,12 +97,25 @@ std::vector<LidFit> refine_one(const shape::Scheme& scheme, const Pair& p,
   cv::warpAffine(photo, aligned, m, neutral_photo.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   const std::vector<Eye> eyes = eyes_of(scheme, neutral, neutral_photo.size());
   if (eyes.empty()) return {};
+  // Only the eyes' regions are warped and compared: a candidate moves every triangle a little
+  // (the given shape is not the neutral), and warping the whole photo 231 times took 1.7 s a 1 MP
+  // photo.
+  cv::Rect box = eyes.front().region;
+  for (const Eye& e : eyes) box |= e.region;
+  const cv::Mat real = aligned(box);
+  std::vector<cv::Mat> masks;
+  for (const Eye& e : eyes) {
+    cv::Mat m(box.size(), CV_8U, cv::Scalar(0));
+    m(e.region - box.tl()).setTo(255);
+    masks.push_back(m);
+  }
   const Mesh mesh = build_mesh(neutral, neutral_photo.size());
   auto costs = [&](const Shape& target) {
-    const cv::Mat warped =
-        warp_piecewise_affine(neutral_photo, mesh, moved_vertices(mesh, target)).image;
+    const cv::Mat warped = warp_between_frames(neutral_photo, mesh.triangles, mesh.vertices,
+                                               moved_vertices(mesh, target), box)
+                               .image;
     std::vector<double> c;
-    for (const Eye& e : eyes) c.push_back(masked_normalised_mad(warped, aligned, e.mask));
+    for (const cv::Mat& m : masks) c.push_back(masked_normalised_mad(warped, real, m));
     return c;
   };
   std::vector<LidFit> fits(eyes.size());
