@@ -146,6 +146,7 @@ fap::FapTable learn_table(const std::vector<std::string>& sets, const std::strin
   if (!refine_lids.empty()) {
     fap::LidRefinementOptions lids;
     for (const auto& e : refine_lids) lids.expressions.push_back(fap::normalise_expression(e));
+    fap::check_lid_expressions(samples, lids);
     fap::refine_lids(scheme, samples, lids, 0);
   }
   std::vector<fap::LabelledShape> shapes;

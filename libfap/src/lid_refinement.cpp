@@ -169,6 +169,25 @@ void LidRefinementOptions::validate() const {
   mien::check(max_lower >= 0 && max_lower <= 1, w, "max_lower", max_lower, "[0, 1]");
 }
 
+void check_lid_expressions(const std::vector<LoadedSample>& samples,
+                           const LidRefinementOptions& options) {
+  std::set<std::string> shown;
+  for (const auto& s : samples)
+    if (s.shape) shown.insert(s.sample.expression);
+  for (const auto& e : options.expressions) {
+    if (e == "neutral")
+      throw InvalidArgument(
+          "refine lids: 'neutral' cannot be refined: the other expressions' lids "
+          "are placed from it");
+    if (shown.count(e)) continue;
+    std::string listed;
+    for (const auto& x : shown)
+      if (x != "neutral") listed += (listed.empty() ? "" : ", ") + x;
+    throw InvalidArgument("refine lids: no usable photo shows '" + e +
+                          "' (the sets show: " + (listed.empty() ? "no expression" : listed) + ")");
+  }
+}
+
 std::vector<LidFit> refine_lids(const shape::Scheme& scheme, std::vector<LoadedSample>& samples,
                                 const LidRefinementOptions& options, int threads) {
   options.validate();

@@ -50,6 +50,13 @@ check "learn refuses groups onto an annotation" 2 "refusing to overwrite" -- "$t
   --set "$work/set" --out "$work/t0.yml" --groups "${first%.png}.pts"
 [ ! -e "$work/t0.yml" ] && ok || fail "a refused run still wrote the table"
 check "learn bad rule" 2 "learning rule: unknown value 'median'" -- "$tools/mien-fap-learn" --set "$work/set" --rule median --out "$work/t.yml"
+check "learn refuses lids of an expression the set lacks" 2 "no usable photo shows 'wink' (the sets show: happy)" -- \
+  "$tools/mien-fap-learn" --set "$work/set" --refine-lids wink --out "$work/t_lids.yml"
+[ ! -e "$work/t_lids.yml" ] && ok || fail "a refused --refine-lids run still wrote the table"
+check "learn with the smiles' lids from the photos" 0 "lids from the photos, happy, left_eye: 3 photos" -- \
+  "$tools/mien-fap-learn" --set "$work/set" --refine-lids smiling --out "$work/t_lids.yml" \
+  --report "$work/t_lids.json"
+grep -q '"upper_closed"' "$work/t_lids.json" && ok || fail "the report has no lid fits"
 check "learn the small set" 0 "Table 1" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/t.yml" --sources
 grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 subjects"
 grep -qF "smiling/a.png" "$work/out.txt" && ok || fail "learn --sources lists the images"

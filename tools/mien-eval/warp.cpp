@@ -476,6 +476,7 @@ int eval_warp(int argc, char** argv) {
     std::vector<LabelledShape> learn_from;
     const auto lids = learn_group.lid_refinement();
     if (learn && !lids.expressions.empty()) {
+      mien::fap::check_lid_expressions(samples, lids);
       auto refined = samples;
       const auto fits = mien::fap::refine_lids(scheme, refined, lids, options.threads);
       for (const auto& s : refined)

@@ -300,6 +300,7 @@ int main(int argc, char** argv) {
     const auto lid_options = learn.lid_refinement();
     std::vector<mien::fap::LidFit> lids;
     if (!lid_options.expressions.empty()) {
+      mien::fap::check_lid_expressions(samples, lid_options);
       lids = mien::fap::refine_lids(scheme, samples, lid_options, tool.common().threads);
       print_lids(lids);
     }

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "mien/core/error.hpp"
 #include "mien/fap/lid_refinement.hpp"
 #include "mien/fap/mesh.hpp"
 #include "mien/fap/warp.hpp"
@@ -114,6 +115,23 @@ TEST(LidRefinement, OnlyTheChosenExpressionsOfSubjectsWithANeutralChange) {
   p.samples[0].sample.subject = "b";
   EXPECT_TRUE(refine_lids(test::ibug68(), p.samples, o, 1).empty());
   EXPECT_EQ((p.samples[1].shape->points() - given.points()).norm(), 0.0);
+}
+
+TEST(LidRefinement, NamesAnExpressionTheSetsDoNotShow) {
+  Pair p = winking_pair(test::temp_dir("lids_names"), 0.6);
+  LidRefinementOptions o;
+  o.expressions = {"wink"};
+  EXPECT_NO_THROW(check_lid_expressions(p.samples, o));
+  o.expressions = {"wink", "winkk"};
+  try {
+    check_lid_expressions(p.samples, o);
+    ADD_FAILURE() << "a misspelt expression was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("'winkk' (the sets show: wink)"), std::string::npos)
+        << e.what();
+  }
+  o.expressions = {"neutral"};
+  EXPECT_THROW(check_lid_expressions(p.samples, o), InvalidArgument);
 }
 
 TEST(LidRefinement, RefusesAGridOutsideItsRange) {

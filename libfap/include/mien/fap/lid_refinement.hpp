@@ -44,4 +44,10 @@ struct LidFit {
 std::vector<LidFit> refine_lids(const shape::Scheme& scheme, std::vector<LoadedSample>& samples,
                                 const LidRefinementOptions& options, int threads);
 
+// Throws InvalidArgument naming each of `options.expressions` that no usable sample shows (a
+// misspelt name would otherwise leave every lid as given without a word), and "neutral", whose
+// lids are what the others are measured from.
+void check_lid_expressions(const std::vector<LoadedSample>& samples,
+                           const LidRefinementOptions& options);
+
 }  // namespace mien::fap
