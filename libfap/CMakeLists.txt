@@ -1,6 +1,7 @@
 add_library(mien_fap
   src/evaluation.cpp
   src/expression_set.cpp
+  src/eye_skin.cpp
   src/face_frame.cpp
   src/fap_table.cpp
   src/fap_learn.cpp

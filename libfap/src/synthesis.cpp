@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mien/core/error.hpp"
+#include "mien/fap/eye_skin.hpp"
 #include "mien/fap/eyelids.hpp"
 #include "mien/fap/texture_apply.hpp"
 #include "mien/fap/warp.hpp"
@@ -45,13 +46,16 @@ Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const sha
             .size());
   };
   s.mesh = build_mesh(s.neutral, image, options.mesh, &target_fixed);
+  s.topology = target_fixed;
   // A closing eye is meshed on its open shape where the closed one's mesh cuts across the lids
   // or folds more (eyelids.hpp).
   const shape::Shape open_eyes = meshing_shape(scheme, s.neutral, target_fixed);
   if (open_eyes.points() != target_fixed.points()) {
     Mesh other = build_mesh(s.neutral, image, options.mesh, &open_eyes);
-    if (!keeps_eye_contours(s.mesh, scheme) || folds(other) < folds(s.mesh))
+    if (!keeps_eye_contours(s.mesh, scheme) || folds(other) < folds(s.mesh)) {
       s.mesh = std::move(other);
+      s.topology = open_eyes;
+    }
   }
   const Mesh& mesh = s.mesh;
   const std::vector<char> ignore = ignored(mesh);
@@ -76,11 +80,38 @@ Synthesis plan_expression(cv::Size image, const shape::Scheme& scheme, const sha
   return s;
 }
 
+namespace {
+
+// The landmarks' mesh with the eye-skin points added (eye_skin.hpp), triangulated on the
+// expression with its closing eyes open (as eyelids.hpp meshes them), and the vertices it warps
+// to; false where the scheme has no such points or the finer mesh would fold a triangle the
+// landmarks' mesh keeps.
+bool eye_skin_mesh(cv::Size image, const shape::Scheme& scheme, const Synthesis& s,
+                   const SynthesisOptions& options, Mesh& mesh, std::vector<cv::Point2d>& to) {
+  const std::vector<cv::Point2d> extra = eye_skin_points(scheme, s.neutral);
+  if (extra.empty()) return false;
+  const shape::Shape open = meshing_shape(scheme, s.neutral, s.topology);
+  const shape::Shape topology = with_points(open, move_eye_skin(scheme, s.neutral, open));
+  mesh = build_mesh(with_points(s.neutral, extra), image, options.mesh, &topology);
+  to = moved_vertices(mesh, with_points(s.shape, move_eye_skin(scheme, s.neutral, s.shape)));
+  std::vector<char> ignore;
+  if (options.fill_mouth)
+    for (const auto& c : scheme.contours)
+      if (c.name == "inner_lips") ignore = triangles_within(mesh, c.points);
+  return folded_triangles(mesh, to, ignore.empty() ? nullptr : &ignore).empty();
+}
+
+}  // namespace
+
 Synthesis synthesise_expression(const cv::Mat& photo, const shape::Scheme& scheme,
                                 const shape::Shape& neutral, const shape::Shape& target,
                                 const SynthesisOptions& options, const TextureRequest* texture) {
   Synthesis s = plan_expression(photo.size(), scheme, neutral, target, options);
-  WarpResult w = warp_piecewise_affine(photo, s.mesh, moved_vertices(s.mesh, s.shape));
+  Mesh fine;
+  std::vector<cv::Point2d> fine_to;
+  s.eye_skin = options.eye_skin && eye_skin_mesh(photo.size(), scheme, s, options, fine, fine_to);
+  WarpResult w = s.eye_skin ? warp_piecewise_affine(photo, fine, fine_to)
+                            : warp_piecewise_affine(photo, s.mesh, moved_vertices(s.mesh, s.shape));
   s.moved_triangles = w.moved_triangles;
   s.image = std::move(w.image);
   if (texture) s.ratio_pixels = apply_ratio_image(s.image, s.mesh, s.shape, *texture);

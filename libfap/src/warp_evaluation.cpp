@@ -220,6 +220,7 @@ std::vector<ScoredCase> evaluate_warps(const shape::Scheme& scheme,
                                        photos, options);
   SynthesisOptions synthesis;
   synthesis.fill_mouth = options.texture != TextureMode::kNone;
+  synthesis.eye_skin = options.eye_skin;
   parallel_for_progress(
       int(scored.size()), resolve_threads(options.threads), "warping", progress, [&](int i, int) {
         ScoredCase& s = scored[i];

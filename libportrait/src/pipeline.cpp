@@ -60,8 +60,9 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
     if (options_.texture == fap::TextureMode::kNone) synthesis.fill_mouth = false;
     const auto s =
         fap::synthesise_expression(photo, table_.scheme, neutral, target, synthesis, &texture);
-    Frame f{e,      s.image, cv::Mat(), s.shape, s.folded, fap::limited_points(s), s.ratio_pixels,
-            s.mouth};
+    Frame f{
+        e,       s.image,   cv::Mat(), s.shape, s.folded, fap::limited_points(s), s.ratio_pixels,
+        s.mouth, s.eye_skin};
     if (!f.limited.empty()) {
       std::ostringstream w;
       w << "mesh: " << e << ": " << s.folded << " triangle(s) would fold over; " << f.limited.size()

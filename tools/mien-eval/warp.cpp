@@ -401,7 +401,7 @@ int eval_warp(int argc, char** argv) {
   std::string layout = to_string(SetLayout::kAuto), pattern, model_path = cli::default_asm_model(),
               scheme_name = mien::shape::kDefaultScheme, fap_path, out, shard_text;
   std::vector<std::string> merge;
-  bool learn = false;
+  bool learn = false, plain_mesh = false;
   int sheet_rows = 4;
   std::string texture = mien::fap::to_string(WarpEvaluationOptions().texture);
   cli::MuOptionGroup mu;
@@ -420,6 +420,9 @@ int eval_warp(int argc, char** argv) {
       "leave one subject out: learn on the others, synthesise the held-out subject")(
       "sheet-rows", cli::defaulted(&sheet_rows),
       "(subject, expression) rows in the contact sheet, one column per mu")(
+      "plain-mesh", po::bool_switch(&plain_mesh),
+      "warp through the landmarks' mesh alone, without the finer mesh around the eyes (as "
+      "mien-portrait --plain-mesh)")(
       "texture", cli::defaulted(&texture),
       ("learned textures to apply: " + mien::enum_choices(mien::fap::kTextureModeNames) +
        " (none: the paper's geometry-only warp; --learn learns them without the held-out subject)")
@@ -453,6 +456,7 @@ int eval_warp(int argc, char** argv) {
     options.texture_learning = texture_group.resolve();
     options.threads = tool.common().threads;
     options.texture = mien::fap::texture_mode_from_string(texture);
+    options.eye_skin = !plain_mesh;
     if (!shard_text.empty())
       options.holds_subject = [shard](const std::string& subject) { return shard.holds(subject); };
     FapTable table;

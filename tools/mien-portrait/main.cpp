@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
                    expressions, texture = mien::fap::to_string(defaults.texture),
                    shard_text = "1/1";
   for (const auto& e : defaults.expressions) expressions += (expressions.empty() ? "" : ",") + e;
-  bool no_stylize = false;
+  bool no_stylize = false, plain_mesh = false;
   RunExtras extras;
   Figure& figure = extras.figure;
   cli::MuOptionGroup mu;
@@ -194,6 +194,9 @@ int main(int argc, char** argv) {
       "expressions,e", cli::defaulted(&expressions),
       "comma-separated expressions to make (names as in the table: happy, sad, ...)")(
       "no-stylize", po::bool_switch(&no_stylize), "expression photos only, no portraits")(
+      "plain-mesh", po::bool_switch(&plain_mesh),
+      "warp through the landmarks' mesh alone, without the finer mesh around the eyes (the "
+      "paper's mesh; its lids bend at their landmarks)")(
       "texture", cli::defaulted(&texture),
       ("the table's learned textures to apply: " +
        mien::enum_choices(mien::fap::kTextureModeNames) + " (none: the paper's geometry-only warp)")
@@ -229,6 +232,7 @@ int main(int argc, char** argv) {
     PipelineOptions options =
         pipeline_options(mus.front(), !no_stylize, portrait, expressions, tool.common().threads);
     options.texture = mien::fap::texture_mode_from_string(texture);
+    options.synthesis.eye_skin = !plain_mesh;
     mien::fap::FapTable table;
     mien::shape::AsmModel model;
     load_models(fap_path, model_path, pts.empty(), options, table, model);

@@ -59,6 +59,7 @@ std::string report_json(const RunFacts& facts, const PipelineResult& r, const Pi
                                   {"least_x", o.mu.mu_x * least},
                                   {"least_y", o.mu.mu_y * least}}},
                                 {"ratio_image_pixels", f.ratio_pixels},
+                                {"eye_skin", f.eye_skin},
                                 {"mouth",
                                  {{"filled", f.mouth.applied},
                                   {"learned_interior", f.mouth.learned},

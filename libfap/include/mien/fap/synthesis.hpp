@@ -31,15 +31,21 @@ struct SynthesisOptions {
   // Shade an opened mouth (mouth.hpp). The triangles inside the inner lips are then shaded over,
   // so their folds neither count nor limit the move.
   bool fill_mouth = true;
+  // Warp through a finer mesh around the eyes (eye_skin.hpp): the lids and their creases bend
+  // smoothly instead of at the lid landmarks. Where that finer mesh would fold, the landmarks'
+  // mesh warps. false: the landmarks' mesh everywhere.
+  bool eye_skin = true;
 };
 
 struct Synthesis {
   cv::Mat image;
-  shape::Shape neutral;  // the neutral landmarks meshed (crossed inner lips made to meet)
-  shape::Shape shape;    // the expression landmarks used (after any fold-over limit)
-  Mesh mesh;             // triangulated on the requested expression shape (the paper's S_i)
-  int folded = 0;        // triangles the requested shape folds
-  double step = 1.0;     // the smallest fraction of its requested move that any point made
+  shape::Shape neutral;   // the neutral landmarks meshed (crossed inner lips made to meet)
+  shape::Shape shape;     // the expression landmarks used (after any fold-over limit)
+  Mesh mesh;              // triangulated on the requested expression shape (the paper's S_i)
+  shape::Shape topology;  // the shape `mesh` was triangulated on (the expression, its eyes open)
+  bool eye_skin = false;  // the photo was warped through the finer mesh around the eyes
+  int folded = 0;         // triangles the requested shape folds
+  double step = 1.0;      // the smallest fraction of its requested move that any point made
   // Per landmark, the fraction of its requested move it made (< 1: held back by the fold limit).
   std::vector<double> fraction;
   int moved_triangles = 0;

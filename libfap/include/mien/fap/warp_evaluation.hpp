@@ -64,6 +64,7 @@ struct WarpEvaluationOptions {
   // with the landmarks: in leave-one-subject-out they are learned without the subject's photos.
   TextureMode texture = TextureMode::kAll;
   TextureLearnOptions texture_learning;
+  bool eye_skin = true;  // the finer mesh around the eyes (SynthesisOptions::eye_skin)
   std::vector<ApplyOptions> mu = {ApplyOptions{}};
   int threads = 0;  // 0: all cores
   // Which held-out subjects to warp and score (null: all): a part of a sharded run. The others

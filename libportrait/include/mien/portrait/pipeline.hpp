@@ -49,6 +49,7 @@ struct Frame {
   std::vector<std::pair<int, double>> limited;  // points the fold limit held back, fraction made
   int ratio_pixels = 0;                         // pixels the expression's ratio image changed
   fap::MouthFill mouth;                         // what the opened-mouth fill did
+  bool eye_skin = false;  // warped through the finer mesh around the eyes (eye_skin.hpp)
 };
 
 struct PipelineResult {
