@@ -96,6 +96,11 @@ check "eval warp needs --fap or --learn" 2 "exactly one of --fap and --learn" --
 check "eval warp --learn" 0 "happy" -- "$tools/mien-eval" warp --set "$work/set" --learn --mu 1,2 --out "$work/ew" -q
 for f in report.json cases.csv summary.csv sheet.png; do [ -s "$work/ew/$f" ] && ok || fail "eval warp: no $f"; done
 [ "$(grep -c '^happy,' "$work/ew/summary.csv")" = 2 ] && ok || fail "eval warp: summary should have a row per mu"
+check "eval warp --refine-lids without --learn" 2 "it needs --learn" -- "$tools/mien-eval" warp \
+  --set "$work/set" --fap "$work/t.yml" --refine-lids smiling --out "$work/ew3"
+check "eval warp --learn with lids from the photos, plain mesh" 0 "lids re-placed from the photos on 3 faces" -- \
+  "$tools/mien-eval" warp --set "$work/set" --learn --refine-lids smiling --plain-mesh --out "$work/ew4"
+grep -q "left_eye_mad_ratio" "$work/ew4/summary.csv" && ok || fail "eval warp: no per-eye figures"
 check "eval warp bad mu" 2 "'x' is not a number" -- "$tools/mien-eval" warp --set "$work/set" --learn --mu 1,x --out "$work/ew2"
 
 # mien-stylize

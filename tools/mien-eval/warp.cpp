@@ -479,6 +479,8 @@ int eval_warp(int argc, char** argv) {
     // landmarks as given.
     std::vector<LabelledShape> learn_from;
     const auto lids = learn_group.lid_refinement();
+    if (!learn && !lids.expressions.empty())
+      throw cli::UsageError("--refine-lids changes what the tables learn: it needs --learn");
     if (learn && !lids.expressions.empty()) {
       mien::fap::check_lid_expressions(samples, lids);
       auto refined = samples;
