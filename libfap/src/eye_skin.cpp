@@ -76,22 +76,16 @@ Eigen::Vector2d smooth_at(const std::vector<double>& u, const std::vector<Eigen:
   return out;
 }
 
-// The brow's displacement at `x` (linear between its points sorted by x, constant beyond).
-Eigen::Vector2d brow_move_at(const Shape& neutral, const Shape& moved, const shape::Contour& brow,
-                             double x) {
-  std::vector<std::pair<double, Eigen::Vector2d>> p;
-  for (int i : brow.points)
-    p.push_back(
-        {neutral.x(i), Eigen::Vector2d(moved.x(i) - neutral.x(i), moved.y(i) - neutral.y(i))});
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (x <= p.front().first) return p.front().second;
-  for (size_t k = 1; k < p.size(); ++k)
-    if (x <= p[k].first) {
-      const double span = p[k].first - p[k - 1].first;
-      const double t = span > 1e-12 ? (x - p[k - 1].first) / span : 0.0;
-      return (1 - t) * p[k - 1].second + t * p[k].second;
-    }
-  return p.back().second;
+// The brow's points sorted by x on `neutral`: their x and their moves to `moved` (zero without).
+void brow_knots(const Shape& neutral, const Shape* moved, const shape::Contour& brow,
+                std::vector<double>& x, std::vector<Eigen::Vector2d>& d) {
+  std::vector<int> order = brow.points;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return neutral.x(a) < neutral.x(b); });
+  for (int i : order) {
+    x.push_back(neutral.x(i));
+    d.push_back(moved ? Eigen::Vector2d(moved->x(i) - neutral.x(i), moved->y(i) - neutral.y(i))
+                      : Eigen::Vector2d(0, 0));
+  }
 }
 
 // The moved upper-lid midpoints kept kLidGap above the moved lower lid (its landmarks and
@@ -182,13 +176,22 @@ bool eye_points(const Shape& neutral, const Shape* moved, const EyeAndBrow& e,
   if (moved) keep_above_lower_lid(f, *moved, lower, lower_mids, upper_mids);
   for (const LidPoint& l : upper_mids) out.emplace_back(l.p.x() + l.d.x(), l.p.y() + l.d.y());
   for (const LidPoint& l : lower_mids) out.emplace_back(l.p.x() + l.d.x(), l.p.y() + l.d.y());
+  // The brow bends smoothly too: its moves along x as the lids' along the eye.
+  std::vector<double> bx;
+  std::vector<Eigen::Vector2d> bd;
+  brow_knots(neutral, moved, *e.brow, bx, bd);
   for (const LidPoint& l : upper_inner) {
     const Eigen::Vector2d skin(l.p.x(),
                                l.p.y() + 0.5 * (brow_y(neutral, *e.brow, l.p.x()) - l.p.y()));
-    const Eigen::Vector2d brow =
-        moved ? brow_move_at(neutral, *moved, *e.brow, l.p.x()) : Eigen::Vector2d(0, 0);
-    const Eigen::Vector2d d = 0.5 * (l.d + brow);
+    const Eigen::Vector2d d = 0.5 * (l.d + smooth_at(bx, bd, l.p.x()));
     out.emplace_back(skin.x() + d.x(), skin.y() + d.y());
+  }
+  std::vector<int> brow = e.brow->points;
+  std::sort(brow.begin(), brow.end(), [&](int a, int b) { return neutral.x(a) < neutral.x(b); });
+  for (size_t k = 0; k + 1 < brow.size(); ++k) {
+    const Eigen::Vector2d mid = 0.5 * (at(brow[k]) + at(brow[k + 1]));
+    const Eigen::Vector2d d = smooth_at(bx, bd, mid.x());
+    out.emplace_back(mid.x() + d.x(), mid.y() + d.y());
   }
   return true;
 }

@@ -36,10 +36,11 @@ double line_row(const cv::Mat& grey, int x) {
 TEST(EyeSkin, PointsBetweenTheLidsAndTheBrowsThatFollowAnAffineMoveExactly) {
   const shape::Shape n = test::face68();
   const auto points = eye_skin_points(test::ibug68(), n);
-  ASSERT_EQ(points.size(), 22u);  // per eye: 3 on each lid, 5 in the upper lid's skin
+  // Per eye: 3 on each lid, 5 in the upper lid's skin, 4 on the brow.
+  ASSERT_EQ(points.size(), 30u);
   for (size_t k = 0; k < points.size(); ++k) {
-    const bool right = k < 11;
-    EXPECT_NEAR(points[k].x, right ? 168.0 : 232.0, 12.0 + 1e-9) << k;
+    const bool right = k < 15;
+    EXPECT_NEAR(points[k].x, right ? 168.0 : 232.0, k % 15 < 11 ? 12.0 + 1e-9 : 25.0) << k;
     EXPECT_GE(points[k].y, 156.0) << k;  // below the brows' top
     EXPECT_LE(points[k].y, 180.0) << k;  // above the lower lids' bottom
   }
@@ -63,6 +64,7 @@ TEST(EyeSkin, PointsBetweenTheLidsAndTheBrowsThatFollowAnAffineMoveExactly) {
     EXPECT_LT(closing[k].y - points[k].y, 3.0) << k;
   }
   for (int k : {0, 1, 2}) EXPECT_GT(closing[k].y - points[k].y, 2.5) << k;  // the lid itself
+  for (int k : {11, 12, 13, 14}) EXPECT_EQ(closing[k], points[k]) << k;     // the brow stays
   // A scheme without eyes has none.
   shape::Scheme no_eyes = test::ibug68();
   no_eyes.contours.clear();
