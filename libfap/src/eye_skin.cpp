@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "lip_contours.hpp"
 #include "mien/fap/eyelids.hpp"
