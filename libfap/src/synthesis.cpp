@@ -84,8 +84,8 @@ namespace {
 
 // The landmarks' mesh with the eye-skin points added (eye_skin.hpp), triangulated on the
 // expression with its closing eyes open (as eyelids.hpp meshes them), and the vertices it warps
-// to; false where the scheme has no such points or the finer mesh would fold a triangle the
-// landmarks' mesh keeps.
+// to; false where the scheme has no such points or the finer mesh would fold any triangle (the
+// fold limit has already made the landmarks' mesh keep all of its own).
 bool eye_skin_mesh(cv::Size image, const shape::Scheme& scheme, const Synthesis& s,
                    const SynthesisOptions& options, Mesh& mesh, std::vector<cv::Point2d>& to) {
   const std::vector<cv::Point2d> extra = eye_skin_points(scheme, s.neutral);
