@@ -269,13 +269,15 @@ PYBIND11_MODULE(mien, m) {
   m.def(
       "synthesise",
       [](const ImageArray& photo, const PointArray& neutral, const std::string& expression,
-         const std::optional<fap::FapTable>& table, double mu, const std::string& texture) {
+         const std::optional<fap::FapTable>& table, double mu, const std::string& texture,
+         bool plain_mesh) {
         const fap::FapTable t = table ? *table : fap::load_fap_table(shipped("fap_default.yml"));
         portrait::PipelineOptions o;
         o.expressions = {fap::normalise_expression(expression)};
         o.mu.mu_x = o.mu.mu_y = mu;
         o.texture = fap::texture_mode_from_string(texture);
         o.stylize = false;
+        o.synthesis.eye_skin = !plain_mesh;
         portrait::Pipeline pipeline(t, nullptr, o);
         const cv::Mat bgr = to_mat(photo);
         if (bgr.channels() != 3) throw InvalidArgument("synthesise needs an H x W x 3 BGR photo");
@@ -289,10 +291,11 @@ PYBIND11_MODULE(mien, m) {
         return py::make_tuple(to_array(f.photo), to_points(f.shape));
       },
       py::arg("photo"), py::arg("neutral"), py::arg("expression"), py::arg("table") = py::none(),
-      py::arg("mu") = 1.0, py::arg("texture") = "all",
+      py::arg("mu") = 1.0, py::arg("texture") = "all", py::arg("plain_mesh") = false,
       "the expression photo as mien-portrait makes it (eq 8-11, the fold limit, the learned ratio "
-      "image and mouth interior; texture: all, ratio, mouth or none) and its landmarks, from the "
-      "neutral photo and its landmarks (default table: the shipped fap_default.yml)");
+      "image and mouth interior; texture: all, ratio, mouth or none; plain_mesh: the landmarks' "
+      "mesh alone, without the finer one around the eyes, as --plain-mesh) and its landmarks, from "
+      "the neutral photo and its landmarks (default table: the shipped fap_default.yml)");
   m.def(
       "stylize",
       [](const ImageArray& image, const std::string& style) {

@@ -94,6 +94,18 @@ def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options
     x1, y1 = mouth.max(axis=0).astype(int)
     luma = lambda im: im[y0:y1, x0:x1].astype(float).mean()
     assert luma(happy) > luma(geometry) + 5
+    # The finer mesh around the eyes changes the closing lids, not the landmarks.
+    sleepy, sleepy_points = mien.synthesise(photo, neutral, "sleepy")
+    plain, plain_points = mien.synthesise(photo, neutral, "sleepy", plain_mesh=True)
+    np.testing.assert_array_equal(sleepy_points, plain_points)
+    eyes = sleepy_points[36:48]
+    ex0, ey0 = eyes.min(axis=0).astype(int) - 10
+    ex1, ey1 = eyes.max(axis=0).astype(int) + 10
+    assert np.abs(sleepy[ey0:ey1, ex0:ex1].astype(int) - plain[ey0:ey1, ex0:ex1]).max() > 0
+    # Below the eyes the two meshes' triangles differ a little (Delaunay over other points), the
+    # moves alike: at most a few grey levels on a few pixels.
+    below = np.abs(sleepy[ey1 + 40:].astype(int) - plain[ey1 + 40:])
+    assert below.max() <= 3 and (below > 0).mean() < 0.001, (below.max(), (below > 0).mean())
     with pytest.raises(ValueError, match="texture mode"):
         mien.synthesise(photo, neutral, "happy", texture="paint")
     with pytest.raises(ValueError, match="outside the photo"):
