@@ -1,6 +1,5 @@
 #include "option_groups.hpp"
 
-#include <algorithm>
 #include <sstream>
 
 #include "cli.hpp"
@@ -136,13 +135,7 @@ void add_learn_options(po::options_description& desc, LearnOptionGroup& g,
 
 fap::LidRefinementOptions LearnOptionGroup::lid_refinement() const {
   fap::LidRefinementOptions o;
-  std::string item;
-  for (size_t start = 0; start <= refine_lids.size();) {
-    const size_t comma = std::min(refine_lids.find(',', start), refine_lids.size());
-    item = refine_lids.substr(start, comma - start);
-    if (!item.empty()) o.expressions.push_back(fap::normalise_expression(item));
-    start = comma + 1;
-  }
+  o.expressions = expression_list(refine_lids);
   o.validate();
   return o;
 }
