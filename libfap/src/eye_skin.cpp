@@ -29,21 +29,6 @@ std::vector<EyeAndBrow> eyes_and_brows(const shape::Scheme& scheme) {
   return out;
 }
 
-// The brow's y at `x` on `s` (linear between its points sorted by x, constant beyond its ends).
-double brow_y(const Shape& s, const shape::Contour& brow, double x) {
-  std::vector<Eigen::Vector2d> p;
-  for (int i : brow.points) p.emplace_back(s.x(i), s.y(i));
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
-  if (x <= p.front().x()) return p.front().y();
-  for (size_t k = 1; k < p.size(); ++k)
-    if (x <= p[k].x()) {
-      const double span = p[k].x() - p[k - 1].x();
-      const double t = span > 1e-12 ? (x - p[k - 1].x()) / span : 0.0;
-      return p[k - 1].y() + t * (p[k].y() - p[k - 1].y());
-    }
-  return p.back().y();
-}
-
 // A displacement known at increasing knots u_k, at `at`: per component the monotone cubic
 // Hermite curve (Fritsch and Carlson 1980), constant beyond the ends. Through the knots with no
 // corner at them, which a piecewise-linear warp has along a lid, and never beyond its neighbours'
@@ -75,18 +60,6 @@ Eigen::Vector2d smooth_at(const std::vector<double>& u, const std::vector<Eigen:
     out[c] = (2 * t3 - 3 * t2 + 1) * d[k][c] + (t3 - 2 * t2 + t) * h * tangent(k, c) +
              (-2 * t3 + 3 * t2) * d[k + 1][c] + (t3 - t2) * h * tangent(k + 1, c);
   return out;
-}
-
-// The brow's points sorted by x on `neutral`: their x and their moves to `moved` (zero without).
-void brow_knots(const Shape& neutral, const Shape* moved, const shape::Contour& brow,
-                std::vector<double>& x, std::vector<Eigen::Vector2d>& d) {
-  std::vector<int> order = brow.points;
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return neutral.x(a) < neutral.x(b); });
-  for (int i : order) {
-    x.push_back(neutral.x(i));
-    d.push_back(moved ? Eigen::Vector2d(moved->x(i) - neutral.x(i), moved->y(i) - neutral.y(i))
-                      : Eigen::Vector2d(0, 0));
-  }
 }
 
 // The moved upper-lid midpoints kept kLidGap above the moved lower lid (its landmarks and
@@ -177,18 +150,24 @@ bool eye_points(const Shape& neutral, const Shape* moved, const EyeAndBrow& e,
   if (moved) keep_above_lower_lid(f, *moved, lower, lower_mids, upper_mids);
   for (const LidPoint& l : upper_mids) out.emplace_back(l.p.x() + l.d.x(), l.p.y() + l.d.y());
   for (const LidPoint& l : lower_mids) out.emplace_back(l.p.x() + l.d.x(), l.p.y() + l.d.y());
-  // The brow bends smoothly too: its moves along x as the lids' along the eye.
+  // The brow's points sorted by x: its line (x, y) on the neutral, linear between them and
+  // constant beyond its ends, and its moves, which bend smoothly along x as the lids' along the
+  // eye.
+  std::vector<int> brow = e.brow->points;
+  std::sort(brow.begin(), brow.end(), [&](int a, int b) { return neutral.x(a) < neutral.x(b); });
+  std::vector<Eigen::Vector2d> brow_line, bd;
   std::vector<double> bx;
-  std::vector<Eigen::Vector2d> bd;
-  brow_knots(neutral, moved, *e.brow, bx, bd);
+  for (int i : brow) {
+    brow_line.push_back(at(i));
+    bx.push_back(neutral.x(i));
+    bd.push_back(moved ? move(i) : Eigen::Vector2d(0, 0));
+  }
   for (const LidPoint& l : upper_inner) {
-    const Eigen::Vector2d skin(l.p.x(),
-                               l.p.y() + 0.5 * (brow_y(neutral, *e.brow, l.p.x()) - l.p.y()));
+    const double brow_y = ContourFrame::v_at(brow_line, l.p.x());
+    const Eigen::Vector2d skin(l.p.x(), l.p.y() + 0.5 * (brow_y - l.p.y()));
     const Eigen::Vector2d d = 0.5 * (l.d + smooth_at(bx, bd, l.p.x()));
     out.emplace_back(skin.x() + d.x(), skin.y() + d.y());
   }
-  std::vector<int> brow = e.brow->points;
-  std::sort(brow.begin(), brow.end(), [&](int a, int b) { return neutral.x(a) < neutral.x(b); });
   for (size_t k = 0; k + 1 < brow.size(); ++k) {
     const Eigen::Vector2d mid = 0.5 * (at(brow[k]) + at(brow[k + 1]));
     const Eigen::Vector2d d = smooth_at(bx, bd, mid.x());
