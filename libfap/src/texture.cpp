@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "mien/core/error.hpp"
 
@@ -20,18 +21,29 @@ const ExpressionTexture* TextureModel::find(const std::string& name) const {
   return nullptr;
 }
 
-double face_luma(const cv::Mat& photo, const shape::Shape& face) {
-  if (photo.empty() || face.empty()) throw InvalidArgument("face_luma: empty photo or face");
+namespace {
+
+// The mean colour of `photo` over the convex hull of `face` (what face_luma takes the luma of).
+cv::Scalar face_colour(const cv::Mat& photo, const shape::Shape& face, const char* who) {
+  if (photo.empty() || face.empty())
+    throw InvalidArgument(std::string(who) + ": empty photo or face");
   std::vector<cv::Point> pts, hull;
   for (int i = 0; i < face.size(); ++i)
     pts.emplace_back(int(std::clamp(face.x(i), -1e6, 1e6)), int(std::clamp(face.y(i), -1e6, 1e6)));
   cv::convexHull(pts, hull);
   const cv::Rect box = cv::boundingRect(hull) & cv::Rect(0, 0, photo.cols, photo.rows);
-  if (box.area() == 0) throw InvalidArgument("face_luma: the face lies outside the photo");
+  if (box.area() == 0)
+    throw InvalidArgument(std::string(who) + ": the face lies outside the photo");
   cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
   for (auto& p : hull) p -= box.tl();
   cv::fillConvexPoly(mask, hull, cv::Scalar(255));
-  const cv::Scalar m = cv::mean(photo(box), mask);
+  return cv::mean(photo(box), mask);
+}
+
+}  // namespace
+
+double face_luma(const cv::Mat& photo, const shape::Shape& face) {
+  const cv::Scalar m = face_colour(photo, face, "face_luma");
   return photo.channels() >= 3 ? 0.114 * m[0] + 0.587 * m[1] + 0.299 * m[2] : m[0];
 }
 
@@ -95,16 +107,8 @@ cv::Scalar eye_white_colour(const cv::Mat& photo, const shape::Scheme& scheme,
   std::vector<cv::Point> places;
   eye_pixels(grey_of(photo), scheme, face, "eye_white_colour", values, places);
   if (values.size() < 12) {
-    const double l = face_luma(photo, face);
-    if (photo.channels() < 3) return cv::Scalar(l, l, l);
-    std::vector<cv::Point> pts, hull;
-    for (int i = 0; i < face.size(); ++i)
-      pts.emplace_back(int(std::clamp(face.x(i), -1e6, 1e6)),
-                       int(std::clamp(face.y(i), -1e6, 1e6)));
-    cv::convexHull(pts, hull);
-    cv::Mat mask(photo.size(), CV_8U, cv::Scalar(0));
-    cv::fillConvexPoly(mask, hull, cv::Scalar(255));
-    return cv::mean(photo, mask);
+    const cv::Scalar m = face_colour(photo, face, "eye_white_colour");
+    return photo.channels() < 3 ? cv::Scalar(m[0], m[0], m[0]) : m;
   }
   const uchar threshold = upper_fifth(values);
   cv::Vec3d sum(0, 0, 0);

@@ -166,9 +166,8 @@ PairTexture pair_texture(const FapTable& table, const Canvas& canvas, const Text
       cv::cvtColor(wx.image(canvas.interior), g, cv::COLOR_GRAY2BGR);
       g.convertTo(colour, CV_32FC3);
     }
-    // Relative to the neutral photo's eye whites, channel by channel (InteriorReference).
-    const cv::Scalar white = interior_reference_colour(InteriorReference::kEyeWhiteColour,
-                                                       neutral.photo, table.scheme, neutral.shape);
+    // Relative to the neutral photo's eye whites, channel by channel (kEyeWhiteColour).
+    const cv::Scalar white = eye_white_colour(neutral.photo, table.scheme, neutral.shape);
     cv::divide(
         colour,
         cv::Scalar(std::max(1.0, white[0]), std::max(1.0, white[1]), std::max(1.0, white[2])),
