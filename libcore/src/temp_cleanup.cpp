@@ -26,8 +26,14 @@ struct Slot {
 Slot g_slots[kSlots];
 
 // Removes the files of a folder with system calls only (opendir and readdir may allocate, which a
-// signal handler must not), then the folder. Staging folders hold files, no subfolders.
-void remove_folder_in_handler(const char* path) {
+// signal handler must not), then the folder. Staging folders hold files, no subfolders. The
+// handler may run on any of the process's threads (OpenCV's workers too) while another one
+// writes the next file into the folder: its rmdir then finds it not empty, and the folder was
+// left (seen once in the reliability test, 2026-12-19). So the folder is emptied again until it
+// goes or a bounded number of tries is spent.
+constexpr int kFolderTries = 1000;
+
+bool empty_and_remove_folder(const char* path) {
   const int fd = ::open(path, O_RDONLY | O_DIRECTORY);
   if (fd >= 0) {
     alignas(8) static char buffer[8192];
@@ -45,7 +51,12 @@ void remove_folder_in_handler(const char* path) {
     }
     ::close(fd);
   }
-  ::rmdir(path);
+  return ::rmdir(path) == 0 || errno != ENOTEMPTY;
+}
+
+void remove_folder_in_handler(const char* path) {
+  for (int i = 0; i < kFolderTries && !empty_and_remove_folder(path); ++i) {
+  }
 }
 
 extern "C" void remove_temporaries_and_end(int sig) {

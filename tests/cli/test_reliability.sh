@@ -87,10 +87,18 @@ check "portrait keeps a folder holding a user's file" 2 "holds notes.txt" -- \
   "$tools/mien-portrait" --out "$work/twice" --pts "$base" "$sample"
 [ -s "$work/twice/astronaut/notes.txt" ] && ok || fail "the user's file is gone"
 # A run ended by SIGTERM leaves no temporary file and no half-written folder.
-for i in 1 2 3 4 5 6; do cp "$sample" "$work/batch_$i.png"; done
-timeout -s TERM 1.5 "$tools/mien-portrait" --out "$work/killed" --threads 1 -q "$work"/batch_*.png \
-  >/dev/null 2>&1
-[ $? = 124 ] && ok || fail "the batch of six ended before the signal: the test says nothing"
+# The signal is sent once the first face's folder is in place, so it lands mid-batch however fast
+# the machine is (a fixed delay let an idle machine finish a short batch before it).
+for i in $(seq 1 30); do cp "$sample" "$work/batch_$i.png"; done
+"$tools/mien-portrait" --out "$work/killed" --threads 1 -q "$work"/batch_*.png >/dev/null 2>&1 &
+batch=$!
+for _ in $(seq 1 600); do
+  [ -n "$(ls "$work/killed" 2>/dev/null | grep -v '^\.')" ] && break
+  sleep 0.05
+done
+kill -TERM "$batch" 2>/dev/null
+wait "$batch"
+[ $? = 143 ] && ok || fail "the batch of 30 ended before the signal: the test says nothing"
 [ -z "$(hidden_files "$work/killed")" ] && ok || fail "a killed run left: $(hidden_files "$work/killed")"
 for d in "$work"/killed/*/; do
   [ -d "$d" ] || continue  # none finished before the signal
