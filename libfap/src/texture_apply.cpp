@@ -36,6 +36,7 @@ TextureRequest texture_request(const FapTable& table, const std::string& express
   r.strength = 0.5 * (mu.mu_x + mu.mu_y);
   r.max_darken = table.textures.max_darken;
   r.max_brighten = table.textures.max_brighten;
+  r.ratio_bound = table.textures.ratio_bound;
   r.ratio = (mode == TextureMode::kAll || mode == TextureMode::kRatio) && !t->log_ratio.empty();
   r.interior = (mode == TextureMode::kAll || mode == TextureMode::kMouth) && !t->interior.empty();
   return r;
@@ -61,7 +62,8 @@ int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& exp
       // Bounded as learned: at a large mu the ratio's noise and the lighting of the set it was
       // learned from (white patches under sleepy eyes, dark smears on a winking cheek) would
       // grow without end.
-      const double f = std::exp(std::clamp(r.strength * l[x], -r.max_darken, r.max_brighten));
+      const double f = std::exp(
+          bounded_log_ratio(r.strength * l[x], r.max_darken, r.max_brighten, r.ratio_bound));
       uchar* p = px + x * channels;
       // The ratio is of luma: the luma is scaled and the colour differences kept (the same offset
       // on every channel), so that shading keeps the skin's colour. Scaling every channel alike

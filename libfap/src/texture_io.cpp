@@ -60,6 +60,8 @@ void write_textures(cv::FileStorage& fs, const TextureModel& t) {
                                                                     : "face");
   // Absent in tables written before it: they were learned with TextureModel's defaults.
   fs << "ratio_max_darken" << t.max_darken << "ratio_max_brighten" << t.max_brighten;
+  // Absent in tables written before 2026-12-19: their ratios were clamped.
+  fs << "ratio_bound" << to_string(t.ratio_bound);
   fs << "expressions"
      << "[";
   for (const auto& e : t.expressions) {
@@ -111,6 +113,14 @@ TextureModel read_textures(const cv::FileNode& node, const std::string& path) {
     t.max_brighten = r.real("ratio_max_brighten");
     if (!(t.max_darken >= 0 && t.max_darken <= 3 && t.max_brighten >= 0 && t.max_brighten <= 3))
       throw FormatError(path + ": the ratio bounds must lie in [0, 3]");
+  }
+  t.ratio_bound = RatioBound::kHard;
+  if (!node["ratio_bound"].empty()) {
+    const std::string bound = r.str("ratio_bound");
+    if (bound != "soft" && bound != "hard")
+      throw FormatError(path + ": key 'textures.ratio_bound' must be soft or hard, not '" + bound +
+                        "'");
+    t.ratio_bound = ratio_bound_from_string(bound);
   }
   const cv::FileNode list = r.node("expressions");
   if (!list.isSeq()) throw FormatError(path + ": key 'textures.expressions' must be a list");

@@ -226,7 +226,9 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   cv::erode(covered, coverage, cv::Mat(), cv::Point(-1, -1), int(kFeather / 2));
   coverage.convertTo(coverage, CV_32F, 1.0 / 255);
   cv::GaussianBlur(coverage, coverage, cv::Size(), kFeather / 2);
-  mean = cv::min(cv::max(mean, -options.max_darken), options.max_brighten);
+  mean.forEach<float>([&](float& v, const int*) {
+    v = float(bounded_log_ratio(v, options.max_darken, options.max_brighten, options.ratio_bound));
+  });
   e.log_ratio = mean.mul(canvas.weight).mul(coverage);
   if (e.n_open >= kMinOpenMouths) {
     e.interior_box = canvas.interior;
@@ -284,6 +286,7 @@ void learn_textures(FapTable& table, const std::vector<TexturePhoto>& photos,
   table.textures.frame = texture_frame_for(table, options.scale);
   table.textures.max_darken = options.max_darken;
   table.textures.max_brighten = options.max_brighten;
+  table.textures.ratio_bound = options.ratio_bound;
   table.textures.interior_reference = InteriorReference::kEyeWhiteColour;  // as pair_texture
   const TextureFrame& frame = table.textures.frame;
   for (const auto& e : table.expressions) {

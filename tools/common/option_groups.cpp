@@ -160,11 +160,16 @@ void add_texture_learn_options(po::options_description& desc, TextureLearnOption
       "ratio-darken", defaulted(&g.texture.max_darken),
       (prefix + "the ratio image darkens by at most this log ratio").c_str())(
       "ratio-brighten", defaulted(&g.texture.max_brighten),
-      (prefix + "the ratio image brightens by at most this log ratio").c_str());
+      (prefix + "the ratio image brightens by at most this log ratio").c_str())(
+      "ratio-bound", defaulted(&g.ratio_bound),
+      (prefix + "how the log ratio keeps within those bounds: soft (bent towards them beyond half "
+                "a bound) or hard (clamped, as tables before 2026-12-19)")
+          .c_str());
 }
 
 const fap::TextureLearnOptions& TextureLearnOptionGroup::resolve() {
   texture.interior = fap::interior_rule_from_string(interior);
+  texture.ratio_bound = fap::ratio_bound_from_string(ratio_bound);
   texture.validate();
   return texture;
 }

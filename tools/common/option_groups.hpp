@@ -57,6 +57,7 @@ void add_learn_options(po::options_description& desc, LearnOptionGroup& group,
 struct TextureLearnOptionGroup {
   fap::TextureLearnOptions texture;
   std::string interior = fap::to_string(texture.interior);
+  std::string ratio_bound = fap::to_string(texture.ratio_bound);
   const fap::TextureLearnOptions& resolve();  // parses the names and validates
 };
 void add_texture_learn_options(po::options_description& desc, TextureLearnOptionGroup& group,

@@ -291,6 +291,31 @@ TEST(Texture, AGreyInteriorOnAColourFaceTakesTheLipsHueAndIsNoHole) {
 
 // The cheek's learned log ratio, log 0.9 = -0.105, at mu 3 would be -0.316; it stops at the
 // table's bound (here set to 0.12), while at mu 1 it is inside the bound and applied as learned.
+// The two bounds with known values: hard clamps; soft keeps a value within half a bound,
+// bends one beyond it to b - b^2 / (4 |v|) (continuous with the same slope at b / 2) and stays
+// below the bound, on either side with its own bound.
+TEST(Texture, BoundedLogRatioClampsOrBendsAsAsked) {
+  EXPECT_EQ(bounded_log_ratio(0.05, 0.15, 0.1, RatioBound::kHard), 0.05);
+  EXPECT_EQ(bounded_log_ratio(0.3, 0.15, 0.1, RatioBound::kHard), 0.1);
+  EXPECT_EQ(bounded_log_ratio(-0.3, 0.15, 0.1, RatioBound::kHard), -0.15);
+  EXPECT_EQ(bounded_log_ratio(0.0, 0.15, 0.1, RatioBound::kSoft), 0.0);
+  EXPECT_EQ(bounded_log_ratio(0.05, 0.15, 0.1, RatioBound::kSoft), 0.05);
+  EXPECT_NEAR(bounded_log_ratio(0.1, 0.15, 0.1, RatioBound::kSoft), 0.075, 1e-12);
+  EXPECT_NEAR(bounded_log_ratio(-0.3, 0.15, 0.1, RatioBound::kSoft), -(0.15 - 0.0225 / 1.2), 1e-12);
+  EXPECT_NEAR(bounded_log_ratio(1e6, 0.15, 0.1, RatioBound::kSoft), 0.1, 1e-6);
+  double last = 0;
+  for (double v = 0.001; v < 2; v += 0.001) {  // increasing, below the bound, slope at most 1
+    const double f = bounded_log_ratio(v, 0.15, 0.1, RatioBound::kSoft);
+    EXPECT_GT(f, last);
+    EXPECT_LT(f, 0.1);
+    EXPECT_LE(f - last, 0.001 + 1e-12);
+    last = f;
+  }
+  const double h = 1e-7;  // the slope just past the knee is 1, as before it
+  EXPECT_NEAR((bounded_log_ratio(0.05 + h, 0.15, 0.1, RatioBound::kSoft) - 0.05) / h, 1.0, 1e-5);
+  EXPECT_EQ(bounded_log_ratio(0.2, 0.0, 0.0, RatioBound::kSoft), 0.0);  // a zero bound: no change
+}
+
 TEST(Texture, AtALargeMuTheRatioStaysWithinItsBounds) {
   FapTable table = textured_table();
   table.textures.max_darken = 0.12;
@@ -309,8 +334,16 @@ TEST(Texture, AtALargeMuTheRatioStaysWithinItsBounds) {
         synthesise_expression(photo, test::ibug68(), face, target, plain, &ratio);
     return luma(shaded.image.at<cv::Vec3b>(cheek)) / luma(geometry.image.at<cv::Vec3b>(cheek));
   };
+  table.textures.ratio_bound = RatioBound::kHard;  // the learned 0.9 lies within the bound
   EXPECT_NEAR(darkening(1.0), kCheekFactor, 0.02);
   EXPECT_NEAR(darkening(3.0), std::exp(-0.12), 0.01);
+  // Soft: log 0.9 is beyond half the bound, so it is bent already at mu 1; a larger mu darkens
+  // more, never as far as the bound (one grey level of rounding allowed).
+  table.textures.ratio_bound = RatioBound::kSoft;
+  const double one = darkening(1.0), three = darkening(3.0);
+  EXPECT_GT(one, kCheekFactor);
+  EXPECT_LT(three, one - 0.01);
+  EXPECT_GT(three, std::exp(-0.12) - 1.0 / 120);
 }
 
 TEST(Texture, ARatioOfOnesChangesNothing) {
@@ -382,6 +415,7 @@ TEST(Texture, SurvivesTheTableFileAndRefusesHostileSizes) {
   EXPECT_EQ(back.textures.interior_reference, InteriorReference::kEyeWhiteColour);
   EXPECT_EQ(back.textures.max_darken, table.textures.max_darken);
   EXPECT_EQ(back.textures.max_brighten, table.textures.max_brighten);
+  EXPECT_EQ(back.textures.ratio_bound, RatioBound::kSoft);
 
   const std::string text = file_text(path);
   const std::string hostile =
@@ -404,6 +438,20 @@ TEST(Texture, TablesWithoutAnInteriorReferenceAreRelativeToTheFace) {
   std::ofstream(dir + "/bad.yml") << std::regex_replace(text, key,
                                                         "\n   interior_reference: teeth");
   expect_refused(dir + "/bad.yml", "interior_reference");
+}
+
+// A table written before the ratio_bound key existed was clamped, and is applied so; an unknown
+// bound is refused.
+TEST(Texture, TablesWithoutARatioBoundAreClamped) {
+  const std::string dir = test::temp_dir("texture_bound");
+  save_fap_table(dir + "/table.yml", textured_table());
+  const std::string text = file_text(dir + "/table.yml");
+  const std::regex key("\n   ratio_bound: [a-z]+");
+  ASSERT_TRUE(std::regex_search(text, key));
+  std::ofstream(dir + "/old.yml") << std::regex_replace(text, key, "");
+  EXPECT_EQ(load_fap_table(dir + "/old.yml").textures.ratio_bound, RatioBound::kHard);
+  std::ofstream(dir + "/bad.yml") << std::regex_replace(text, key, "\n   ratio_bound: tanh");
+  expect_refused(dir + "/bad.yml", "ratio_bound");
 }
 
 // The eye whites' luma does not follow the skin: two faces of different skin with the same eye

@@ -63,6 +63,25 @@ struct ExpressionTexture {
 // face as the eye whites do (white teeth from a studio set looked blue-grey on a face lit orange).
 enum class InteriorReference { kFace, kEyeWhites, kEyeWhiteColour };
 
+// How the log ratio is held within [-max_darken, max_brighten] (the tables' key
+// textures.ratio_bound; tables written before 2026-12-19 have none and are read as kHard).
+// kHard clamps; kSoft leaves a value within half a bound b as it is and bends one beyond towards
+// the bound: b - b^2 / (4 |v|), which meets the line with the same slope and nears b without
+// reaching it. Clamped, a mean ratio beyond its bound was a flat plateau whose rim showed on a
+// new face as a blotch with an edge (the sad chin and jaw learned from Yale, at mu 2 and 3).
+enum class RatioBound { kHard, kSoft };
+inline constexpr EnumNames<RatioBound, 2> kRatioBoundNames{
+    {{RatioBound::kSoft, "soft"}, {RatioBound::kHard, "hard"}}};
+MIEN_ENUM_FUNCTIONS(RatioBound, kRatioBoundNames, ratio_bound_from_string, "ratio bound")
+
+inline double bounded_log_ratio(double v, double max_darken, double max_brighten,
+                                RatioBound bound) {
+  const double b = v >= 0 ? max_brighten : max_darken, a = v >= 0 ? v : -v;
+  double kept = a < b ? a : b;
+  if (bound == RatioBound::kSoft && a > 0.5 * b) kept = b - b * b / (4 * a);
+  return v >= 0 ? kept : -kept;
+}
+
 struct TextureModel {
   TextureFrame frame;
   std::vector<ExpressionTexture> expressions;
@@ -71,6 +90,7 @@ struct TextureModel {
   // ratio image at mu 3 darkens and brightens no further than at mu 1 where it reached them.
   // Tables written before the keys textures.ratio_max_darken/_brighten were learned with these.
   double max_darken = 0.15, max_brighten = 0.1;
+  RatioBound ratio_bound = RatioBound::kSoft;
   bool empty() const { return expressions.empty(); }
   const ExpressionTexture* find(const std::string& name) const;  // null when absent
 };

@@ -22,6 +22,7 @@ struct TextureRequest {
   std::vector<cv::Point2d> canonical;            // the canonical expression shape, texture pixels
   double strength = 1.0;                         // the log ratio's factor: mu
   double max_darken = 0.15, max_brighten = 0.1;  // the table's bounds of the applied log ratio
+  RatioBound ratio_bound = RatioBound::kSoft;    // and how they hold it
   bool ratio = false, interior = false;
   InteriorReference interior_reference = InteriorReference::kEyeWhiteColour;
 };
@@ -33,7 +34,7 @@ TextureRequest texture_request(const FapTable& table, const std::string& express
 
 // Multiplies the luma of `warped` (8-bit) inside the face by exp(strength * log ratio), the ratio
 // image warped from the canonical shape onto `expressed` through the mesh's landmark triangles,
-// the exponent bounded to [-max_darken, max_brighten];
+// the exponent bounded to [-max_darken, max_brighten] as the table's ratio_bound says;
 // the colour differences stay (every channel moves by the luma's change). Pixels where the ratio
 // is 1 stay bit for bit. Returns the number of pixels changed.
 int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& expressed,

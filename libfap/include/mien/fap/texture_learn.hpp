@@ -41,6 +41,7 @@ struct TextureLearnOptions {
   // shadow that left the eye sockets under Yale's top light, and on a face lit otherwise it shows
   // as white patches (docs/design-notes.md), so it is bounded tighter.
   double max_darken = 0.15, max_brighten = 0.1;
+  RatioBound ratio_bound = RatioBound::kSoft;  // as the mean is bounded and as it is applied
   // A mouth is open when its inner-lip polygon has at least this share of the outer-lip area.
   double open_mouth = 0.12;
   InteriorRule interior = InteriorRule::kMedoid;
