@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "lip_contours.hpp"
 #include "mien/fap/texture.hpp"
@@ -33,9 +34,11 @@ constexpr double kStretchShare = 0.75;
 // (this share of its band, short of kTeethFraction) shows teeth.
 constexpr double kLightInsideMargin = 20.0;
 constexpr double kSomeTeeth = 0.02;
-// Inner lips enclosing at least this share of the outer lips' area are apart (a closed mouth's
-// inner-lip points placed apart by the ASM enclose about 0.2 of it).
-constexpr double kOpenShareOfLips = 0.4;
+// Inner lips enclosing at least this share of the outer lips' area are apart. On the HELEN
+// validation split's closed mouths (true inner lips meeting) the shipped ASM's inner lips enclose
+// a median 0.07 of it, 0.21 at the 90th percentile; 41 of the 45 faces it fits at 0.3 or more are
+// open (at 0.4, 17 of 19, and most open smiles fall below: 2026-12-22).
+constexpr double kOpenShareOfLips = 0.3;
 // The lip tone is sampled this fraction of the way from the outer lip points to the mouth's
 // centre (3x3 px each): lip even when teeth show.
 constexpr double kLipToneInset = 0.15;
@@ -173,15 +176,41 @@ cv::Scalar neutral_inside_colour(const MouthRegion& m) {
   return cv::mean(m.neutral_mouth, inside);
 }
 
+// Whether a quarter or more of the neutral opening is lighter than the lips (teeth, a lit
+// tongue), not a dark seam between parted lips (whose mean the teeth's gaps also darken).
+bool lighter_quarter_inside(const MouthRegion& m, const cv::Scalar& tone) {
+  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  const int channels = m.neutral_mouth.channels();
+  std::vector<double> lumas;
+  for (int y = 0; y < inside.rows; ++y)
+    for (int x = 0; x < inside.cols; ++x) {
+      if (!inside.at<uchar>(y, x)) continue;
+      const uchar* px = m.neutral_mouth.ptr<uchar>(y) + x * channels;
+      cv::Scalar c;
+      for (int k = 0; k < channels; ++k) c[k] = px[k];
+      lumas.push_back(luma(c, channels));
+    }
+  if (lumas.empty()) return false;
+  const auto q = lumas.begin() + (3 * lumas.size()) / 4;
+  std::nth_element(lumas.begin(), q, lumas.end());
+  return *q > luma(tone, channels);
+}
+
+// Inner lips enclosing kOpenShareOfLips of the mouth are apart whatever is inside: a tongue has
+// the lips' colour (a laughing HELEN face's mouth, 0.6 of its outer-lip area, passed for closed),
+// and warm-lit yellowish teeth come close to it.
+bool lips_apart(double neutral_area, const MouthRegion& m) {
+  return neutral_area >= kOpenNeutralArea &&
+         neutral_area >= kOpenShareOfLips * std::abs(cv::contourArea(m.neutral_lips));
+}
+
 // Open or closed: an inner-lip polygon of some area whose inside looks like the lips is a closed
 // mouth with imprecise inner-lip points (the ASM places them apart on closed mouths too).
 bool neutral_is_open(double neutral_area, const MouthRegion& m, const cv::Scalar& tone,
                      bool have_outer) {
   if (neutral_area < kOpenNeutralArea) return false;
-  if (!have_outer) return true;
-  // Inner lips enclosing this much of the mouth are apart whatever is inside: a tongue has the
-  // lips' colour (a laughing HELEN face's mouth, 0.6 of its outer-lip area, passed for closed).
-  if (neutral_area >= kOpenShareOfLips * std::abs(cv::contourArea(m.neutral_lips))) return true;
+  if (!have_outer || lips_apart(neutral_area, m)) return true;
   const cv::Scalar interior = neutral_inside_colour(m);
   double d2 = 0;
   for (int c = 0; c < m.neutral_mouth.channels(); ++c) d2 += std::pow(interior[c] - tone[c], 2);
@@ -521,13 +550,17 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   const bool shows_teeth = r.teeth_fraction >= kTeethFraction;
   // The person's own teeth (and tongue) stay, parted by the cavity where the expression opens
   // wider, whether or not an interior was learned, where the neutral shows teeth between inner
-  // lips placed apart, or is open over half the expression's opening, or is open, lighter inside
-  // than its lips and shows some teeth (teeth the test mostly misses: yellow, warm-lit, on very
-  // light skin). The learned interior painted a grey crescent across a laughing HELEN face's
-  // tongue under its own teeth, and laid a dark opening over other smiles' upper teeth. A dark
-  // seam between slightly parted lips still takes the learned interior.
+  // lips placed apart, or has inner lips apart by kOpenShareOfLips of the mouth with a quarter of
+  // the inside lighter than the lips (the teeth test misses yellow, warm-lit teeth: the learned
+  // surprise's cavity was laid over such a smile's upper teeth, and a sad face's slit cut across
+  // them), or is open over half the expression's opening, or is open,
+  // lighter inside than its lips and shows some teeth (teeth the test mostly misses: yellow,
+  // warm-lit, on very light skin). The learned interior painted a grey crescent across a laughing
+  // HELEN face's tongue under its own teeth, and laid a dark opening over other smiles' upper
+  // teeth. A dark seam between slightly parted lips still takes the learned interior.
   r.own_interior = !shows_teeth && !inside_is_lip &&
-                   (r.neutral_area >= kOwnInteriorShare * r.expression_area ||
+                   ((outer && lips_apart(r.neutral_area, m) && lighter_quarter_inside(m, tone)) ||
+                    r.neutral_area >= kOwnInteriorShare * r.expression_area ||
                     (r.teeth_fraction >= kSomeTeeth && light_inside(m, tone)));
   if ((shows_teeth || r.own_interior) && r.neutral_area >= kOpenNeutralArea) {
     r.opening_area = r.expression_area - r.neutral_area;

@@ -252,13 +252,15 @@ TEST(Mouth, NarrowedInnerLipsKeepTheirShareOfTheAreaAndTheirCorners) {
   }
 }
 
-// Red lips closed on y = 242, but the inner-lip points placed 8 px apart over the lips (as the
-// ASM places them on closed mouths): `grow` px more between them in the expression.
+// Red lips closed on y = 242, but the inner-lip points placed 5 px apart over the lips (as the
+// ASM places them on closed mouths: they enclose about 0.23 of the outer lips' area, under the
+// 0.3 at which lips count as apart whatever lies between them): `grow` px more between them in
+// the expression.
 Synthesis apart_lips_opened_by(double grow, cv::Mat& img) {
   shape::Shape face = test::face68();
   img = red_lips_photo(face);
-  for (int i : {61, 62, 63}) face.set(i, face.x(i), 238);
-  for (int i : {65, 66, 67}) face.set(i, face.x(i), 246);
+  for (int i : {61, 62, 63}) face.set(i, face.x(i), 240);
+  for (int i : {65, 66, 67}) face.set(i, face.x(i), 245);
   shape::Shape expressed = face;
   for (int i : {65, 66, 67, 55, 56, 57, 58, 59}) expressed.set(i, face.x(i), face.y(i) + grow);
   return synthesise_expression(img, test::ibug68(), face, expressed);
@@ -271,16 +273,17 @@ TEST(Mouth, LipsPlacedApartOnAClosedMouthOpenOnlyByTheirGrowth) {
   const Synthesis slight = apart_lips_opened_by(0.5, img);
   EXPECT_FALSE(slight.mouth.applied);
   EXPECT_EQ(slight.mouth.shaded_pixels, 0);
-  // 12 px more: the opening is the growth, about 12 / 20 of the polygon, in its middle.
+  // 12 px more: the opening is the growth, about 12 / 17 of the polygon, in its middle.
   const Synthesis wide = apart_lips_opened_by(12, img);
   ASSERT_TRUE(wide.mouth.applied);
-  EXPECT_NEAR(wide.mouth.opening_area / wide.mouth.expression_area, 12.0 / 20.0, 0.05);
+  EXPECT_NEAR(wide.mouth.opening_area / wide.mouth.expression_area, 12.0 / 17.0, 0.05);
   EXPECT_NEAR(wide.mouth.opening_area, wide.mouth.expression_area - wide.mouth.neutral_area,
               1e-6 + 0.05 * wide.mouth.expression_area);
-  EXPECT_LT(wide.image.at<cv::Vec3b>(250, 200)[2], 70);  // the middle of the opening is dark
-  // Its top and bottom rows stay lip: the upper inner lip is at 238 px, the opening's top near
-  // 238 + 0.2 * 20.
-  EXPECT_GT(wide.image.at<cv::Vec3b>(239, 200)[2], 150);
+  EXPECT_LT(wide.image.at<cv::Vec3b>(249, 200)[2], 70);  // the middle of the opening is dark
+  // Its top and bottom rows stay lip: the upper inner lip is at 240 px, the opening's top near
+  // 240 + 0.15 * 17, the lower inner lip at 257, the opening's bottom near 257 - 0.15 * 17 (the
+  // rows between are the feathered edge).
+  EXPECT_GT(wide.image.at<cv::Vec3b>(240, 200)[2], 150);
   EXPECT_GT(wide.image.at<cv::Vec3b>(257, 200)[2], 150);
 }
 
@@ -393,6 +396,48 @@ TEST(Mouth, WarmLitTeethTheTestMostlyMissesStayUnderTheUpperLip) {
   const cv::Vec3b teeth = s.image.at<cv::Vec3b>(239, 185), cavity = s.image.at<cv::Vec3b>(250, 185);
   EXPECT_GT(teeth[1], 190);
   EXPECT_LT(cavity[1], 70);
+}
+
+// Warm-lit teeth with dark gaps between lips 8 px apart (0.37 of the outer lips' area): too
+// saturated for the teeth test, and their mean colour is within the lip colour's distance (as a
+// HELEN girl's, 103770709_1). Apart by that share and lighter than the lips in a quarter of the
+// opening, the mouth is open and keeps its own interior: a sad face's small growth leaves the
+// warp as it is (a dark slit was cut across the teeth), a dropped jaw keeps the teeth under the
+// upper lip. The same opening dark throughout (a seam between parted lips) is not kept.
+PartedMouth gap_toothed_mouth(double drop, cv::Scalar teeth, cv::Scalar gaps) {
+  PartedMouth m = parted_mouth(236, 244, teeth, drop);
+  for (int y = 0; y < m.photo.rows; ++y)
+    for (int x = 0; x < m.photo.cols; ++x) {
+      cv::Vec3b& px = m.photo.at<cv::Vec3b>(y, x);
+      if ((x / 3) % 2 == 1 && px == cv::Vec3b(uchar(teeth[0]), uchar(teeth[1]), uchar(teeth[2])))
+        px = cv::Vec3b(uchar(gaps[0]), uchar(gaps[1]), uchar(gaps[2]));
+    }
+  return m;
+}
+
+TEST(Mouth, WarmTeethWithGapsBetweenLipsApartKeepTheirOwnInterior) {
+  const cv::Scalar teeth(100, 130, 215), gaps(30, 30, 120), seam(30, 30, 60);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const PartedMouth sad = gap_toothed_mouth(1.5, teeth, gaps);
+  const Synthesis little = synthesise_expression(sad.photo, test::ibug68(), sad.face, sad.open);
+  EXPECT_LT(little.mouth.teeth_fraction, 0.02);
+  EXPECT_TRUE(little.mouth.own_interior);
+  EXPECT_FALSE(little.mouth.applied);
+  EXPECT_EQ(
+      cv::norm(little.image,
+               synthesise_expression(sad.photo, test::ibug68(), sad.face, sad.open, plain).image,
+               cv::NORM_INF),
+      0);
+  const PartedMouth wide = gap_toothed_mouth(12, teeth, gaps);
+  const Synthesis dropped = synthesise_expression(wide.photo, test::ibug68(), wide.face, wide.open);
+  ASSERT_TRUE(dropped.mouth.applied);
+  EXPECT_TRUE(dropped.mouth.own_interior);
+  EXPECT_GT(dropped.image.at<cv::Vec3b>(239, 200)[1], 110);  // a tooth (x 198-200) under the lip
+  EXPECT_LT(dropped.image.at<cv::Vec3b>(252, 200)[1], 60);   // the cavity below it
+  const PartedMouth dark = gap_toothed_mouth(12, seam, seam);
+  const Synthesis parted = synthesise_expression(dark.photo, test::ibug68(), dark.face, dark.open);
+  EXPECT_FALSE(parted.mouth.own_interior);
 }
 
 TEST(Mesh, TheLocalFoldLimitHoldsBackOnlyTheFoldingNeighbourhood) {
