@@ -549,15 +549,17 @@ MouthFill fill_open_mouth(cv::Mat& warped, const cv::Mat& photo, const Mesh& mes
   if (outer) r.teeth_fraction = teeth_fraction(m, tone, face_luma(photo, neutral));
   const bool shows_teeth = r.teeth_fraction >= kTeethFraction;
   // The person's own teeth (and tongue) stay, parted by the cavity where the expression opens
-  // wider, whether or not an interior was learned, where the neutral shows teeth between inner
-  // lips placed apart, or has inner lips apart by kOpenShareOfLips of the mouth with a quarter of
-  // the inside lighter than the lips (the teeth test misses yellow, warm-lit teeth: the learned
-  // surprise's cavity was laid over such a smile's upper teeth, and a sad face's slit cut across
-  // them), or is open over half the expression's opening, or is open,
-  // lighter inside than its lips and shows some teeth (teeth the test mostly misses: yellow,
-  // warm-lit, on very light skin). The learned interior painted a grey crescent across a laughing
-  // HELEN face's tongue under its own teeth, and laid a dark opening over other smiles' upper
-  // teeth. A dark seam between slightly parted lips still takes the learned interior.
+  // wider, whether or not an interior was learned, where the neutral
+  // - shows teeth between inner lips placed apart;
+  // - has inner lips apart by kOpenShareOfLips of the mouth with a quarter of the inside lighter
+  //   than the lips (the teeth test misses yellow, warm-lit teeth: the learned surprise's cavity
+  //   was laid over such a smile's upper teeth, and a sad face's slit cut across them);
+  // - is open over half the expression's opening;
+  // - or is open, lighter inside than its lips and shows some teeth (teeth the test mostly
+  //   misses: yellow, warm-lit, on very light skin).
+  // The learned interior painted a grey crescent across a laughing HELEN face's tongue under its
+  // own teeth, and laid a dark opening over other smiles' upper teeth. A dark seam between
+  // slightly parted lips still takes the learned interior.
   r.own_interior = !shows_teeth && !inside_is_lip &&
                    ((outer && lips_apart(r.neutral_area, m) && lighter_quarter_inside(m, tone)) ||
                     r.neutral_area >= kOwnInteriorShare * r.expression_area ||

@@ -289,8 +289,6 @@ TEST(Texture, AGreyInteriorOnAColourFaceTakesTheLipsHueAndIsNoHole) {
   EXPECT_EQ(g[0], g[2]);
 }
 
-// The cheek's learned log ratio, log 0.9 = -0.105, at mu 3 would be -0.316; it stops at the
-// table's bound (here set to 0.12), while at mu 1 it is inside the bound and applied as learned.
 // The two bounds with known values: hard clamps; soft keeps a value within half a bound,
 // bends one beyond it to b - b^2 / (4 |v|) (continuous with the same slope at b / 2) and stays
 // below the bound, on either side with its own bound.
@@ -316,6 +314,9 @@ TEST(Texture, BoundedLogRatioClampsOrBendsAsAsked) {
   EXPECT_EQ(bounded_log_ratio(0.2, 0.0, 0.0, RatioBound::kSoft), 0.0);  // a zero bound: no change
 }
 
+// The cheek's learned log ratio, log 0.9 = -0.105, at mu 3 would be -0.316; the hard bound stops
+// it at the table's bound (here set to 0.12), while at mu 1 it is inside the bound and applied as
+// learned.
 TEST(Texture, AtALargeMuTheRatioStaysWithinItsBounds) {
   FapTable table = textured_table();
   table.textures.max_darken = 0.12;
