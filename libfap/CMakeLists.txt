@@ -14,6 +14,7 @@ add_library(mien_fap
   src/lid_refinement.cpp
   src/meeting_contours.cpp
   src/mouth.cpp
+  src/neutral_mouth.cpp
   src/synthesis.cpp
   src/texture.cpp
   src/texture_apply.cpp
