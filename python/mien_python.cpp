@@ -215,7 +215,8 @@ PYBIND11_MODULE(mien, m) {
            "counter-clockwise on screen; fallback 1 where the model's second cascade found it")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
            py::arg("search") = "auto", py::arg("start_scales") = std::vector<double>{},
-           py::arg("start_scales_above") = 0.0, py::arg("second_opinion_above") = 0.0,
+           py::arg("start_scales_above") = 0.0,
+           py::arg("second_opinion_above") = shape::LocateOptions{}.second_opinion_above,
            py::arg("mirror_average") = false,
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
            "search: auto, profile (the paper's), cascade or both; the rest as mien-asm-fit's "

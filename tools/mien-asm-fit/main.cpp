@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
                  "mien-asm-fit [--model MODEL.yml] --out DIR (IMAGE... | --list LIST) [options]");
   cli::FitOptionGroup fit_group;
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
-  double second_opinion = 0.0;
+  double second_opinion = LocateOptions{}.second_opinion_above;
   std::string boxes_path, box_convention = "points", imglab_path;
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false, all_faces = false;

@@ -24,7 +24,12 @@ struct LocateOptions {
   // From the detector: where the fit of the chosen box has a profile cost above this (0: never),
   // the box may be a false detection (a nose and mouth taken for a face): the detector's later
   // passes (its fallback cascade, then turned) are searched too and the fit that costs less kept.
-  double second_opinion_above = 0.0;
+  // On by default since 2026-12-22 at 1.1, the cost's 83rd percentile on the HELEN validation
+  // split, chosen there: with the shipped model's recipe it finds the 3 of 165 faces the first
+  // cascade matched to nothing and takes the failures at 0.08 from 7.9% to 4.2%
+  // (models/README.md). The cost's scale is that of HOG profile models; models with other
+  // descriptors may want another threshold.
+  double second_opinion_above = 1.1;
 };
 
 struct LocateResult {

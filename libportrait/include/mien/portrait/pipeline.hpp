@@ -31,7 +31,8 @@ struct PipelineOptions {
   // 1.25 about its centre; the fit with the lowest profile cost kept): on the held-out HELEN
   // split the failures at NME 0.08 fall from 9.2% to 3.4% (models/README.md), for about four
   // times a fit's time (10 -> 40 ms a face), and one failed fit spoils every expression of the
-  // photo.
+  // photo. A fit that looks unlike a face also gets the detector's later passes (LocateOptions'
+  // second opinion, on by default).
   shape::LocateOptions locate = [] {
     shape::LocateOptions o;
     o.fit.start_scales = {0.8, 1.25};
