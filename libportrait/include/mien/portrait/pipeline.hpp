@@ -28,11 +28,11 @@ struct PipelineOptions {
   bool stylize = true;  // false: expression photos only
   stylize::PortraitOptions portrait;
   // The landmarks are fitted from three start sizes (the detector's box, and it scaled by 0.8 and
-  // 1.25 about its centre; the fit with the lowest profile cost kept): on the held-out HELEN
-  // split the failures at NME 0.08 fall from 9.2% to 3.4% (models/README.md), for about four
-  // times a fit's time (10 -> 40 ms a face), and one failed fit spoils every expression of the
-  // photo. A fit that looks unlike a face also gets the detector's later passes (LocateOptions'
-  // second opinion, on by default).
+  // 1.25 about its centre; the fit with the lowest profile cost kept): on the HELEN validation
+  // split the failures at NME 0.08 fall from 7.9% to 4.9%, on the held-out test split from 8.0%
+  // to 5.7% (models/README.md, 2026-12-22), for about four times a fit's time (8 -> 30 ms a
+  // face), and one failed fit spoils every expression of the photo. A fit that looks unlike a
+  // face also gets the detector's later passes (LocateOptions' second opinion, on by default).
   shape::LocateOptions locate = [] {
     shape::LocateOptions o;
     o.fit.start_scales = {0.8, 1.25};
