@@ -93,18 +93,22 @@ cv::Scalar lip_tone(const shape::Shape& neutral, const shape::Contour& outer,
   return median_colour(m.neutral_mouth, spots);
 }
 
-// The mean colour inside the neutral inner-lip polygon (0 where it covers no pixel).
-cv::Scalar neutral_inside_colour(const MouthRegion& m) {
+// The neutral inner-lip polygon as a mask of the neutral mouth's box.
+cv::Mat neutral_inside_mask(const MouthRegion& m) {
   cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
   cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
-  return cv::mean(m.neutral_mouth, inside);
+  return inside;
+}
+
+// The mean colour inside the neutral inner-lip polygon (0 where it covers no pixel).
+cv::Scalar neutral_inside_colour(const MouthRegion& m) {
+  return cv::mean(m.neutral_mouth, neutral_inside_mask(m));
 }
 
 // Whether a quarter or more of the neutral opening is lighter than the lips (teeth, a lit
 // tongue), not a dark seam between parted lips (whose mean the teeth's gaps also darken).
 bool lighter_quarter_inside(const MouthRegion& m, const cv::Scalar& tone) {
-  cv::Mat inside(m.nbox.size(), CV_8U, cv::Scalar(0));
-  cv::fillPoly(inside, fixed(m.neutral_poly, m.noff), cv::Scalar(255), cv::LINE_8, 4);
+  const cv::Mat inside = neutral_inside_mask(m);
   const int channels = m.neutral_mouth.channels();
   std::vector<double> lumas;
   for (int y = 0; y < inside.rows; ++y)

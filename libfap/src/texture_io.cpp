@@ -117,10 +117,12 @@ TextureModel read_textures(const cv::FileNode& node, const std::string& path) {
   t.ratio_bound = RatioBound::kHard;
   if (!node["ratio_bound"].empty()) {
     const std::string bound = r.str("ratio_bound");
-    if (bound != "soft" && bound != "hard")
-      throw FormatError(path + ": key 'textures.ratio_bound' must be soft or hard, not '" + bound +
-                        "'");
-    t.ratio_bound = ratio_bound_from_string(bound);
+    try {
+      t.ratio_bound = ratio_bound_from_string(bound);
+    } catch (const InvalidArgument&) {
+      throw FormatError(path + ": key 'textures.ratio_bound' must be one of " +
+                        enum_choices(kRatioBoundNames) + ", not '" + bound + "'");
+    }
   }
   const cv::FileNode list = r.node("expressions");
   if (!list.isSeq()) throw FormatError(path + ": key 'textures.expressions' must be a list");
