@@ -90,4 +90,14 @@ PortraitMetrics measure_portrait(const cv::Mat& input, const cv::Mat& output,
   return m;
 }
 
+cv::Mat face_hull_mask(const cv::Size& size, const std::vector<cv::Point2f>& landmarks) {
+  if (landmarks.size() < 3) throw InvalidArgument("face_hull_mask: give at least three landmarks");
+  std::vector<cv::Point> points, hull;
+  for (const auto& p : landmarks) points.emplace_back(cvRound(p.x), cvRound(p.y));
+  cv::convexHull(points, hull);
+  cv::Mat mask(size, CV_8U, cv::Scalar(0));
+  cv::fillConvexPoly(mask, hull, 255);
+  return mask;
+}
+
 }  // namespace mien::stylize

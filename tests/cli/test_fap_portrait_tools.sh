@@ -114,6 +114,25 @@ cp "$sample" "$work/in.png"
 check "stylize refuses to overwrite its input" 2 "refusing to overwrite" -- "$tools/mien-stylize" "$work/in.png" "$work/in.png"
 cmp -s "$sample" "$work/in.png" && ok || fail "stylize changed its input"
 
+# mien-eval portrait: the filter measured inside the sample's fitted landmarks, run by the tool
+# and, with --measure, on mien-stylize's output of the same photo: the same figures.
+mkdir -p "$work/pe" "$work/pe_made" "$work/pe_bad"
+cp "$sample" "$work/pe/astronaut.png"
+cp "$base" "$work/pe/astronaut.pts"
+check "eval portrait" 0 "faces: 1" -- "$tools/mien-eval" portrait --data "$work/pe" --out "$work/pe_out"
+for f in per_image.csv summary.csv report.json; do expect_file "$work/pe_out/$f"; done
+awk -F, 'NR == 2 && $3 >= 0 && $3 <= 3 && $4 < 1 && $5 >= 1 { found = 1 } END { exit !found }' \
+  "$work/pe_out/per_image.csv" && ok || fail "eval portrait: tone, texture or contrast off: $(cat "$work/pe_out/per_image.csv")"
+cp "$work/s.png" "$work/pe_made/astronaut.png"
+check "eval portrait --measure" 0 "faces: 1" -- "$tools/mien-eval" portrait --data "$work/pe" --measure "$work/pe_made" --out "$work/pe_out2"
+cmp -s "$work/pe_out/per_image.csv" "$work/pe_out2/per_image.csv" && ok || fail "eval portrait: --measure of mien-stylize's output differs from the tool's own run"
+"$tools/mien-stylize" -q "$src/data/samples/london_010_neutral.jpg" "$work/pe_bad/astronaut.png"
+check "eval portrait --measure of another size" 1 "not of the photo's size" -- "$tools/mien-eval" portrait --data "$work/pe" --measure "$work/pe_bad"
+check "eval portrait --measure with filter options" 2 "--measure" -- "$tools/mien-eval" portrait --data "$work/pe" --measure "$work/pe_made" --c2 3
+check "eval portrait without --data" 2 "--data" -- "$tools/mien-eval" portrait
+cp "$sample" "$work/pe/unlabelled.png"
+check "eval portrait: an image without landmarks" 3 "unlabelled.png: no landmarks" -- "$tools/mien-eval" portrait --data "$work/pe"
+
 # mien-portrait: the main job on the sample.
 check "portrait of the sample" 0 "3 expressions and portraits" -- "$tools/mien-portrait" --out "$work/p" "$sample"
 check "portrait with overlays" 0 "" -- "$tools/mien-portrait" -q --no-stylize --expressions happy --overlay \

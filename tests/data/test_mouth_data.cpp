@@ -31,6 +31,8 @@ TEST(MouthData, AWarmLitSmilesOwnTeethAreNeitherCutNorCovered) {
     EXPECT_LT(s.mouth.teeth_fraction, 0.02) << name;  // the teeth test misses them
     EXPECT_TRUE(s.mouth.own_interior) << name;
     EXPECT_FALSE(s.mouth.learned) << name;
-    if (name == "sad") EXPECT_FALSE(s.mouth.applied);  // nothing shaded: the warp as it is
+    if (name == "sad") {
+      EXPECT_FALSE(s.mouth.applied);  // nothing shaded: the warp as it is
+    }
   }
 }

@@ -20,19 +20,11 @@ using namespace mien;
 
 namespace {
 
-cv::Mat face_mask(const cv::Size& size, const shape::Shape& s) {
-  std::vector<cv::Point> points, hull;
-  for (int i = 0; i < s.size(); ++i) points.emplace_back(int(s.x(i)), int(s.y(i)));
-  cv::convexHull(points, hull);
-  cv::Mat mask(size, CV_8U, cv::Scalar(0));
-  cv::fillConvexPoly(mask, hull, 255);
-  return mask;
-}
-
 stylize::PortraitMetrics measure(const std::string& image, const std::string& pts) {
   const cv::Mat photo = read_image(image, cv::IMREAD_COLOR);
   const cv::Mat portrait = stylize::stylize(photo).image;
-  return stylize::measure_portrait(photo, portrait, face_mask(photo.size(), shape::read_pts(pts)));
+  return stylize::measure_portrait(
+      photo, portrait, stylize::face_hull_mask(photo.size(), shape::read_pts(pts).to_cv()));
 }
 
 // The London subjects whose face_eth is black, from london_info.csv.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace mien::stylize {
 
@@ -28,5 +29,9 @@ struct PortraitMetrics {
 // (empty: the whole image). Throws InvalidArgument for mismatched images or an empty mask.
 PortraitMetrics measure_portrait(const cv::Mat& input, const cv::Mat& output,
                                  const cv::Mat& mask = cv::Mat());
+
+// The mask the metrics are measured in for a face: 255 inside the convex hull of its landmarks.
+// Throws InvalidArgument for fewer than three points.
+cv::Mat face_hull_mask(const cv::Size& size, const std::vector<cv::Point2f>& landmarks);
 
 }  // namespace mien::stylize
