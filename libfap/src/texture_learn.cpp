@@ -226,9 +226,14 @@ ExpressionTexture combine(const std::string& name, const Canvas& canvas, const T
   cv::erode(covered, coverage, cv::Mat(), cv::Point(-1, -1), int(kFeather / 2));
   coverage.convertTo(coverage, CV_32F, 1.0 / 255);
   cv::GaussianBlur(coverage, coverage, cv::Size(), kFeather / 2);
-  mean.forEach<float>([&](float& v, const int*) {
-    v = float(bounded_log_ratio(v, options.max_darken, options.max_brighten, options.ratio_bound));
-  });
+  // Clamped here for kHard (as every table before 2026-12-22 was). A soft bound is left to the
+  // synthesis alone, which bends strength * ratio at every mu: bent here too, a mean between half
+  // its bound and the bound was bent twice and applied weaker at mu 1 than it was learned.
+  if (options.ratio_bound == RatioBound::kHard)
+    mean.forEach<float>([&](float& v, const int*) {
+      v = float(
+          bounded_log_ratio(v, options.max_darken, options.max_brighten, options.ratio_bound));
+    });
   e.log_ratio = mean.mul(canvas.weight).mul(coverage);
   if (e.n_open >= kMinOpenMouths) {
     e.interior_box = canvas.interior;

@@ -314,6 +314,32 @@ TEST(Texture, BoundedLogRatioClampsOrBendsAsAsked) {
   EXPECT_EQ(bounded_log_ratio(0.2, 0.0, 0.0, RatioBound::kSoft), 0.0);  // a zero bound: no change
 }
 
+// The cheek darkened to 0.9 (log -0.105) learned with a darkening bound of 0.08: the hard bound
+// stores the clamped -0.08; the soft one stores the mean as it is, for the synthesis to bend once
+// (bent at learning too, it was bent twice: weaker at mu 1 than the set showed).
+TEST(Texture, ASoftBoundStoresTheMeanAndAHardOneClampsIt) {
+  const SyntheticSet set = synthetic_set();
+  LearnOptions lo;
+  lo.fapu = FapuMode::kPixels;
+  const FapTable geometry = learn_fap_table(test::ibug68(), set.shapes, lo);
+  const auto cheek_value = [&](RatioBound bound) {
+    FapTable table = geometry;
+    TextureLearnOptions to;
+    to.max_darken = 0.08;
+    to.ratio_bound = bound;
+    learn_textures(table, set.photos, to);
+    const TextureFrame& f = table.textures.frame;
+    const double units = 100.0 / 88.0;
+    const cv::Point cheek(int(std::lround((kCheek.x * units - f.x0) * f.scale)),
+                          int(std::lround(((kCheek.y + 25) * units - f.y0) * f.scale)));
+    return double(table.textures.expressions.front().log_ratio.at<float>(cheek));
+  };
+  EXPECT_NEAR(cheek_value(RatioBound::kHard), -0.08, 1e-6);
+  const double soft = cheek_value(RatioBound::kSoft);
+  EXPECT_NEAR(soft, std::log(kCheekFactor), 0.025);
+  EXPECT_LT(soft, -0.09);  // beyond the bound: not bent
+}
+
 // The cheek's learned log ratio, log 0.9 = -0.105, at mu 3 would be -0.316; the hard bound stops
 // it at the table's bound (here set to 0.12), while at mu 1 it is inside the bound and applied as
 // learned.

@@ -41,7 +41,9 @@ struct TextureLearnOptions {
   // shadow that left the eye sockets under Yale's top light, and on a face lit otherwise it shows
   // as white patches (docs/design-notes.md), so it is bounded tighter.
   double max_darken = 0.15, max_brighten = 0.1;
-  RatioBound ratio_bound = RatioBound::kSoft;  // as the mean is bounded and as it is applied
+  // How the ratio is held: kHard clamps the mean as it is learned and again as it is applied;
+  // kSoft stores the mean as it is and bends it (times mu) as it is applied.
+  RatioBound ratio_bound = RatioBound::kSoft;
   // A mouth is open when its inner-lip polygon has at least this share of the outer-lip area.
   double open_mouth = 0.12;
   InteriorRule interior = InteriorRule::kMedoid;
