@@ -39,6 +39,10 @@ constexpr double kStretchShare = 0.75;
 constexpr double kCavityShadeAtLips = 0.30;
 constexpr double kCavityShadeDrop = 0.14;
 constexpr double kOpenShadeDrop = 0.25;
+// The cavity under a person's own upper teeth: darkest in their shadow, lighter towards the lower
+// lip (the tongue and the lip's wet inside), in the lips' tone.
+constexpr double kUnderTeethShade = 0.14;
+constexpr double kAboveLowerLipShade = 0.7;
 // The feathered edge: a Gaussian of max(kFeatherMinSigma, kFeatherSigmaPerDepth * the opening's
 // depth) px, then gained by kFeatherGain and clipped at 1.
 constexpr double kFeatherMinSigma = 0.7;
@@ -304,8 +308,8 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
         px[x * channels + c] = cv::saturate_cast<uchar>(teeth[std::min(c, 2)]);
       const double into = below - h_n;
       const float w = float(std::clamp(into / 1.5, 0.0, 1.0));
-      const double middle = std::clamp(1.0 - std::abs(2.0 * into / extra - 1.0), 0.0, 1.0);
-      const double shade = kCavityShadeAtLips - kCavityShadeDrop * middle;
+      const double t = std::clamp(into / extra, 0.0, 1.0);  // 0 under the teeth, 1 at the lip
+      const double shade = kUnderTeethShade + (kAboveLowerLipShade - kUnderTeethShade) * t * t;
       alpha.at<float>(y, x) = w;
       for (int c = 0; c < 3; ++c) dark.at<cv::Vec3f>(y, x)[c] = float(w * tone[c] * shade);
       ++changed;

@@ -339,6 +339,11 @@ TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow
   EXPECT_GT(s.image.at<cv::Vec3b>(242, 200)[0], 200);
   EXPECT_LT(s.image.at<cv::Vec3b>(250, 200)[2], 70);
   EXPECT_LT(s.image.at<cv::Vec3b>(250, 200)[0], 70);
+  // Darkest in the teeth's shadow, lighter and in the lips' red towards the lower lip (a flat
+  // black wedge there read as pasted on): under the teeth at 246, near the lower lip (256) at 253.
+  const cv::Vec3b shadow = s.image.at<cv::Vec3b>(246, 200), deep = s.image.at<cv::Vec3b>(253, 200);
+  EXPECT_GT(int(deep[2]), int(shadow[2]) + 20);
+  EXPECT_GT(int(deep[2]), int(deep[0]) + 20);
   // Outside the inner lips nothing changed but the lips' own move: the upper half of the
   // picture is the plain warp's.
   SynthesisOptions plain;
