@@ -78,7 +78,8 @@ struct ContourFrame {
   }
   // v at `at` along a chain, the corners closing it at v = 0.
   double v_of(const std::vector<int>& c, double at) const { return v_at(profile(c), at); }
-  // v at `at` of a profile (linear between its points, constant beyond its ends).
+  // v at `at` of a profile (linear between its points and before the first, constant beyond the
+  // last).
   static double v_at(const std::vector<Eigen::Vector2d>& p, double at) {
     for (size_t i = 1; i < p.size(); ++i) {
       if (at <= p[i].x()) {
@@ -88,6 +89,39 @@ struct ContourFrame {
       }
     }
     return p.back().y();
+  }
+  // v at `at` of a profile along a monotone cubic through its points (Fritsch and Carlson 1980:
+  // tangents the mean of the neighbouring secants, zero at a turn, limited so that no span
+  // overshoots its ends): the lip's curve, where v_at draws the chords and their corners.
+  static double smooth_v_at(const std::vector<Eigen::Vector2d>& p, double at) {
+    const size_t n = p.size();
+    if (n < 3 || at <= p.front().x() || at >= p.back().x()) return v_at(p, at);
+    size_t i = 1;
+    while (i < n - 1 && at > p[i].x()) ++i;
+    const auto secant = [&](size_t k) {  // of the span k .. k + 1
+      const double span = p[k + 1].x() - p[k].x();
+      return span > 1e-12 ? (p[k + 1].y() - p[k].y()) / span : 0.0;
+    };
+    const auto tangent = [&](size_t k) {
+      if (k == 0) return secant(0);
+      if (k == n - 1) return secant(n - 2);
+      const double l = secant(k - 1), r = secant(k);
+      return l * r <= 0 ? 0.0 : 0.5 * (l + r);
+    };
+    const double d = secant(i - 1), h = p[i].x() - p[i - 1].x();
+    if (h <= 1e-12) return p[i].y();
+    double m0 = tangent(i - 1), m1 = tangent(i);
+    if (d == 0) {
+      m0 = m1 = 0;
+    } else {
+      const double a = m0 / d, b = m1 / d, r = a * a + b * b;
+      if (a < 0) m0 = 0;
+      if (b < 0) m1 = 0;
+      if (r > 9) m0 *= 3 / std::sqrt(r), m1 *= 3 / std::sqrt(r);
+    }
+    const double t = (at - p[i - 1].x()) / h, t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * p[i - 1].y() + (t3 - 2 * t2 + t) * h * m0 +
+           (-2 * t3 + 3 * t2) * p[i].y() + (t3 - t2) * h * m1;
   }
 };
 

@@ -285,14 +285,22 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
   cv::Mat alpha(m.box.size(), CV_32F, cv::Scalar(0)), dark(m.box.size(), CV_32FC3, cv::Scalar(0));
   int changed = 0;
   double deepest = 0;  // the cavity's largest height, px
+  // The cavity reaches down to the lower lip's curve through its points, not to their chords,
+  // whose corners drew a jagged band: a little beyond the polygon, into the warped lip.
+  cv::Mat reach;
+  cv::dilate(m.opening, reach, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
   for (int y = 0; y < m.box.height; ++y) {
     const uchar* open = m.opening.ptr<uchar>(y);
+    const uchar* near = reach.ptr<uchar>(y);
     uchar* px = warped.ptr<uchar>(y + m.box.y) + m.box.x * channels;
     for (int x = 0; x < m.box.width; ++x) {
-      if (!open[x]) continue;
+      if (!near[x]) continue;
       const Eigen::RowVector2d d = Eigen::RowVector2d(x + m.box.x, y + m.box.y) - e.f.o;
       const double u = d.dot(e.f.u), v = d.dot(e.f.v);
-      const double up_e = v_at(e.upper, u), low_e = v_at(e.lower, u);
+      const double up_e = v_at(e.upper, u);
+      const double low_e =
+          std::max(v_at(e.lower, u), detail::ContourFrame::smooth_v_at(e.lower, u));
+      if (!open[x] && (u <= 0 || u >= e.length || v >= low_e || v <= up_e)) continue;
       const double un = std::clamp(u / e.length, 0.0, 1.0) * n.length;
       const double up_n = v_at(n.upper, un), low_n = v_at(n.lower, un);
       const double h_n = std::max(0.0, low_n - up_n), extra = (low_e - up_e) - h_n;
@@ -300,13 +308,15 @@ int part_own_teeth(cv::Mat& warped, const cv::Mat& photo, const shape::Shape& ne
       deepest = std::max(deepest, extra);
       // The neutral opening at its own height under the upper lip, then the cavity down to the
       // lower lip, reached over 1.5 px below the teeth.
-      const double below = v - up_e;
-      const double vn = up_n + std::clamp(below, 0.0, std::max(0.0, h_n - 0.5));
-      const Eigen::RowVector2d q = n.f.o + un * n.f.u + vn * n.f.v;
-      const cv::Vec3d teeth = sample(photo, q.x(), q.y());
-      for (int c = 0; c < channels; ++c)
-        px[x * channels + c] = cv::saturate_cast<uchar>(teeth[std::min(c, 2)]);
-      const double into = below - h_n;
+      const double below = v - up_e, into = below - h_n;
+      if (!open[x] && into < 1.5) continue;  // beyond the polygon only the cavity itself
+      if (open[x]) {
+        const double vn = up_n + std::clamp(below, 0.0, std::max(0.0, h_n - 0.5));
+        const Eigen::RowVector2d q = n.f.o + un * n.f.u + vn * n.f.v;
+        const cv::Vec3d teeth = sample(photo, q.x(), q.y());
+        for (int c = 0; c < channels; ++c)
+          px[x * channels + c] = cv::saturate_cast<uchar>(teeth[std::min(c, 2)]);
+      }
       const float w = float(std::clamp(into / 1.5, 0.0, 1.0));
       const double t = std::clamp(into / extra, 0.0, 1.0);  // 0 under the teeth, 1 at the lip
       const double shade = kUnderTeethShade + (kAboveLowerLipShade - kUnderTeethShade) * t * t;
