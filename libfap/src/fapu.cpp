@@ -15,7 +15,7 @@ Eigen::RowVector2d mean_of(const shape::Shape& s, const std::vector<int>& idx) {
 
 }  // namespace
 
-std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const shape::Shape& face) {
+std::map<std::string, double> fapu_values(const shape::Scheme& scheme, const shape::Shape& face) {
   if (face.size() != scheme.n_points) {
     throw InvalidArgument("measure_fapu: the face has " + std::to_string(face.size()) +
                           " points, scheme " + scheme.name + " has " +
@@ -24,12 +24,18 @@ std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const sh
   std::map<std::string, double> out;
   for (const auto& d : scheme.fapu) {
     const Eigen::RowVector2d delta = mean_of(face, d.to) - mean_of(face, d.from);
-    const double v = d.axis == "x" ? delta.x() : d.axis == "y" ? delta.y() : delta.norm();
+    out[d.name] = d.axis == "x" ? delta.x() : d.axis == "y" ? delta.y() : delta.norm();
+  }
+  return out;
+}
+
+std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const shape::Shape& face) {
+  auto out = fapu_values(scheme, face);
+  for (const auto& [name, v] : out) {
     if (!(v > 1e-9) || !std::isfinite(v)) {
-      throw InvalidArgument("FAPU " + d.name + " is " + std::to_string(v) +
+      throw InvalidArgument("FAPU " + name + " is " + std::to_string(v) +
                             " on this face (it must be positive): degenerate landmarks");
     }
-    out[d.name] = v;
   }
   return out;
 }
@@ -50,8 +56,7 @@ PointUnits point_units(const shape::Scheme& scheme, FapuMode mode) {
 }
 
 UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
-                     const shape::Shape& face) {
-  const auto fapu = measure_fapu(scheme, face);
+                     const std::map<std::string, double>& fapu) {
   auto size_of = [&](const std::string& unit) -> double {
     if (unit.empty()) return 0.0;
     if (unit == kPixelUnit) return 1.0;
@@ -66,6 +71,11 @@ UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
     s.y.push_back(size_of(units.y[i]));
   }
   return s;
+}
+
+UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
+                     const shape::Shape& face) {
+  return unit_sizes(scheme, units, measure_fapu(scheme, face));
 }
 
 }  // namespace mien::fap

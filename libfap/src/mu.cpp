@@ -1,8 +1,12 @@
 // Eq 8: the expression's T, in the FAPU of the new face, scaled by mu.
 #include "mien/fap/mu.hpp"
 
+#include <cmath>
+#include <map>
+
 #include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
+#include "mien/fap/fapu.hpp"
 
 namespace mien::fap {
 
@@ -16,7 +20,8 @@ void ApplyOptions::validate() const {
 }
 
 shape::Shape apply_expression(const FapTable& table, const ExpressionTable& expression,
-                              const shape::Shape& neutral, const ApplyOptions& options) {
+                              const shape::Shape& neutral, const ApplyOptions& options,
+                              std::vector<std::string>* borrowed) {
   options.validate();
   const int n = table.scheme.n_points;
   if (neutral.size() != n || !neutral.all_finite()) {
@@ -26,7 +31,15 @@ shape::Shape apply_expression(const FapTable& table, const ExpressionTable& expr
   }
   const shape::Similarity to_frame = rigid_alignment(table.scheme, neutral, table.reference);
   shape::Shape moved = to_frame.apply(neutral);
-  const UnitSizes sizes = unit_sizes(table.scheme, table.units, moved);  // FAPU'
+  // FAPU', the face's own, or the mean face's where the face's is (nearly) closed.
+  std::map<std::string, double> units = fapu_values(table.scheme, moved);
+  const std::map<std::string, double> mean = measure_fapu(table.scheme, table.reference);
+  for (auto& [name, v] : units) {
+    if (std::isfinite(v) && v >= kMinOwnUnitShare * mean.at(name)) continue;
+    v = mean.at(name);
+    if (borrowed) borrowed->push_back(name);
+  }
+  const UnitSizes sizes = unit_sizes(table.scheme, table.units, units);
   for (int k = 0; k < n; ++k) {
     moved.set(k, moved.x(k) + expression.tx[k] * sizes.x[k] * options.mu_x,
               moved.y(k) + expression.ty[k] * sizes.y[k] * options.mu_y);

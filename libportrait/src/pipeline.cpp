@@ -52,8 +52,11 @@ shape::Shape Pipeline::find_landmarks(const cv::Mat& photo, PipelineResult& resu
 
 void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) const {
   const shape::Shape neutral = result.frames.front().shape;  // a copy: frames grows below
+  std::vector<std::string> borrowed;  // the same for every expression: the face's units
   for (const auto& e : options_.expressions) {
-    const shape::Shape target = fap::apply_expression(table_, table_.find(e), neutral, options_.mu);
+    borrowed.clear();
+    const shape::Shape target =
+        fap::apply_expression(table_, table_.find(e), neutral, options_.mu, &borrowed);
     const fap::TextureRequest texture =
         fap::texture_request(table_, e, options_.mu, options_.texture);
     fap::SynthesisOptions synthesis = options_.synthesis;
@@ -71,6 +74,13 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
       result.warnings.push_back(w.str());
     }
     result.frames.push_back(std::move(f));
+  }
+  if (!borrowed.empty()) {
+    std::string names;
+    for (const auto& b : borrowed) names += (names.empty() ? "" : ", ") + b;
+    result.warnings.push_back("expressions: the face's " + names + " under " +
+                              format_number(fap::kMinOwnUnitShare) +
+                              " of the mean face's (closed eyes?): the mean face's used");
   }
 }
 

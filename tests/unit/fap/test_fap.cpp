@@ -185,6 +185,39 @@ TEST(Apply, Eq8RoundTripAndMuScalesTheMove) {
   EXPECT_LT((y_only.points().col(0) - test::face68().points().col(0)).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+// A neutral face with closed eyes (each lid's points on its lower lid's: IRISDO 0) takes the
+// mean face's IRISDO, says so, and its lids move as the mean face's would; the face's other units
+// are its own.
+TEST(Apply, ClosedEyesTakeTheMeanFacesIrisUnit) {
+  const PointUnits units = point_units(ibug68(), FapuMode::kPaper);
+  Eigen::VectorXd tx, ty;
+  known_t(units, tx, ty);
+  const FapTable t = learn_fap_table(ibug68(), synthetic_set(4, 0.0, units, tx, ty), {});
+  Shape closed = test::face68();
+  for (auto [upper, lower] : {std::pair{37, 41}, {38, 40}, {43, 47}, {44, 46}}) {
+    const double y = 0.5 * (closed.y(upper) + closed.y(lower));
+    closed.set(upper, closed.x(upper), y);
+    closed.set(lower, closed.x(lower), y);
+  }
+  EXPECT_THROW(measure_fapu(ibug68(), closed), InvalidArgument);
+  std::vector<std::string> borrowed;
+  const Shape got = apply_expression(t, t.find("happy"), closed, {1.0, 1.0}, &borrowed);
+  EXPECT_EQ(borrowed, std::vector<std::string>{"IRISDO"});
+  // In the table's frame (this upright face is nearly in it) the lid points move by T times the
+  // mean face's IRISDO; the mouth by T times the face's own MNSO.
+  const double iris = measure_fapu(ibug68(), t.reference).at("IRISDO");
+  const shape::Similarity to_frame = rigid_alignment(ibug68(), closed, t.reference);
+  const Shape a = to_frame.apply(closed), b = to_frame.apply(got);
+  for (int lid : {37, 38, 40, 41, 43, 44, 46, 47})
+    EXPECT_NEAR(b.y(lid) - a.y(lid), t.find("happy").ty[lid] * iris, 1e-6) << lid;
+  const double mnso = fapu_values(ibug68(), a).at("MNSO");
+  EXPECT_NEAR(b.y(51) - a.y(51), t.find("happy").ty[51] * mnso, 1e-6);
+  // An open-eyed face borrows nothing.
+  borrowed.clear();
+  apply_expression(t, t.find("happy"), test::face68(), {1.0, 1.0}, &borrowed);
+  EXPECT_TRUE(borrowed.empty());
+}
+
 TEST(Apply, MuOutOfRangeIsRejected) {
   EXPECT_THROW((ApplyOptions{-0.5, 1.0}.validate()), InvalidArgument);
   EXPECT_THROW((ApplyOptions{1.0, kMaxMu + 1}.validate()), InvalidArgument);

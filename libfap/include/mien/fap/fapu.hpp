@@ -29,6 +29,9 @@ constexpr const char* kPixelUnit = "px";
 // The value of every FAPU of `scheme` on `face` (eq 5), in the face's own frame. Throws
 // InvalidArgument naming the unit if one is not positive (a degenerate or upside-down face).
 std::map<std::string, double> measure_fapu(const shape::Scheme& scheme, const shape::Shape& face);
+// The same values, whatever their sign (a closed eye's IRISDO is about 0, or below); throws only
+// for a face of another size than the scheme's.
+std::map<std::string, double> fapu_values(const shape::Scheme& scheme, const shape::Shape& face);
 
 // For every landmark and axis, the unit its displacement is measured in, or "" when no FAP group
 // moves it along that axis. The first group listing a point for an axis decides.
@@ -43,5 +46,8 @@ struct UnitSizes {
 };
 UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
                      const shape::Shape& face);
+// The same from FAPU values already measured (`fapu`: every unit `units` names, all positive).
+UnitSizes unit_sizes(const shape::Scheme& scheme, const PointUnits& units,
+                     const std::map<std::string, double>& fapu);
 
 }  // namespace mien::fap

@@ -2,6 +2,9 @@
 // mu_x, mu_y. Thread-safety: pure functions.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "mien/fap/fap_table.hpp"
 
 namespace mien::fap {
@@ -13,9 +16,17 @@ struct ApplyOptions {
   void validate() const;
 };
 
+// A FAPU of a new face below this share of the table's mean neutral face's (in the same frame)
+// is the mean face's: a neutral photo with closed eyes has an IRISDO of about 0 (or below, the
+// lids' points crossed), which would hold its lids still or make the unit negative.
+constexpr double kMinOwnUnitShare = 0.25;
+
 // eq 8 on a neutral face in image coordinates: the face is taken into the table's frame by its
-// rigid points, moved by T * FAPU' * mu there (FAPU' measured on the face itself), and taken back.
+// rigid points, moved by T * FAPU' * mu there (FAPU' measured on the face itself, but for units
+// under kMinOwnUnitShare of the mean face's, whose names go to `borrowed` when given), and taken
+// back.
 shape::Shape apply_expression(const FapTable& table, const ExpressionTable& expression,
-                              const shape::Shape& neutral, const ApplyOptions& options = {});
+                              const shape::Shape& neutral, const ApplyOptions& options = {},
+                              std::vector<std::string>* borrowed = nullptr);
 
 }  // namespace mien::fap
