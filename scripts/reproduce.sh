@@ -33,7 +33,7 @@ if [ -n "$(missing_tools)" ]; then
   "$root/scripts/setup.sh" --with-browser
   "$root/scripts/build.sh"
 fi
-experiments=(table1 figure4 landmarks mu fapu)
+experiments=(table1 figure4 landmarks mu fapu portrait)
 inputs_digest() {  # the experiment's own files, the tools, the data path and the flag
   {
     sha256sum "$root/experiments/lib.sh" "$root/experiments/$1"/* "$tools"/mien-* | awk '{ print $1 }'

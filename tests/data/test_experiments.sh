@@ -17,7 +17,7 @@ if MIEN_TOOLS=$tools MIEN_REDUCED=1 "$src/scripts/reproduce.sh" "$MIEN_DATA" "$w
   fail "reproduce.sh failed"; cat "$work/log1.txt"; fi
 for f in report.html table1/table1_xm2vts68.csv table1/learned_t.csv figure4/faces/001/sheet.png \
   landmarks/nme.csv landmarks/ced.png landmarks/ced_variance.png mu/best_mu.csv mu/london/mu.png \
-  fapu/fapu.csv; do
+  fapu/fapu.csv portrait/portrait.csv; do
   [ -s "$work/out/$f" ] && ok || fail "missing $f"
 done
 # Table 1 of the paper, from the xm2vts68 scheme, row for row.
@@ -27,11 +27,11 @@ grep -q '^5,eyelids,28; 30; 33; 35,IRISDO,Y$' "$work/out/table1/table1_xm2vts68.
 [ "$(grep -c '_detector,detector,[0-9]*,0\.' "$work/out/landmarks/nme.csv")" -ge 4 ] && ok || fail "landmarks rows"
 # The report reads like a results section: contents, the commit and machine, per experiment its
 # question, the paper's figure and the finding; the paper's Table 1 beside ours, equal row for row.
-[ "$(grep -c '<section id=' "$work/out/report.html")" = 5 ] && ok || fail "report: not a section per experiment"
+[ "$(grep -c '<section id=' "$work/out/report.html")" = 6 ] && ok || fail "report: not a section per experiment"
 grep -q '<h2>Contents</h2>' "$work/out/report.html" && grep -q '^<p>Commit ' "$work/out/report.html" &&
   grep -q 'cores' "$work/out/report.html" && ok || fail "report: no contents, commit or machine"
-[ "$(grep -c '<b>Question.</b>' "$work/out/report.html")" = 5 ] && [ "$(grep -c '<b>Found.</b>' "$work/out/report.html")" = 5 ] &&
-  [ "$(grep -c '<b>Paper.</b>' "$work/out/report.html")" = 5 ] && ok || fail "report: an experiment lacks its question, paper or finding"
+[ "$(grep -c '<b>Question.</b>' "$work/out/report.html")" = 6 ] && [ "$(grep -c '<b>Found.</b>' "$work/out/report.html")" = 6 ] &&
+  [ "$(grep -c '<b>Paper.</b>' "$work/out/report.html")" = 6 ] && ok || fail "report: an experiment lacks its question, paper or finding"
 [ "$(grep -c ',yes$' "$work/out/table1/table1_paper_vs_ours.csv")" = 5 ] && ok || fail "Table 1 differs from the paper's"
 grep -q 'reproduce: landmarks: step 2: ' "$work/log1.txt" && ok || fail "reproduce.sh does not say which step runs"
 ! grep -q 'reproduce: ' "$work/out/figure4/section.html" && ok || fail "step lines landed in an experiment's output"
@@ -43,7 +43,7 @@ for img in $(grep -o 'src="[^"]*"' "$work/out/report.html" | sed 's/src="//; s/"
 done
 # Resume: nothing to do the second time.
 MIEN_TOOLS=$tools MIEN_REDUCED=1 "$src/scripts/reproduce.sh" "$MIEN_DATA" "$work/out" >"$work/log2.txt" 2>&1
-[ "$(grep -c 'up to date, skipped' "$work/log2.txt")" = 5 ] && ok || { fail "second run did not skip"; cat "$work/log2.txt"; }
+[ "$(grep -c 'up to date, skipped' "$work/log2.txt")" = 6 ] && ok || { fail "second run did not skip"; cat "$work/log2.txt"; }
 # Deterministic, whatever the thread count: byte-identical models and tables.
 export SOURCE_DATE_EPOCH=1796083200
 head -n 40 "$work/out/landmarks/split/helen_train.txt" >"$work/train40.txt"
