@@ -29,6 +29,7 @@
 #include "mien/shape/landmarker.hpp"
 #include "mien/shape/metrics.hpp"
 #include "mien/stylize/portrait_filter.hpp"
+#include "mien/stylize/portrait_metrics.hpp"
 
 namespace py = pybind11;
 using namespace mien;
@@ -307,4 +308,22 @@ PYBIND11_MODULE(mien, m) {
       },
       py::arg("image"), py::arg("style") = "portrait",
       "the gradient-domain portrait filter (eq 14): soft, portrait or sketch");
+  m.def(
+      "portrait_metrics",
+      [](const ImageArray& photo, const ImageArray& portrait, const PointArray& landmarks) {
+        const cv::Mat in = to_mat(photo), out = to_mat(portrait);
+        const stylize::PortraitMetrics r = stylize::measure_portrait(
+            in, out, stylize::face_hull_mask(in.size(), to_shape(landmarks).to_cv()));
+        py::dict d;
+        d["tone_shift"] = r.tone_shift;
+        d["flat_texture"] = r.flat_texture;
+        d["edge_contrast"] = r.edge_contrast;
+        d["halo_fraction"] = r.halo_fraction;
+        d["halo_max"] = r.halo_max;
+        return d;
+      },
+      py::arg("photo"), py::arg("portrait"), py::arg("landmarks"),
+      "what mien-eval portrait measures of a portrait of the photo, inside the hull of the "
+      "landmarks: tone_shift (grey levels), flat_texture, edge_contrast (output over input), "
+      "halo_fraction, halo_max");
 }

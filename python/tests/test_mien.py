@@ -119,6 +119,18 @@ def test_constant_images_stay_constant():
     assert (mien.stylize(grey) == 77).all()
 
 
+def test_portrait_metrics_of_the_sample():
+    photo = mien.read_image(str(SAMPLE))
+    points = mien.Landmarker().fit(photo)
+    unchanged = mien.portrait_metrics(photo, photo, points)
+    assert unchanged["tone_shift"] == 0 and unchanged["halo_fraction"] == 0
+    assert abs(unchanged["flat_texture"] - 1) < 1e-6 and abs(unchanged["edge_contrast"] - 1) < 1e-6
+    drawn = mien.portrait_metrics(photo, mien.stylize(photo), points)
+    assert drawn["tone_shift"] <= 3 and drawn["flat_texture"] < 0.5 and drawn["edge_contrast"] >= 1
+    with pytest.raises(ValueError, match="one size"):
+        mien.portrait_metrics(photo, photo[:100], points)
+
+
 @needs_data
 def test_nme_on_held_out_helen_faces():
     import sys
