@@ -130,6 +130,11 @@ cmp -s "$work/pe_out/per_image.csv" "$work/pe_out2/per_image.csv" && ok || fail 
 check "eval portrait --measure of another size" 1 "not of the photo's size" -- "$tools/mien-eval" portrait --data "$work/pe" --measure "$work/pe_bad"
 check "eval portrait --measure with filter options" 2 "--measure" -- "$tools/mien-eval" portrait --data "$work/pe" --measure "$work/pe_made" --c2 3
 check "eval portrait without --data" 2 "--data" -- "$tools/mien-eval" portrait
+mkdir -p "$work/pe2" && cp "$work/pe/astronaut.png" "$work/pe/astronaut.pts" "$work/pe2/"
+check "eval portrait of two sets with the same names" 0 "faces: 2" -- "$tools/mien-eval" portrait --data "$work/pe/" --data "$work/pe2" --out "$work/pe_out3"
+grep -q '^pe_astronaut,' "$work/pe_out3/per_image.csv" && grep -q '^pe2_astronaut,' "$work/pe_out3/per_image.csv" && ok ||
+  fail "eval portrait: faces of two sets not named by their set: $(cut -d, -f1 "$work/pe_out3/per_image.csv" | tr '\n' ' ')"
+check "eval portrait of one set twice" 2 "two faces are named" -- "$tools/mien-eval" portrait --data "$work/pe" --data "$work/pe"
 cp "$sample" "$work/pe/unlabelled.png"
 check "eval portrait: an image without landmarks" 3 "unlabelled.png: no landmarks" -- "$tools/mien-eval" portrait --data "$work/pe"
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
 #include "../common/cli.hpp"
@@ -22,6 +23,7 @@
 #include "mien/stylize/portrait_metrics.hpp"
 
 namespace cli = mien::cli;
+namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using namespace mien;
 
@@ -124,7 +126,22 @@ int eval_portrait(int argc, char** argv) {
     const stylize::PortraitOptions& options = portrait.resolve();
     std::vector<shape::ListEntry> entries;
     for (const auto& d : data)
-      for (auto& e : shape::read_dataset(d)) entries.push_back(std::move(e));
+      for (auto& e : shape::read_dataset(d)) {
+        // With several sets the names carry the set's (London's neutral/001 and smiling/001
+        // would write and read one <name>.png).
+        if (data.size() > 1) {
+          fs::path set(d);
+          if (set.filename().empty()) set = set.parent_path();  // "dir/"
+          e.name = set.stem().string() + "_" + shape::entry_name(e);
+        }
+        entries.push_back(std::move(e));
+      }
+    std::set<std::string> names;
+    for (const auto& e : entries)
+      if (!names.insert(shape::entry_name(e)).second)
+        throw cli::UsageError("two faces are named " + shape::entry_name(e) +
+                              ": their outputs would overwrite each other; give sets of "
+                              "different folder names");
     if (entries.empty()) throw IoError(data.front() + ": no images");
     if (!measure.empty() && (!portraits.empty() || !portrait.given(vm).empty()))
       throw cli::UsageError(
