@@ -39,6 +39,10 @@ constexpr double kStretchShare = 0.75;
 constexpr double kCavityShadeAtLips = 0.30;
 constexpr double kCavityShadeDrop = 0.14;
 constexpr double kOpenShadeDrop = 0.25;
+// Lips at least this saturated (max - min channel over luma) keep a learned colour interior's
+// colour in full: the 10th percentile of London's 70 neutral faces (median 0.43; 8 of the 87
+// HELEN test photos are grey, 0, and a few faded, 0.02-0.09), measured 2026-12-22.
+constexpr double kColourfulLips = 0.32;
 // The cavity under a person's own upper teeth: darkest in their shadow, lighter towards the lower
 // lip (the tongue and the lip's wet inside), in the lips' tone.
 constexpr double kUnderTeethShade = 0.14;
@@ -126,6 +130,10 @@ struct Interior {
   bool tint = false;
   cv::Vec3d lip_chroma{1, 1, 1};  // the lip tone / its luma, per channel
   double lip_luma = 0;            // the floor's scale (0: no floor)
+  // Learned from colour photos and put on a grey or faded one: the share of its own colour (its
+  // chroma off the reference's) it keeps, the face's lip saturation over kColourfulLips. Red gums
+  // and yellow teeth in a black-and-white photo read as painted in.
+  double saturation = 1.0;
 };
 
 // Whether every pixel of `interior` (CV_32FC3) has equal channels: learned from grey photos.
@@ -155,10 +163,16 @@ Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
   const bool colour_face =
       channels >= 3 &&
       std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]}) > 2.0;
-  if (colour_face && lip > 1.0 && grey_interior(texture.texture->interior)) {
+  const bool grey = grey_interior(texture.texture->interior);
+  if (colour_face && lip > 1.0 && grey) {
     in.tint = true;
     in.lip_luma = lip;
     for (int c = 0; c < 3; ++c) in.lip_chroma[c] = tone[c] / lip;
+  }
+  if (!grey && channels >= 3) {
+    const double spread =
+        std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]});
+    in.saturation = std::clamp(spread / std::max(1.0, lip) / kColourfulLips, 0.0, 1.0);
   }
   return in;
 }
@@ -174,7 +188,9 @@ cv::Vec3d interior_colour(const Interior& in, const cv::Vec3f& rel, int channels
   const double floor = in.lip_luma * (kCavityShadeAtLips - kCavityShadeDrop * depth);
   const double lifted = std::sqrt(y * y + floor * floor);
   // The colour per unit of luma: the pixel's, or where it is black the reference's.
-  cv::Vec3d chroma = y > 1e-6 ? v / y : in.reference / std::max(1e-6, in.luma);
+  const cv::Vec3d plain = in.reference / std::max(1e-6, in.luma);  // the reference's chroma
+  cv::Vec3d chroma = y > 1e-6 ? v / y : plain;
+  chroma = plain + in.saturation * (chroma - plain);
   if (in.tint) {
     const double w = std::clamp(1.0 - lifted / std::max(1.0, in.luma), 0.0, 1.0);
     chroma = (1.0 - w) * chroma + w * in.lip_chroma;

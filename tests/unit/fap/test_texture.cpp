@@ -32,6 +32,17 @@ cv::Mat smooth_photo() {
   return m;
 }
 
+// Fills the lips of `face` (the outer lips less the inner) with `colour`.
+void paint_lips(cv::Mat& photo, const shape::Shape& face, const cv::Scalar& colour) {
+  std::vector<cv::Point> outer, inner;
+  for (int i = 48; i < 60; ++i) outer.emplace_back(int(face.x(i)), int(face.y(i)));
+  for (int i = 60; i < 68; ++i) inner.emplace_back(int(face.x(i)), int(face.y(i)));
+  cv::Mat mask(photo.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{outer}, cv::Scalar(255));
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{inner}, cv::Scalar(0));
+  photo.setTo(colour, mask);
+}
+
 shape::Shape closed_mouth(double cx, double cy) {
   shape::Shape s = test::face68(cx, cy);
   for (int i = 60; i < 68; ++i) s.set(i, s.x(i), cy + 40);
@@ -541,7 +552,8 @@ TEST(Texture, ALearnedInteriorTakesTheLightsColourFromTheEyeWhites) {
   const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
   const cv::Point centre(int(std::lround(target.x(66))),
                          int(std::lround((target.y(62) + target.y(66)) / 2)));
-  const cv::Mat white_light = smooth_photo();
+  cv::Mat white_light = smooth_photo();
+  paint_lips(white_light, face, cv::Scalar(100, 100, 190));  // red: the interior keeps its colour
   cv::Mat orange;
   cv::multiply(white_light, cv::Scalar(0.8, 1.0, 1.2), orange);
   const cv::Vec3b a = synthesise_expression(white_light, test::ibug68(), face, target, {}, &mouth)
@@ -550,6 +562,31 @@ TEST(Texture, ALearnedInteriorTakesTheLightsColourFromTheEyeWhites) {
                           .image.at<cv::Vec3b>(centre);
   const double before = double(a[2]) / a[0], after = double(b[2]) / b[0];
   EXPECT_NEAR(after / before, 1.5, 0.08);
+}
+
+// A colour interior on a grey photo is grey: the learned gums' red and the teeth's yellow would
+// read as painted into a black-and-white picture; on the same face with red lips it keeps them.
+TEST(Texture, AColourInteriorOnAGreyPhotoIsGrey) {
+  FapTable table = textured_table();
+  cv::Mat& interior = table.textures.expressions.front().interior;
+  interior.forEach<cv::Vec3f>([](cv::Vec3f& v, const int*) {
+    v = {v[0] * 0.8f, v[1], v[2] * 1.3f};
+  });
+  const shape::Shape face = closed_mouth(210, 190);
+  const shape::Shape target = apply_expression(table, table.find("happy"), face);
+  const TextureRequest mouth = texture_request(table, "happy", {}, TextureMode::kMouth);
+  const cv::Point centre(int(std::lround(target.x(66))),
+                         int(std::lround((target.y(62) + target.y(66)) / 2)));
+  cv::Mat colour = smooth_photo(), grey;
+  paint_lips(colour, face, cv::Scalar(100, 100, 190));
+  cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(grey, grey, cv::COLOR_GRAY2BGR);
+  const cv::Vec3b c = synthesise_expression(colour, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  const cv::Vec3b g = synthesise_expression(grey, test::ibug68(), face, target, {}, &mouth)
+                          .image.at<cv::Vec3b>(centre);
+  EXPECT_GT(int(c[2]) - int(c[0]), 20);  // red on the colour face
+  EXPECT_LE(std::max({g[0], g[1], g[2]}) - std::min({g[0], g[1], g[2]}), 2);
 }
 
 // A one-sided expression keeps its side: the learned table moves the left eye's lids and leaves
