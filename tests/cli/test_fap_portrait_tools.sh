@@ -134,6 +134,9 @@ mkdir -p "$work/pe2" && cp "$work/pe/astronaut.png" "$work/pe/astronaut.pts" "$w
 check "eval portrait of two sets with the same names" 0 "faces: 2" -- "$tools/mien-eval" portrait --data "$work/pe/" --data "$work/pe2" --out "$work/pe_out3"
 grep -q '^pe_astronaut,' "$work/pe_out3/per_image.csv" && grep -q '^pe2_astronaut,' "$work/pe_out3/per_image.csv" && ok ||
   fail "eval portrait: faces of two sets not named by their set: $(cut -d, -f1 "$work/pe_out3/per_image.csv" | tr '\n' ' ')"
+cp "$work/pe/astronaut.png" "$work/pe_in.png"
+check "eval portrait refuses to write portraits over its photos" 2 "refusing to overwrite" -- "$tools/mien-eval" portrait --data "$work/pe" --portraits "$work/pe"
+cmp -s "$work/pe/astronaut.png" "$work/pe_in.png" && ok || fail "eval portrait overwrote its input"
 check "eval portrait of one set twice" 2 "two faces are named" -- "$tools/mien-eval" portrait --data "$work/pe" --data "$work/pe"
 cp "$sample" "$work/pe/unlabelled.png"
 check "eval portrait: an image without landmarks" 3 "unlabelled.png: no landmarks" -- "$tools/mien-eval" portrait --data "$work/pe"

@@ -103,6 +103,28 @@ void write_report(const std::string& out, const std::vector<FaceResult>& faces, 
   write_text_atomically(out + "/report.json", j.dump(2) + "\n");
 }
 
+// The faces of every set; with several sets each named <set>_<stem> (London's neutral/001 and
+// smiling/001 would write and read one <name>.png). Two faces of one name are refused.
+std::vector<shape::ListEntry> named_entries(const std::vector<std::string>& data) {
+  std::vector<shape::ListEntry> entries;
+  for (const auto& d : data)
+    for (auto& e : shape::read_dataset(d)) {
+      if (data.size() > 1) {
+        fs::path set(d);
+        if (set.filename().empty()) set = set.parent_path();  // "dir/"
+        e.name = set.stem().string() + "_" + shape::entry_name(e);
+      }
+      entries.push_back(std::move(e));
+    }
+  std::set<std::string> names;
+  for (const auto& e : entries)
+    if (!names.insert(shape::entry_name(e)).second)
+      throw cli::UsageError("two faces are named " + shape::entry_name(e) +
+                            ": their outputs would overwrite each other; give sets of different "
+                            "folder names");
+  return entries;
+}
+
 }  // namespace
 
 int eval_portrait(int argc, char** argv) {
@@ -124,32 +146,19 @@ int eval_portrait(int argc, char** argv) {
   return tool.run(argc, argv, [&](const po::variables_map& vm) -> int {
     if (data.empty()) throw cli::UsageError("give at least one --data DIR|LIST|XML");
     const stylize::PortraitOptions& options = portrait.resolve();
-    std::vector<shape::ListEntry> entries;
-    for (const auto& d : data)
-      for (auto& e : shape::read_dataset(d)) {
-        // With several sets the names carry the set's (London's neutral/001 and smiling/001
-        // would write and read one <name>.png).
-        if (data.size() > 1) {
-          fs::path set(d);
-          if (set.filename().empty()) set = set.parent_path();  // "dir/"
-          e.name = set.stem().string() + "_" + shape::entry_name(e);
-        }
-        entries.push_back(std::move(e));
-      }
-    std::set<std::string> names;
-    for (const auto& e : entries)
-      if (!names.insert(shape::entry_name(e)).second)
-        throw cli::UsageError("two faces are named " + shape::entry_name(e) +
-                              ": their outputs would overwrite each other; give sets of "
-                              "different folder names");
+    const std::vector<shape::ListEntry> entries = named_entries(data);
     if (entries.empty()) throw IoError(data.front() + ": no images");
     if (!measure.empty() && (!portraits.empty() || !portrait.given(vm).empty()))
       throw cli::UsageError(
           "--measure reads portraits made elsewhere: give neither --portraits "
           "nor filter options");
-    if (!portraits.empty()) cli::ensure_output_dir(portraits);
+    if (!portraits.empty()) {
+      cli::ensure_output_dir(portraits);
+      for (const auto& e : entries)  // a PNG set written into its own folder
+        cli::check_not_input(portraits + "/" + shape::entry_name(e) + ".png", {e.image});
+    }
     std::vector<FaceResult> faces(entries.size());
-    // The filter runs one face per thread: its own solver is serial for images this size.
+    // One face per thread.
     parallel_for(int(entries.size()), resolve_threads(tool.common().threads), [&](int i) {
       const auto& e = entries[size_t(i)];
       FaceResult& f = faces[size_t(i)];
