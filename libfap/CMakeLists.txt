@@ -15,6 +15,7 @@ add_library(mien_fap
   src/meeting_contours.cpp
   src/mouth.cpp
   src/neutral_mouth.cpp
+  src/own_teeth.cpp
   src/synthesis.cpp
   src/texture.cpp
   src/texture_apply.cpp
