@@ -353,6 +353,18 @@ TEST(Mouth, TeethBetweenLipsPlacedApartStayWithTheUpperLipAndTheCavityOpensBelow
                      cv::NORM_INF),
             0.0);
   EXPECT_GT(warped.image.at<cv::Vec3b>(250, 200)[0], 200);  // the plain warp's stretched teeth
+  // The cavity follows the lower lip's curve, at most 3 px beyond the inner-lip polygon, feathered
+  // over a few more: farther than 6 px from it every pixel is the plain warp's.
+  std::vector<cv::Point> inner;
+  for (int i = 60; i < 68; ++i) inner.emplace_back(int(m.open.x(i)), int(m.open.y(i)));
+  cv::Mat near(s.image.size(), CV_8U, cv::Scalar(0));
+  cv::fillPoly(near, std::vector<std::vector<cv::Point>>{inner}, cv::Scalar(255));
+  cv::dilate(near, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, {13, 13}));
+  cv::Mat changed;
+  cv::absdiff(warped.image, s.image, changed);
+  cv::cvtColor(changed, changed, cv::COLOR_BGR2GRAY);
+  changed.setTo(0, near);
+  EXPECT_EQ(cv::countNonZero(changed), 0);
 }
 
 // A mouth open wide on a tongue of nearly the lips' colour (no teeth): inner lips 12 px apart,
