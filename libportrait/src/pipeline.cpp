@@ -75,6 +75,7 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
     }
     result.frames.push_back(std::move(f));
   }
+  result.mean_face_units = borrowed;
   if (!borrowed.empty()) {
     std::string names;
     for (const auto& b : borrowed) names += (names.empty() ? "" : ", ") + b;

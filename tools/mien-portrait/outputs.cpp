@@ -41,6 +41,8 @@ std::string report_json(const RunFacts& facts, const PipelineResult& r, const Pi
   j["mu_x"] = o.mu.mu_x;
   j["mu_y"] = o.mu.mu_y;
   j["texture"] = mien::fap::to_string(o.texture);
+  j["mean_face_units"] = r.mean_face_units;
+  j["warnings"] = r.warnings;
   j["expressions"] = nlohmann::json::array();
   for (size_t i = 1; i < r.frames.size(); ++i) {
     const auto& f = r.frames[i];

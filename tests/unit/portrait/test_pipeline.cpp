@@ -66,6 +66,28 @@ TEST(Pipeline, GivenLandmarksSkipTheModelAndThreadsDoNotChangeTheResult) {
   }
 }
 
+// The astronaut's landmarks with her eyes closed (each lid's points on the lower lid's): the
+// expressions are made with the mean face's IRISDO, and the result says so.
+TEST(Pipeline, ClosedEyesAreMadeWithTheMeanFacesIrisUnitAndSaySo) {
+  const Fixture& f = fixture();
+  Pipeline fitter(f.table, &f.model, PipelineOptions{});
+  mien::shape::Shape closed = fitter.run(f.photo).frames[0].shape;
+  EXPECT_TRUE(fitter.run(f.photo).mean_face_units.empty());
+  for (auto [upper, lower] : {std::pair{37, 41}, {38, 40}, {43, 47}, {44, 46}}) {
+    closed.set(upper, closed.x(upper), closed.y(lower));
+  }
+  PipelineOptions o;
+  o.expressions = {"surprised"};
+  o.stylize = false;
+  Pipeline pipeline(f.table, nullptr, o);
+  const PipelineResult r = pipeline.run(f.photo, closed);
+  ASSERT_EQ(r.frames.size(), 2u);
+  EXPECT_EQ(r.mean_face_units, std::vector<std::string>{"IRISDO"});
+  bool said = false;
+  for (const auto& w : r.warnings) said = said || w.find("IRISDO") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 TEST(Pipeline, RefusesWhatItCannotMake) {
   const Fixture& f = fixture();
   PipelineOptions o;

@@ -57,6 +57,7 @@ struct PipelineResult {
   std::vector<Frame> frames;
   std::string landmarks;                     // where the neutral landmarks came from
   std::vector<std::string> warnings;         // "stage: reason", for what did not stop the photo
+  std::vector<std::string> mean_face_units;  // FAPU taken from the table's mean face (closed eyes)
   std::vector<std::string> solver_failures;  // "name: reason": portraits whose solve failed
   double landmarks_ms = 0, expressions_ms = 0, portraits_ms = 0;
 };
