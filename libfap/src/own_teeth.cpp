@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "lip_contours.hpp"
+
 namespace mien::fap::detail {
 namespace {
 

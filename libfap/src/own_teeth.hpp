@@ -4,7 +4,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "lip_contours.hpp"
 #include "mien/shape/shape.hpp"
 #include "neutral_mouth.hpp"
 
