@@ -35,7 +35,9 @@ MIEN_ENUM_FUNCTIONS(InteriorRule, kInteriorRuleNames, interior_rule_from_string,
 
 struct TextureLearnOptions {
   double scale = 1.0;        // texture pixels per frame unit (eye corners 100 units apart)
-  double ratio_sigma = 1.5;  // Gaussian smoothing of the mean log ratio, texture pixels
+  // Gaussian smoothing of each pair's log ratio, texture pixels (3: at 1.5 a learned shadow's
+  // edge showed on flat, overexposed skin as a grey stain; docs/design-notes.md).
+  double ratio_sigma = 3.0;
   // The log ratio is bounded to [-max_darken, max_brighten]. Darkening (creases, smile lines, the
   // shade of an open mouth) transfers between photos; brightening in the shared sets is mostly
   // shadow that left the eye sockets under Yale's top light, and on a face lit otherwise it shows
