@@ -80,26 +80,29 @@ void write_report(const std::string& out, const std::vector<FaceResult>& faces, 
       per << ",,,,,,\"" << f.error << "\"\n";
   }
   write_text_atomically(out + "/per_image.csv", per.str());
-  std::ostringstream sum;
-  sum << std::setprecision(6)
-      << "faces,tone_shift_mean,tone_shift_worst,flat_texture_mean,flat_texture_worst,"
-         "edge_contrast_mean,edge_contrast_least,halo_fraction_worst,halo_max\n"
-      << s.faces << ',' << s.tone_mean << ',' << s.tone_worst << ',' << s.texture_mean << ','
-      << s.texture_worst << ',' << s.edge_mean << ',' << s.edge_least << ','
-      << s.halo_fraction_worst << ',' << s.halo_max << "\n";
-  write_text_atomically(out + "/summary.csv", sum.str());
+  // summary.csv and report.json's summary: the same named figures, in one order.
+  const std::pair<const char*, double> figures[] = {{"tone_shift_mean", s.tone_mean},
+                                                    {"tone_shift_worst", s.tone_worst},
+                                                    {"flat_texture_mean", s.texture_mean},
+                                                    {"flat_texture_worst", s.texture_worst},
+                                                    {"edge_contrast_mean", s.edge_mean},
+                                                    {"edge_contrast_least", s.edge_least},
+                                                    {"halo_fraction_worst", s.halo_fraction_worst},
+                                                    {"halo_max", s.halo_max}};
+  std::ostringstream header, row;
+  row << std::setprecision(6) << s.faces;
+  header << "faces";
+  nlohmann::json summary = {{"faces", s.faces}};
+  for (const auto& [name, value] : figures) {
+    header << ',' << name;
+    row << ',' << value;
+    summary[name] = value;
+  }
+  write_text_atomically(out + "/summary.csv", header.str() + "\n" + row.str() + "\n");
   nlohmann::json j;
   j["run"] = std::move(run);
   j["measured_in"] = "the convex hull of each face's landmarks";
-  j["summary"] = {{"faces", s.faces},
-                  {"tone_shift_mean", s.tone_mean},
-                  {"tone_shift_worst", s.tone_worst},
-                  {"flat_texture_mean", s.texture_mean},
-                  {"flat_texture_worst", s.texture_worst},
-                  {"edge_contrast_mean", s.edge_mean},
-                  {"edge_contrast_least", s.edge_least},
-                  {"halo_fraction_worst", s.halo_fraction_worst},
-                  {"halo_max", s.halo_max}};
+  j["summary"] = summary;
   write_text_atomically(out + "/report.json", j.dump(2) + "\n");
 }
 
