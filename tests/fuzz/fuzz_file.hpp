@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -17,8 +18,14 @@ namespace mien::fuzz {
 
 template <class Read>
 int read_file(const uint8_t* data, size_t size, const std::string& extension, Read read) {
-  static const std::string path =
-      "/tmp/mien_fuzz_" + std::to_string(::getpid()) + "_input" + extension;
+  // One file per process, removed when it ends (runs that stop at a finding keep it).
+  struct InputFile {
+    std::string path;
+    ~InputFile() { std::remove(path.c_str()); }
+  };
+  static const InputFile file{"/tmp/mien_fuzz_" + std::to_string(::getpid()) + "_input" +
+                              extension};
+  const std::string& path = file.path;
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), std::streamsize(size));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 
 namespace mien::test {
 
@@ -39,12 +40,32 @@ shape::Similarity random_similarity(std::mt19937& rng) {
   return shape::Similarity::from_scale_rotation(scale(rng), angle(rng), shift(rng), shift(rng));
 }
 
+namespace {
+// The folders temp_dir made, removed when the test process ends (MIEN_KEEP_TEST_FILES=1 keeps
+// them for a look): every run used to leave some eighty folders in the system temp dir.
+class TempFolders {
+ public:
+  void add(const std::filesystem::path& p) { folders_.push_back(p); }
+  ~TempFolders() {
+    const char* keep = std::getenv("MIEN_KEEP_TEST_FILES");
+    if (keep && std::string(keep) == "1") return;
+    std::error_code ignored;  // a folder a test removed itself is fine
+    for (const auto& p : folders_) std::filesystem::remove_all(p, ignored);
+  }
+
+ private:
+  std::vector<std::filesystem::path> folders_;
+};
+}  // namespace
+
 std::string temp_dir(const std::string& name) {
   namespace fs = std::filesystem;
+  static TempFolders made;
   const fs::path p =
       fs::temp_directory_path() / ("mien_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
+  made.add(p);
   return p.string();
 }
 
