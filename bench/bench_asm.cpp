@@ -56,12 +56,14 @@ void BM_Fit(benchmark::State& state) {
   }
   // 0: profile search, robust shape fit; 1: profile search, classic fit; 2: the cascade;
   // 3: the cascade and its profile cost (start sizes tried only above a cost no fit reaches);
-  // 4: the cascade from three start sizes (0.8, 1, 1.25), the lowest cost kept.
+  // 4: the cascade from three start sizes (0.8, 1, 1.25), the lowest cost kept; 5: the cascade
+  // run once (no restarts; 2-4 run it with the default restarts).
   FitOptions o;
   o.method = state.range(0) == 1 ? ShapeFitMethod::kClassic : ShapeFitMethod::kRobust;
   o.search = state.range(0) >= 2 ? SearchMethod::kCascade : SearchMethod::kProfile;
   if (state.range(0) >= 3) o.start_scales = {0.8, 1.25};
   if (state.range(0) == 3) o.start_scales_above = 1e6;
+  if (state.range(0) == 5) o.start_scales.clear(), o.cascade_restarts = 0;
   if (o.search == SearchMethod::kCascade && f.model.cascade.empty()) {
     state.SkipWithError("the shipped model has no cascade");
     return;
@@ -73,10 +75,11 @@ void BM_Fit(benchmark::State& state) {
                                                    : "";
   state.SetLabel(o.search == SearchMethod::kCascade
                      ? "search only, " + std::to_string(f.model.cascade.stages.size()) +
-                           " cascade stages" + starts
+                           " cascade stages, " + std::to_string(o.cascade_restarts) + " restarts" +
+                           starts
                      : std::string("search only, profile, ") + to_string(o.method) + " shape fit");
 }
-BENCHMARK(BM_Fit)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 void BM_Train100(benchmark::State& state) {
   const char* data = std::getenv("MIEN_DATA");

@@ -100,19 +100,20 @@ class Landmarker {
   // 1 when the fallback cascade found it]]) given in the detector's convention; None when no face
   // is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
-  // `start_scales`, `start_scales_above`, `second_opinion_above` and `mirror_average` as
-  // mien-asm-fit's options of those names.
+  // `start_scales`, `start_scales_above`, `second_opinion_above`, `mirror_average` and
+  // `cascade_restarts` as mien-asm-fit's options of those names.
   std::optional<PointArray> fit(const ImageArray& image,
                                 const std::optional<std::vector<double>>& box,
                                 const std::string& search, const std::vector<double>& start_scales,
                                 double start_scales_above, double second_opinion_above,
-                                bool mirror_average) {
+                                bool mirror_average, int cascade_restarts) {
     const cv::Mat grey = grey_of(to_mat(image));
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
     o.fit.start_scales = start_scales;
     o.fit.start_scales_above = start_scales_above;
     o.fit.mirror_average = mirror_average;
+    o.fit.cascade_restarts = cascade_restarts;
     o.fit.validate();
     if (!(second_opinion_above >= 0.0 && second_opinion_above <= 1e6))
       throw InvalidArgument("second_opinion_above must be in 0..1e6");
@@ -219,9 +220,11 @@ PYBIND11_MODULE(mien, m) {
            py::arg("start_scales_above") = 0.0,
            py::arg("second_opinion_above") = shape::LocateOptions{}.second_opinion_above,
            py::arg("mirror_average") = false,
+           py::arg("cascade_restarts") = shape::FitOptions{}.cascade_restarts,
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
            "search: auto, profile (the paper's), cascade or both; the rest as mien-asm-fit's "
-           "--start-scales, --start-scales-above, --second-opinion-above, --mirror-average")
+           "--start-scales, --start-scales-above, --second-opinion-above, --mirror-average, "
+           "--cascade-restarts")
       .def_property_readonly("points", [](const Landmarker& l) { return l.scheme().n_points; });
 
   py::class_<fap::FapTable>(m, "FapTable", "expression displacements in FAPU (eq 5-8)")

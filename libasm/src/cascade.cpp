@@ -111,12 +111,15 @@ namespace detail {
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
                        const Shape& estimate, int cell, int grid) {
   const double roll = model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
-  const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll);
+  // The features read the frame only within the cells around the points (plus the gradient's
+  // pixel and a rounding): making the whole crop warped 2.5 times the pixels (2026-12-22).
+  const int cell_px = hog_cell_size(2 * cell), reach = grid * cell_px / 2 + 2;
+  const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll, 0.35, reach);
   StageInput in;
   in.to_frame = frame.to_frame;
   in.working = frame.to_working(estimate);
   Eigen::VectorXf features;
-  frame_cascade_features(frame.image, hog_cell_size(2 * cell), grid, in.working, features);
+  frame_cascade_features(frame.image, cell_px, grid, in.working, features);
   in.features.resize(features.size() + 1);
   in.features << features, 1.f;
   return in;

@@ -6,6 +6,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/shape/cascade.hpp"
+#include "mien/shape/similarity.hpp"
 #include "mien/shape/train.hpp"
 #include "mien/shape/working_frame.hpp"
 
@@ -24,6 +25,8 @@ void FitOptions::validate() const {
         search_half_length, "0..30");
   check(levels >= 0 && levels <= 6, w, "levels", levels, "0..6");
   for (double k : start_scales) check(k >= 0.25 && k <= 4.0, w, "start_scales", k, "0.25..4");
+  check(cascade_restarts >= 0 && cascade_restarts <= 10, w, "cascade_restarts", cascade_restarts,
+        "0..10");
   check(start_scales_above >= 0.0 && start_scales_above <= 1e6, w, "start_scales_above",
         start_scales_above, "0..1e6");
 }
@@ -42,6 +45,16 @@ Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source)
 }
 
 namespace {
+
+// The cascade from `start`, then `restarts` times from the mean shape at the last result's pose.
+Shape cascade_with_restarts(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                            int restarts) {
+  const Shape mean = model.shape_model.mean_shape();
+  Shape estimate = run_cascade(model, gray, start);
+  for (int k = 0; k < restarts; ++k)
+    estimate = run_cascade(model, gray, align_similarity(mean, estimate).apply(mean));
+  return estimate;
+}
 
 // Each search iteration moves the points a little: a few warm-started Gauss-Newton steps suffice.
 constexpr int kRobustIterations = 5;
@@ -84,12 +97,14 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     throw InvalidArgument(std::string("fit: --search ") + to_string(search) +
                           " needs a model with a cascade (mien-asm-train --cascade-stages)");
   if (search != SearchMethod::kProfile) {
-    Shape refined = run_cascade(model, gray, start);
+    const int restarts = options.cascade_restarts;
+    Shape refined = cascade_with_restarts(model, gray, start, restarts);
     if (options.mirror_average) {
       cv::Mat flipped;
       cv::flip(gray, flipped, 1);
       const Shape other =
-          mirror_shape(run_cascade(model, flipped, mirror_shape(start, model.scheme, gray.cols)),
+          mirror_shape(cascade_with_restarts(
+                           model, flipped, mirror_shape(start, model.scheme, gray.cols), restarts),
                        model.scheme, gray.cols);
       refined = Shape::from_vector(0.5 * (refined.as_vector() + other.as_vector()));
     }

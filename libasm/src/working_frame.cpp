@@ -15,7 +15,7 @@ double eye_roll(const Shape& s, const Scheme& scheme) {
 }
 
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
-                                double roll, double margin) {
+                                double roll, double margin, int reach_px) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("make_working_frame: needs a non-empty 8-bit grey image");
   }
@@ -36,8 +36,19 @@ WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, doub
   const double grow = margin * std::max(turned.width, turned.height);
   f.to_frame.tx = -(turned.x - grow);
   f.to_frame.ty = -(turned.y - grow);
-  const cv::Size size(int(std::ceil(turned.width + 2 * grow)) + 1,
-                      int(std::ceil(turned.height + 2 * grow)) + 1);
+  cv::Size size(int(std::ceil(turned.width + 2 * grow)) + 1,
+                int(std::ceil(turned.height + 2 * grow)) + 1);
+  if (reach_px >= 0) {
+    // The estimate's box starts at (grow, grow) in the crop: keep whole pixels of the crop
+    // around it, so that the kept pixels are the crop's.
+    const int x0 = std::max(0, int(std::floor(grow)) - reach_px);
+    const int y0 = std::max(0, int(std::floor(grow)) - reach_px);
+    const int x1 = std::min(size.width, int(std::ceil(grow + turned.width)) + reach_px + 1);
+    const int y1 = std::min(size.height, int(std::ceil(grow + turned.height)) + reach_px + 1);
+    f.to_frame.tx -= x0;
+    f.to_frame.ty -= y0;
+    size = cv::Size(x1 - x0, y1 - y0);
+  }
   // Downscaling: smooth first so that the resampling does not alias (sigma of half a working
   // pixel in image pixels), on the image region the frame reads.
   const Similarity back = f.to_frame.inverse();

@@ -82,6 +82,10 @@ def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options
     np.testing.assert_allclose(landmarker.fit(photo, start_scales=[0.8, 1.25], start_scales_above=1e6),
                                landmarker.fit(photo), atol=1e-9)
     assert landmarker.fit(photo, second_opinion_above=1e6).shape == (68, 2)
+    once = landmarker.fit(photo, cascade_restarts=0)
+    assert once.shape == (68, 2) and np.abs(once - landmarker.fit(photo)).max() > 0
+    with pytest.raises(ValueError, match="cascade_restarts"):
+        landmarker.fit(photo, cascade_restarts=-1)
     with pytest.raises(ValueError, match="start_scales"):
         landmarker.fit(photo, start_scales=[9.0])
     happy, points = mien.synthesise(photo, neutral, "happy")

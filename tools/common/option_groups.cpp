@@ -49,6 +49,9 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
           .c_str())(
       "mirror-average", po::bool_switch(&f.mirror_average),
       "cascade: also fit the mirror image and average the two (twice the cascade's time)")(
+      "cascade-restarts", defaulted(&f.cascade_restarts),
+      "cascade: run it again this many times, each from the mean face placed where the last run "
+      "put the face (0: once; each restart costs one cascade run)")(
       "start-scales", po::value(&g.start_scales),
       "comma-separated factors, e.g. 0.8,1.25: also fit from the start box scaled by each and "
       "keep the fit that looks most like a face (its profile cost; one fit more per factor)")(

@@ -220,6 +220,7 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
   const cv::Mat gray = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
   FitOptions o;
   o.search = SearchMethod::kCascade;
+  o.cascade_restarts = 0;  // they rescue part of it too (below)
   const Shape mean = model.shape_model.mean_shape();
   auto placed = [&](double size) {
     return Similarity::from_scale_rotation(size * 0.18 * gray.cols / mean.rms_radius(), 0.0,
@@ -250,7 +251,42 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
   EXPECT_EQ(mean_point_distance(above.shape, plain), 0.0);
   EXPECT_NEAR(above.profile_cost, plain_cost, 1e-9);
   EXPECT_TRUE(std::isnan(fit(model, gray, placed(1.0), FitOptions{}).profile_cost));
+  o.start_scales_above = 0;
   o.start_scales_above = -1;
+  EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
+}
+
+}  // namespace
+
+namespace {
+
+// Restarts: each run of the cascade starts from the mean face at the pose the last run found, so
+// a start of the wrong size (the one above) comes back to the fit of a well-sized start.
+TEST(Fit, CascadeRestartsBringAStartOfTheWrongSizeBack) {
+  const AsmModel& model = mien::test::shipped_model();
+  const cv::Mat gray = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  const Shape mean = model.shape_model.mean_shape();
+  auto placed = [&](double size) {
+    return Similarity::from_scale_rotation(size * 0.18 * gray.cols / mean.rms_radius(), 0.0,
+                                           0.5 * gray.cols, 0.55 * gray.rows)
+        .apply(mean);
+  };
+  FitOptions o;
+  o.search = SearchMethod::kCascade;
+  o.cascade_restarts = 0;
+  const Shape good = fit(model, gray, placed(0.7), o).shape;  // as in the test above
+  const Shape once = fit(model, gray, placed(1.0), o).shape;
+  EXPECT_EQ(mean_point_distance(once, run_cascade(model, gray, placed(1.0))), 0.0);
+  o.cascade_restarts = 2;
+  const Shape restarted = fit(model, gray, placed(1.0), o).shape;
+  EXPECT_GT(mean_point_distance(once, good), 0.1 * good.rms_radius());
+  EXPECT_LT(mean_point_distance(restarted, good), 0.1 * mean_point_distance(once, good))
+      << "once " << mean_point_distance(once, good) << " px from the good fit";
+  // A well-sized start stays where it was, within 3% of the face's RMS radius (its restarts
+  // start from the mean face, not from its points).
+  EXPECT_LT(mean_point_distance(fit(model, gray, placed(0.7), o).shape, good),
+            0.03 * good.rms_radius());
+  o.cascade_restarts = 11;
   EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
 }
 

@@ -57,6 +57,11 @@ struct FitOptions {
   // Cascade: also run it on the mirror image from the mirrored start and average the two
   // estimates, each point with its mirror partner (test-time flipping; twice the cascade's time).
   bool mirror_average = false;
+  // Cascade: run it again this many times after the first, each time from the model's mean
+  // shape placed at the last result's pose (its least-squares similarity): the stages start as
+  // in training, from a mean face, but nearer the face than the box put it
+  // (docs/design-notes.md, "Restarts"). 0: the cascade once.
+  int cascade_restarts = 2;
   // Besides `start`, fit from it scaled by each factor about its centroid and keep the fit whose
   // points look most like the training faces' (the lowest profile_cost): a detector box that
   // holds only part of the face (or more than it) otherwise leaves the fit at the wrong size.

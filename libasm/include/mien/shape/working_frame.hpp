@@ -23,9 +23,11 @@ struct WorkingFrame {
 
 // A crop around `estimate` (its box grown by `margin` times its larger side on every side),
 // rescaled so that the estimate's RMS radius becomes face_rms_px and rotated by -roll (radians).
-// `gray` is 8-bit.
+// `gray` is 8-bit. With reach_px >= 0 only the part of that crop within reach_px working pixels
+// of the estimate's bounding box is made (to_frame then maps to that part's pixels): for callers
+// that read the frame only near the points.
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
-                                double roll = 0.0, double margin = 0.35);
+                                double roll = 0.0, double margin = 0.35, int reach_px = -1);
 
 // The head roll of a shape: the angle of the line through its outer eye corners (0 when the scheme
 // names none).
