@@ -61,6 +61,42 @@ bool cell_origin(const Shape& working, int p, int cx, int cy, int cell, int grid
   return xa >= 0 && xa < w && ya >= 0 && ya < h;
 }
 
+// One cell's orientation histogram from the split bins. Each pixel adds to its two bins only:
+// the sums of orientation_bins' image, whose other six bins per pixel are zeros (a quarter of
+// the additions, no 8-bin image), in double and rounded to float, up to the order they are added
+// in: four running sums (lower and upper shares, even and odd pixels), so that neighbouring
+// pixels in one bin do not wait on each other's addition (a cascade run 1.86 -> 1.57 ms on one
+// core).
+class CellHistogram {
+ public:
+  void clear() { std::fill(&sums_[0][0], &sums_[0][0] + 4 * kHogBins, 0.0); }
+  void add_row(const detail::SplitBins& bins, int row, int begin, int end) {
+    const uchar* lower = bins.lower.ptr<uchar>(row);
+    const float* lo = bins.lower_part.ptr<float>(row);
+    const float* up = bins.upper_part.ptr<float>(row);
+    int i = begin;
+    for (; i + 1 < end; i += 2) {
+      sums_[0][lower[i]] += lo[i];
+      sums_[1][lower[i]] += up[i];
+      sums_[2][lower[i + 1]] += lo[i + 1];
+      sums_[3][lower[i + 1]] += up[i + 1];
+    }
+    if (i < end) {
+      sums_[0][lower[i]] += lo[i];
+      sums_[1][lower[i]] += up[i];
+    }
+  }
+  void write(float* out) const {
+    for (int b = 0; b < kHogBins; ++b) {
+      const int below = (b + kHogBins - 1) % kHogBins;  // whose upper share falls in b
+      out[b] = float((sums_[0][b] + sums_[2][b]) + (sums_[1][below] + sums_[3][below]));
+    }
+  }
+
+ private:
+  double sums_[4][kHogBins];  // lower even, upper even, lower odd, upper odd
+};
+
 }  // namespace
 
 // Only the pixels the points' cells cover get gradients and orientation bins, and each cell is
@@ -80,27 +116,22 @@ void frame_cascade_features(const cv::Mat& frame, int cell, int grid, const Shap
           x1 = std::max(x1, std::min(xa + cell, w)), y1 = std::max(y1, std::min(ya + cell, h));
         }
   out.setZero(working.size() * per_point);
-  cv::Mat binned;
+  detail::SplitBins bins;
   if (x1 > x0) {
     FeatureImage g;
     detail::gradients(frame(cv::Rect(x0, y0, x1 - x0, y1 - y0)), g);
-    binned = detail::orientation_bins(g.gx, g.gy);
+    bins = detail::split_bins(g.gx, g.gy);
   }
-  double sum[kHogBins];
+  CellHistogram histogram;
   for (int p = 0; p < working.size(); ++p) {
     float* o = out.data() + p * per_point;
     for (int cy = 0; cy < grid; ++cy)
       for (int cx = 0; cx < grid; ++cx, o += kHogBins) {
         if (!cell_origin(working, p, cx, cy, cell, grid, w, h, xa, ya)) continue;
-        std::fill(sum, sum + kHogBins, 0.0);
-        for (int y = ya; y < std::min(ya + cell, h); ++y) {
-          const float* row = binned.ptr<float>(y - y0);
-          for (int x = xa; x < std::min(xa + cell, w); ++x) {
-            const float* v = row + (x - x0) * kHogBins;
-            for (int b = 0; b < kHogBins; ++b) sum[b] += v[b];
-          }
-        }
-        for (int b = 0; b < kHogBins; ++b) o[b] = float(sum[b]);
+        histogram.clear();
+        for (int y = ya; y < std::min(ya + cell, h); ++y)
+          histogram.add_row(bins, y - y0, xa - x0, std::min(xa + cell, w) - x0);
+        histogram.write(o);
       }
     detail::sift_normalise(out.data() + p * per_point, per_point);
   }

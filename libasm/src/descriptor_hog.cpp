@@ -43,6 +43,30 @@ cv::Mat detail::orientation_bins(const cv::Mat& gx, const cv::Mat& gy) {
   return binned;
 }
 
+detail::SplitBins detail::split_bins(const cv::Mat& gx, const cv::Mat& gy) {
+  const int h = gx.rows, w = gx.cols;
+  cv::Mat mag, angle;
+  cv::cartToPolar(gx, gy, mag, angle);
+  SplitBins s{cv::Mat(h, w, CV_8U), cv::Mat(h, w, CV_32F), cv::Mat(h, w, CV_32F)};
+  const float per_bin = float(kHogBins / (2 * CV_PI));
+  for (int y = 0; y < h; ++y) {
+    const float* m = mag.ptr<float>(y);
+    const float* a = angle.ptr<float>(y);
+    uchar* lower = s.lower.ptr<uchar>(y);
+    float* lo = s.lower_part.ptr<float>(y);
+    float* up = s.upper_part.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {  // as orientation_bins
+      const float pos = a[x] * per_bin;
+      const int b0 = int(pos);
+      const float t = pos - float(b0);
+      lower[x] = uchar(b0 % kHogBins);
+      lo[x] = 0.f + m[x] * (1.f - t);
+      up[x] = 0.f + m[x] * t;
+    }
+  }
+  return s;
+}
+
 namespace {
 
 constexpr int kHogLength = kHogCells * kHogCells * kHogBins;
