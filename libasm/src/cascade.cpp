@@ -143,7 +143,7 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
                        const Shape& estimate, int cell, int grid) {
   const double roll = model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
   // The features read the frame only within the cells around the points (plus the gradient's
-  // pixel and a rounding): making the whole crop warped 2.5 times the pixels (2026-12-22).
+  // pixel and a rounding): the whole crop is about twice those pixels (2026-12-22).
   const int cell_px = hog_cell_size(2 * cell), reach = grid * cell_px / 2 + 2;
   const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll, 0.35, reach);
   StageInput in;
