@@ -3,7 +3,10 @@
 # folder, made with an empty commands.txt), $cfg (the experiment's config.cfg); the tools, a
 # logged command runner, CSV -> HTML.
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-data=$1 out=$2
+# DATA made absolute: the lists the experiments write name images by it, and a list's relative
+# paths are read relative to the list's own folder.
+[ -d "$1" ] || { echo "$(basename "$(dirname "$0")"): no data folder '$1'" >&2; exit 2; }
+data=$(cd "$1" && pwd) out=$2
 cfg="$(cd "$(dirname "$0")" && pwd)/config.cfg"
 mkdir -p "$out" && : >"$out/commands.txt"
 tools=${MIEN_TOOLS:-$root/build/tools}
