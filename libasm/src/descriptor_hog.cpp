@@ -60,8 +60,8 @@ detail::SplitBins detail::split_bins(const cv::Mat& gx, const cv::Mat& gy) {
       const int b0 = int(pos);
       const float t = pos - float(b0);
       lower[x] = uchar(b0 % kHogBins);
-      lo[x] = 0.f + m[x] * (1.f - t);
-      up[x] = 0.f + m[x] * t;
+      lo[x] = m[x] * (1.f - t);
+      up[x] = m[x] * t;
     }
   }
   return s;
