@@ -4,20 +4,50 @@
 #include <vector>
 
 #include "mien/core/error.hpp"
+#include "mien/shape/cascade.hpp"
 #include "mien/shape/descriptor.hpp"
 #include "mien/shape/fit.hpp"
 #include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {
+namespace {
+
+// The median point's Mahalanobis distance per descriptor value, on the finest level: a few
+// points on hair or a hand do not decide.
+double median_cost(const ProfileModel& pm, const Eigen::MatrixXd& rows) {
+  std::vector<double> costs(rows.rows());
+  for (int p = 0; p < rows.rows(); ++p)
+    costs[p] = pm.models[0][p].mahalanobis(rows.row(p).transpose()) / double(rows.cols());
+  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
+  return costs[costs.size() / 2];
+}
+
+}  // namespace
 
 double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape) {
   const ProfileModel& pm = model.profiles;
   if (pm.models.empty() || shape.size() != model.n_points())
     throw InvalidArgument("profile_cost: the shape does not fit the model");
   const double roll = pm.options.upright ? eye_roll(shape, model.scheme) : 0.0;
-  const WorkingFrame frame = make_working_frame(gray, shape, pm.options.face_rms_px, roll);
   const Descriptor& kind = descriptor(pm.options.kind);
   const int k = pm.options.half_length;
+  const WorkingFrame frame = make_working_frame(gray, shape, pm.options.face_rms_px, roll);
+  Eigen::MatrixXd rows;
+  if (pm.options.kind == DescriptorKind::kHog) {
+    // A HOG descriptor is kHogCells x kHogCells cells centred on its point: the cascade's
+    // features with that grid, summed from the pixels the cells cover alone. The whole crop is
+    // made, as the profile models were trained on it: a crop cut near the points (as the
+    // cascade's stages read) resamples the photo a little differently, and moved the costs by
+    // 0.1%.
+    Eigen::VectorXf features;
+    frame_cascade_features(frame.image, hog_cell_size(k), kHogCells, frame.to_working(shape),
+                           features);
+    const int n = kind.length(k);
+    rows = Eigen::Map<const Eigen::MatrixXf>(features.data(), n, shape.size())
+               .transpose()
+               .cast<double>();
+    return median_cost(pm, rows);
+  }
   // The features are prepared only around the points, as far as a descriptor reads (a HOG one two
   // cells either side of its point, a profile k pixels; Sobel one more): every filter there reads
   // the crop's own pixels around that box (an ROI's filters read its parent's), so the values at
@@ -34,14 +64,8 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   const FeatureImage features = kind.prepare(frame.image(around), k);
   Shape in_box = at;
   for (int p = 0; p < in_box.size(); ++p) in_box.set(p, at.x(p) - around.x, at.y(p) - around.y);
-  Eigen::MatrixXd rows;
   kind.sample(features, in_box, model.scheme, k, rows);
-  // The median point: a few points on hair or a hand do not decide.
-  std::vector<double> costs(rows.rows());
-  for (int p = 0; p < rows.rows(); ++p)
-    costs[p] = pm.models[0][p].mahalanobis(rows.row(p).transpose()) / double(rows.cols());
-  std::nth_element(costs.begin(), costs.begin() + costs.size() / 2, costs.end());
-  return costs[costs.size() / 2];
+  return median_cost(pm, rows);
 }
 
 }  // namespace mien::shape
