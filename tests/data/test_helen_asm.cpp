@@ -1,13 +1,19 @@
-// Real data: train on part of helen68/trainset, measure the error on faces the model did not see.
+// Real data: train on part of helen68/trainset, measure the error on faces the model did not see;
+// the shipped model on the held-out part of the project's split.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "mien/core/image_io.hpp"
+#include "mien/shape/detector.hpp"
 #include "mien/shape/fit.hpp"
+#include "mien/shape/landmarker.hpp"
 #include "mien/shape/metrics.hpp"
 #include "mien/shape/train.hpp"
+#include "shipped.hpp"
 #include "synthetic.hpp"
 
 using namespace mien::shape;
@@ -42,4 +48,46 @@ TEST(HelenAsm, HeldOutErrorFromTheTrueBox) {
   // The search must clearly improve on its start.
   EXPECT_LT(s1.mean, 0.07);  // the target; measured 0.053 (2026-12-14)
   EXPECT_LT(s1.mean, 0.75 * s0.mean);
+}
+
+// The shipped model (trained on the split's other 783 images) on the 87 held-out faces, from the
+// detection that matches each (the 300-W protocol, as models/README.md measures it): every face
+// found, and the cascade's restarts worth their cost. Measured 2026-12-22: mean NME 0.0429,
+// failures at 0.08 2 of 87, with the cascade run once 0.0480 and 6 of 87.
+TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
+  const std::string root = mien::test::data_root();
+  if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
+  const std::vector<ListEntry> all = scan_image_dir(root + "/helen68/trainset");
+  ASSERT_EQ(all.size(), 870u);
+  const AsmModel& model = mien::test::shipped_model();
+  FaceDetector detector(model.detector);
+  LocateOptions with, once;
+  with.start = once.start = StartBox::kMatchingDetection;
+  once.fit.cascade_restarts = 0;
+  std::vector<double> errors, once_errors;
+  for (size_t i = 0; i < all.size(); i += 10) {
+    const Shape truth = *load_landmarks(all[i], 68);
+    // Read and made grey as mien-asm-fit does (a JPEG decoded to grey directly differs a little).
+    cv::Mat gray;
+    cv::cvtColor(mien::read_image(all[i].image, cv::IMREAD_COLOR), gray, cv::COLOR_BGR2GRAY);
+    for (auto [options, out] : {std::pair{&with, &errors}, std::pair{&once, &once_errors}}) {
+      const LocateResult r = locate_landmarks(model, detector, gray, *options, truth);
+      ASSERT_TRUE(r.fit) << all[i].image << ": " << r.failure;
+      out->push_back(nme(r.fit->shape, truth, model.scheme, NmeNormalisation::kOuterCorners));
+    }
+  }
+  ASSERT_EQ(errors.size(), 87u);
+  const ErrorSummary s = summarise_errors(errors), s_once = summarise_errors(once_errors);
+  auto failures = [](const std::vector<double>& e) {
+    return std::count_if(e.begin(), e.end(), [](double v) { return v > 0.08; });
+  };
+  std::cout << "shipped model, 87 held-out HELEN faces: mean NME " << s.mean << " (median "
+            << s.median << ", " << failures(errors) << " over 0.08); the cascade once "
+            << s_once.mean << " (" << failures(once_errors) << ")\n";
+  // Tolerances above the figures measured, for another machine's float rounding and OpenCV.
+  EXPECT_LT(s.mean, 0.045);
+  EXPECT_LT(s.median, 0.036);
+  EXPECT_LE(failures(errors), 4);
+  EXPECT_LT(s.mean, s_once.mean - 0.002);
+  EXPECT_LT(failures(errors), failures(once_errors));
 }
