@@ -3,8 +3,8 @@
 # curves from the detector's box and from the true box, with 90/95/98/99% of the shape variance,
 # the classic and the robust (Ceres) shape fit, the 3-sigma and the paper's printed bound, and
 # the robust fit's shape prior on and off (off: the paper's constraint alone); and the search: the
-# paper's profile search, the supervised descent cascade (run once, and with its restarts and
-# refining cascade, the default), and both (the cascade, then the profile search).
+# paper's profile search, the supervised descent cascade (run once, and with its restarts: the
+# default), and both (the cascade, then the profile search).
 # usage: run.sh DATA OUT
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh" "$@"
@@ -56,7 +56,7 @@ done
 evaluate "v98_cascade_detector" "$model" detector --search cascade --variance 0.98
 evaluate "v98_cascade_truebox" "$model" true --search cascade --variance 0.98
 evaluate "v98_both_detector" "$model" detector --search both --variance 0.98
-# The cascade run once, without the restarts from the pose it found (nor the refining cascade).
+# The cascade run once, without the restarts from the pose it found.
 evaluate "v98_cascade_once_detector" "$model" detector --search cascade --variance 0.98 \
   --cascade-restarts 0
 # The cascade's slower, more accurate fit options (chosen on a validation split, models/README.md):
