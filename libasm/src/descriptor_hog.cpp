@@ -21,32 +21,10 @@ void detail::sift_normalise(float* values, int n) {
   for (int i = 0; i < n; ++i) values[i] *= inv2;
 }
 
-cv::Mat detail::orientation_bins(const cv::Mat& gx, const cv::Mat& gy) {
-  const int h = gx.rows, w = gx.cols;
-  cv::Mat mag, angle;
-  cv::cartToPolar(gx, gy, mag, angle);  // angle in [0, 2 pi), vectorised
-  cv::Mat binned(h, w * kHogBins, CV_32F);
-  const float per_bin = float(kHogBins / (2 * CV_PI));
-  for (int y = 0; y < h; ++y) {
-    const float* m = mag.ptr<float>(y);
-    const float* a = angle.ptr<float>(y);
-    float* out = binned.ptr<float>(y);
-    for (int x = 0; x < w; ++x, out += kHogBins) {
-      for (int b = 0; b < kHogBins; ++b) out[b] = 0.f;
-      const float pos = a[x] * per_bin;
-      const int b0 = int(pos);
-      const float t = pos - float(b0);
-      out[b0 % kHogBins] += m[x] * (1.f - t);
-      out[(b0 + 1) % kHogBins] += m[x] * t;
-    }
-  }
-  return binned;
-}
-
 detail::SplitBins detail::split_bins(const cv::Mat& gx, const cv::Mat& gy) {
   const int h = gx.rows, w = gx.cols;
   cv::Mat mag, angle;
-  cv::cartToPolar(gx, gy, mag, angle);
+  cv::cartToPolar(gx, gy, mag, angle);  // angle in [0, 2 pi), vectorised
   SplitBins s{cv::Mat(h, w, CV_8U), cv::Mat(h, w, CV_32F), cv::Mat(h, w, CV_32F)};
   const float per_bin = float(kHogBins / (2 * CV_PI));
   for (int y = 0; y < h; ++y) {
@@ -55,7 +33,7 @@ detail::SplitBins detail::split_bins(const cv::Mat& gx, const cv::Mat& gy) {
     uchar* lower = s.lower.ptr<uchar>(y);
     float* lo = s.lower_part.ptr<float>(y);
     float* up = s.upper_part.ptr<float>(y);
-    for (int x = 0; x < w; ++x) {  // as orientation_bins
+    for (int x = 0; x < w; ++x) {
       const float pos = a[x] * per_bin;
       const int b0 = int(pos);
       const float t = pos - float(b0);
@@ -65,6 +43,22 @@ detail::SplitBins detail::split_bins(const cv::Mat& gx, const cv::Mat& gy) {
     }
   }
   return s;
+}
+
+cv::Mat detail::orientation_bins(const cv::Mat& gx, const cv::Mat& gy) {
+  const SplitBins s = split_bins(gx, gy);
+  cv::Mat binned(gx.rows, gx.cols * kHogBins, CV_32F, cv::Scalar(0));
+  for (int y = 0; y < gx.rows; ++y) {
+    const uchar* lower = s.lower.ptr<uchar>(y);
+    const float* lo = s.lower_part.ptr<float>(y);
+    const float* up = s.upper_part.ptr<float>(y);
+    float* out = binned.ptr<float>(y);
+    for (int x = 0; x < gx.cols; ++x, out += kHogBins) {
+      out[lower[x]] = lo[x];
+      out[(lower[x] + 1) % kHogBins] = up[x];
+    }
+  }
+  return binned;
 }
 
 namespace {

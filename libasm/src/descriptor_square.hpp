@@ -57,17 +57,17 @@ Shape search_square(const FeatureImage& f, const std::vector<PointProfileModel>&
 void gradients(const cv::Mat& level_image, FeatureImage& f);
 
 // Each pixel's gradient magnitude split linearly between the two nearest of kHogBins signed
-// orientations: an h x (w * kHogBins) CV_32F image, every bin of every pixel set.
-cv::Mat orientation_bins(const cv::Mat& gx, const cv::Mat& gy);
-
-// The same split kept sparse: per pixel the lower of its two bins and the magnitude's share in
-// it and in the next bin (modulo kHogBins), the very values orientation_bins sets.
+// orientations, kept sparse: per pixel the lower of its two bins and the magnitude's share in it
+// and in the next bin (modulo kHogBins). What the cascade's cells are summed from.
 struct SplitBins {
   cv::Mat lower;       // CV_8U, the bin index 0..kHogBins-1
   cv::Mat lower_part;  // CV_32F
   cv::Mat upper_part;  // CV_32F, the share of bin (lower + 1) % kHogBins
 };
 SplitBins split_bins(const cv::Mat& gx, const cv::Mat& gy);
+// The same split as an h x (w * kHogBins) CV_32F image, every bin of every pixel set: what the
+// profile search's cells are box-filtered from.
+cv::Mat orientation_bins(const cv::Mat& gx, const cv::Mat& gy);
 
 // SIFT's normalisation of `n` histogram values in place (Lowe 2004, section 6.1: unit length,
 // clip at 0.2, unit length again): the profile models' HOG and the cascade's features.

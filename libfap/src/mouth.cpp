@@ -151,21 +151,19 @@ Interior learned_interior(const Mesh& mesh, const shape::Shape& expressed,
   if (channels < 3) in.reference = cv::Vec3d(ref[0], ref[0], ref[0]);
   in.luma = luma3(in.reference, channels);
   const double lip = luma(tone, channels);
-  // A grey photo read as colour has equal channels: its lip tone too.
-  const bool colour_face =
-      channels >= 3 &&
-      std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]}) > 2.0;
+  // The lip tone's spread over its channels: a grey photo read as colour has equal channels.
+  const double spread =
+      channels >= 3 ? std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]})
+                    : 0.0;
+  const bool colour_face = spread > 2.0;
   const bool grey = grey_interior(texture.texture->interior);
   if (colour_face && lip > 1.0 && grey) {
     in.tint = true;
     in.lip_luma = lip;
     for (int c = 0; c < 3; ++c) in.lip_chroma[c] = tone[c] / lip;
   }
-  if (!grey && channels >= 3) {
-    const double spread =
-        std::max({tone[0], tone[1], tone[2]}) - std::min({tone[0], tone[1], tone[2]});
+  if (!grey && channels >= 3)
     in.saturation = std::clamp(spread / std::max(1.0, lip) / kColourfulLips, 0.0, 1.0);
-  }
   return in;
 }
 
