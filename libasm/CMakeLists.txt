@@ -1,5 +1,6 @@
 add_library(mien_asm
   src/asm_model_io.cpp
+  src/bilinear_span.cpp
   src/box_io.cpp
   src/cascade.cpp
   src/cascade_train.cpp

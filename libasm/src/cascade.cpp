@@ -137,6 +137,22 @@ void frame_cascade_features(const cv::Mat& frame, int cell, int grid, const Shap
   }
 }
 
+std::vector<PixelSpan> cascade_cell_spans(const Shape& working, int cell, int grid, cv::Size size) {
+  std::vector<cv::Rect> around;
+  around.reserve(working.size());
+  int xa = 0, ya = 0;
+  for (int p = 0; p < working.size(); ++p) {
+    cv::Rect cells;
+    for (int cy = 0; cy < grid; ++cy)
+      for (int cx = 0; cx < grid; ++cx)
+        if (cell_origin(working, p, cx, cy, cell, grid, size.width, size.height, xa, ya))
+          cells |= cv::Rect(xa, ya, cell, cell);
+    if (!cells.empty())
+      around.emplace_back(cells.x - 1, cells.y - 1, cells.width + 2, cells.height + 2);
+  }
+  return spans_covering(std::move(around), size);
+}
+
 namespace detail {
 
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
@@ -145,10 +161,13 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
   // The features read the frame only within the cells around the points (plus the gradient's
   // pixel and a rounding): the whole crop is about twice those pixels (2026-12-22).
   const int cell_px = hog_cell_size(2 * cell), reach = grid * cell_px / 2 + 2;
-  const WorkingFrame frame = make_working_frame(gray, estimate, face_rms_px, roll, 0.35, reach);
+  WorkingFrame frame = place_working_frame(gray, estimate, face_rms_px, roll, 0.35, reach);
   StageInput in;
   in.to_frame = frame.to_frame;
   in.working = frame.to_working(estimate);
+  // Only the cells' pixels are sampled: about half the crop (2026-12-22).
+  const std::vector<PixelSpan> spans = cascade_cell_spans(in.working, cell_px, grid, frame.size);
+  render_working_frame(gray, frame, &spans);
   Eigen::VectorXf features;
   frame_cascade_features(frame.image, cell_px, grid, in.working, features);
   in.features.resize(features.size() + 1);

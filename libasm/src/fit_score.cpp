@@ -31,17 +31,20 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   const double roll = pm.options.upright ? eye_roll(shape, model.scheme) : 0.0;
   const Descriptor& kind = descriptor(pm.options.kind);
   const int k = pm.options.half_length;
-  const WorkingFrame frame = make_working_frame(gray, shape, pm.options.face_rms_px, roll);
+  WorkingFrame frame = place_working_frame(gray, shape, pm.options.face_rms_px, roll);
   Eigen::MatrixXd rows;
   if (pm.options.kind == DescriptorKind::kHog) {
     // A HOG descriptor is kHogCells x kHogCells cells centred on its point: the cascade's
-    // features with that grid, summed from the pixels the cells cover alone. The whole crop is
-    // made, as the profile models were trained on it: a crop cut near the points (as the
-    // cascade's stages read) resamples the photo a little differently, and moved the costs by
-    // 0.1%.
+    // features with that grid, summed from the pixels the cells cover alone, and only those
+    // pixels sampled. The frame is placed as the profile models were trained on it (the whole
+    // crop): a crop cut near the points reduces the photo from another origin, which moved the
+    // costs by 0.1%.
+    const Shape at = frame.to_working(shape);
+    const std::vector<PixelSpan> spans =
+        cascade_cell_spans(at, hog_cell_size(k), kHogCells, frame.size);
+    render_working_frame(gray, frame, &spans);
     Eigen::VectorXf features;
-    frame_cascade_features(frame.image, hog_cell_size(k), kHogCells, frame.to_working(shape),
-                           features);
+    frame_cascade_features(frame.image, hog_cell_size(k), kHogCells, at, features);
     const int n = kind.length(k);
     rows = Eigen::Map<const Eigen::MatrixXf>(features.data(), n, shape.size())
                .transpose()
@@ -52,6 +55,7 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   // cells either side of its point, a profile k pixels; Sobel one more): every filter there reads
   // the crop's own pixels around that box (an ROI's filters read its parent's), so the values at
   // the points are the whole crop's, for about half the work.
+  render_working_frame(gray, frame);
   const Shape at = frame.to_working(shape);
   const Eigen::Array2d lo = at.points().colwise().minCoeff().transpose().array();
   const Eigen::Array2d hi = at.points().colwise().maxCoeff().transpose().array();

@@ -1,8 +1,10 @@
 #include "mien/shape/working_frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "bilinear_span.hpp"
 #include "mien/core/error.hpp"
 
 namespace mien::shape {
@@ -14,8 +16,8 @@ double eye_roll(const Shape& s, const Scheme& scheme) {
   return std::atan2(s.y(b) - s.y(a), s.x(b) - s.x(a));
 }
 
-WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
-                                double roll, double margin, int reach_px) {
+WorkingFrame place_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
+                                 double roll, double margin, int reach_px) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("make_working_frame: needs a non-empty 8-bit grey image");
   }
@@ -49,6 +51,16 @@ WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, doub
     f.to_frame.ty -= y0;
     size = cv::Size(x1 - x0, y1 - y0);
   }
+  f.size = size;
+  return f;
+}
+
+void render_working_frame(const cv::Mat& gray, WorkingFrame& f,
+                          const std::vector<PixelSpan>* spans) {
+  if (gray.empty() || gray.type() != CV_8UC1) {
+    throw InvalidArgument("render_working_frame: needs a non-empty 8-bit grey image");
+  }
+  const cv::Size size = f.size;
   // Downscaling: smooth first so that the resampling does not alias (sigma of half a working
   // pixel in image pixels), on the image region the frame reads.
   const Similarity back = f.to_frame.inverse();
@@ -83,10 +95,49 @@ WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, doub
   const double o = 0.5 / pre - 0.5;
   Similarity region_to_image{1.0 / pre, 0.0, src.x + o, src.y + o};
   const Similarity region_to_frame = f.to_frame * region_to_image;
-  const cv::Matx23d m(region_to_frame.a, -region_to_frame.b, region_to_frame.tx, region_to_frame.b,
-                      region_to_frame.a, region_to_frame.ty);
-  cv::warpAffine(region, f.image, m, size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  // Each frame pixel samples the region at frame_to_region of its own coordinates.
+  const Similarity frame_to_region = region_to_frame.inverse();
+  f.image = cv::Mat(size, CV_32F, cv::Scalar(0));
+  if (spans == nullptr) {
+    for (int y = 0; y < size.height; ++y)
+      detail::bilinear_span(region, frame_to_region, y, 0, size.width, f.image.ptr<float>(y));
+  } else {
+    for (const PixelSpan& s : *spans) {
+      if (s.y < 0 || s.y >= size.height) continue;
+      const int begin = std::max(s.begin, 0), end = std::min(s.end, size.width);
+      detail::bilinear_span(region, frame_to_region, s.y, begin, end,
+                            f.image.ptr<float>(s.y) + begin);
+    }
+  }
+}
+
+WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
+                                double roll, double margin, int reach_px) {
+  WorkingFrame f = place_working_frame(gray, estimate, face_rms_px, roll, margin, reach_px);
+  render_working_frame(gray, f);
   return f;
+}
+
+std::vector<PixelSpan> spans_covering(std::vector<cv::Rect> rectangles, cv::Size size) {
+  const cv::Rect whole(0, 0, size.width, size.height);
+  for (cv::Rect& r : rectangles) r &= whole;
+  std::sort(rectangles.begin(), rectangles.end(),
+            [](const cv::Rect& p, const cv::Rect& q) { return p.x < q.x; });
+  // Taken by their left edges, each rectangle either extends its rows' last span or opens one.
+  std::vector<PixelSpan> spans;
+  std::vector<int> open(size.height, -1);  // the row's last span in `spans`, -1 none
+  for (const cv::Rect& r : rectangles) {
+    if (r.empty()) continue;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      if (open[y] >= 0 && spans[open[y]].end >= r.x) {
+        spans[open[y]].end = std::max(spans[open[y]].end, r.x + r.width);
+      } else {
+        open[y] = int(spans.size());
+        spans.push_back({y, r.x, r.x + r.width});
+      }
+    }
+  }
+  return spans;
 }
 
 }  // namespace mien::shape

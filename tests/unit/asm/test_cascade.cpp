@@ -146,6 +146,39 @@ TEST(Cascade, FeaturesFromTheFrameEqualThoseOfTheWholeFramesCells) {
 
 namespace {
 
+// A frame rendered only on the cell spans gives the same features, to the bit, as the whole
+// frame: the spans hold every pixel the cells and their gradients read.
+TEST(Cascade, FeaturesFromTheCellSpansEqualTheWholeFrames) {
+  const cv::Mat gray = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  const Shape mean = mien::test::shipped_model().shape_model.mean_shape();
+  const Shape face = Similarity::from_scale_rotation(0.18 * gray.cols / mean.rms_radius(), 0.05,
+                                                     0.5 * gray.cols, 0.55 * gray.rows)
+                         .apply(mean);
+  for (int grid : {2, 4}) {
+    for (int cell : {8, 16}) {
+      WorkingFrame whole = place_working_frame(gray, face, 80.0, 0.05, 0.35, grid * cell / 2 + 2);
+      WorkingFrame spanned = whole;
+      render_working_frame(gray, whole);
+      const Shape working = whole.to_working(face);
+      const std::vector<PixelSpan> spans = cascade_cell_spans(working, cell, grid, whole.size);
+      render_working_frame(gray, spanned, &spans);
+      Eigen::VectorXf from_whole, from_spans;
+      frame_cascade_features(whole.image, cell, grid, working, from_whole);
+      frame_cascade_features(spanned.image, cell, grid, working, from_spans);
+      ASSERT_EQ(from_whole.size(), from_spans.size());
+      EXPECT_EQ((from_whole - from_spans).cwiseAbs().maxCoeff(), 0.f) << grid << " x " << cell;
+      // ... and the spans leave out a part of the frame.
+      size_t covered = 0;
+      for (const PixelSpan& s : spans) covered += size_t(s.end - s.begin);
+      EXPECT_LT(covered, 0.9 * whole.image.total()) << grid << " x " << cell;
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
 // Test-time mirroring is symmetric: the averaged fit of the mirror image is the mirror of the
 // averaged fit of the image (each is the mean of the same two cascade runs).
 TEST(Cascade, MirrorAverageOfTheMirrorImageIsTheMirror) {

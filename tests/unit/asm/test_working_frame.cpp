@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include "mien/shape/working_frame.hpp"
 #include "synthetic.hpp"
 
@@ -53,6 +55,90 @@ TEST(WorkingFrame, CopiesTheImageAtTheWorkingScale) {
   const cv::Point2d nose = w.point(30);  // the nose tip sits on the edge
   EXPECT_LT(f.image.at<float>(int(nose.y), int(nose.x) - 5), 10.f);
   EXPECT_GT(f.image.at<float>(int(nose.y), int(nose.x) + 5), 245.f);
+}
+
+// Bilinear interpolation reproduces a linear function: each frame pixel has the ramp's value at
+// the image point it maps back to (scale above 1, so no smoothing; rolled, so both coordinates
+// step along a row).
+TEST(WorkingFrame, ResamplesALinearRampAtEachPixelsOwnPoint) {
+  cv::Mat gray(120, 120, CV_8U);
+  for (int y = 0; y < gray.rows; ++y)
+    for (int x = 0; x < gray.cols; ++x) gray.at<uchar>(y, x) = uchar(x + y);
+  const Shape face = rotated(mien::test::face68(60, 60), 0.3, Eigen::RowVector2d(60, 60));
+  const Shape small = Similarity::from_scale_rotation(0.2, 0.0, 48, 48).apply(face);
+  const WorkingFrame f = make_working_frame(gray, small, 60.0, 0.3);
+  ASSERT_GT(f.scale, 1.0);
+  const Similarity back = f.to_frame.inverse();
+  int checked = 0;
+  for (int y = 0; y < f.image.rows; ++y)
+    for (int x = 0; x < f.image.cols; ++x) {
+      const Eigen::RowVector2d p = back.apply(Eigen::RowVector2d(x, y));
+      if (p.x() < 0 || p.y() < 0 || p.x() > gray.cols - 1 || p.y() > gray.rows - 1) continue;
+      ASSERT_NEAR(f.image.at<float>(y, x), p.x() + p.y(), 2e-3) << x << ", " << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, f.image.total() / 2);
+}
+
+// Beyond the photo's border a frame repeats the border pixel.
+TEST(WorkingFrame, RepeatsTheBorderBeyondThePhoto) {
+  cv::Mat gray(100, 100, CV_8U, cv::Scalar(40));
+  gray.col(0).setTo(200);
+  const Shape face =
+      Similarity::from_scale_rotation(0.2, 0.0, 8, 40).apply(mien::test::face68(10, 50));
+  const WorkingFrame f = make_working_frame(gray, face, 40.0);
+  const Similarity back = f.to_frame.inverse();
+  for (int y = 0; y < f.image.rows; ++y)
+    for (int x = 0; x < f.image.cols; ++x) {
+      const Eigen::RowVector2d p = back.apply(Eigen::RowVector2d(x, y));
+      if (p.x() < -1.0 && p.y() > 2 && p.y() < 97) ASSERT_FLOAT_EQ(f.image.at<float>(y, x), 200.f);
+    }
+}
+
+// Rendering only some spans gives those pixels the whole frame's values to the bit, and leaves
+// the rest zero: on a noisy photo enlarged into the frame and on one reduced into it (smoothed
+// and area-averaged first).
+TEST(WorkingFrame, SpansRenderTheWholeFramesPixels) {
+  cv::Mat gray(900, 900, CV_8U);
+  cv::randu(gray, 0, 256);
+  for (const double size : {0.3, 3.0}) {
+    const Shape face = rotated(mien::test::face68(450, 450), -0.1, Eigen::RowVector2d(450, 450));
+    const Shape sized =
+        Similarity::from_scale_rotation(size, 0.0, 450 * (1 - size), 450 * (1 - size)).apply(face);
+    WorkingFrame whole = place_working_frame(gray, sized, 70.0, -0.1, 0.35, 20);
+    WorkingFrame part = whole;
+    render_working_frame(gray, whole);
+    const std::vector<PixelSpan> spans = spans_covering(
+        {cv::Rect(5, 5, 40, 30), cv::Rect(30, 20, 50, 50), cv::Rect(-10, 100, 30, 4)}, part.size);
+    render_working_frame(gray, part, &spans);
+    cv::Mat in_spans(part.size, CV_8U, cv::Scalar(0));
+    for (const PixelSpan& s : spans) in_spans.row(s.y).colRange(s.begin, s.end).setTo(1);
+    for (int y = 0; y < part.size.height; ++y)
+      for (int x = 0; x < part.size.width; ++x) {
+        const float expected = in_spans.at<uchar>(y, x) ? whole.image.at<float>(y, x) : 0.f;
+        ASSERT_EQ(part.image.at<float>(y, x), expected) << size << ": " << x << ", " << y;
+      }
+    EXPECT_GT(cv::countNonZero(in_spans), 3000);
+  }
+}
+
+// Every pixel of the (clipped) rectangles lies in exactly one span, and no other pixel does.
+TEST(WorkingFrame, SpansCoverTheRectanglesEachPixelOnce) {
+  const cv::Size size(60, 50);
+  cv::RNG rng(7);
+  std::vector<cv::Rect> rects;
+  for (int i = 0; i < 40; ++i)
+    rects.emplace_back(rng.uniform(-10, 60), rng.uniform(-10, 50), rng.uniform(0, 20),
+                       rng.uniform(0, 20));
+  cv::Mat wanted(size, CV_8U, cv::Scalar(0)), count(size, CV_8U, cv::Scalar(0));
+  for (const cv::Rect& r : rects) wanted(r & cv::Rect(0, 0, size.width, size.height)).setTo(1);
+  for (const PixelSpan& s : spans_covering(rects, size)) {
+    ASSERT_LT(s.begin, s.end);
+    count.row(s.y).colRange(s.begin, s.end) += 1;
+  }
+  EXPECT_EQ(cv::countNonZero(count > 1), 0);
+  EXPECT_EQ(cv::countNonZero(count != wanted), 0);
+  EXPECT_GT(cv::countNonZero(wanted), 500);
 }
 
 }  // namespace

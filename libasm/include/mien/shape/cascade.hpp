@@ -13,6 +13,7 @@
 #include "mien/shape/descriptor.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/shape_model.hpp"
+#include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {
 
@@ -68,6 +69,10 @@ void cascade_features(const FeatureImage& f, const Shape& working, Eigen::Vector
 // the same grid, up to the rounding of the cell sums to float.
 void frame_cascade_features(const cv::Mat& frame, int cell, int grid, const Shape& working,
                             Eigen::VectorXf& out);
+// The pixels of a frame of `size` that frame_cascade_features reads for these points and cells:
+// each point's cells and the ring of one pixel around them that their gradients read. A frame
+// rendered only there (render_working_frame) gives the same features as the whole frame.
+std::vector<PixelSpan> cascade_cell_spans(const Shape& working, int cell, int grid, cv::Size size);
 
 // The cascade of `model` run from `start` (image coordinates) on the 8-bit grey image.
 Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start);

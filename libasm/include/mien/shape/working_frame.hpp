@@ -5,6 +5,7 @@
 #pragma once
 
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "mien/shape/scheme.hpp"
 #include "mien/shape/shape.hpp"
@@ -15,7 +16,8 @@ namespace mien::shape {
 struct WorkingFrame {
   Similarity to_frame;  // image coordinates -> working coordinates
   double scale = 1.0;   // working pixels per image pixel
-  cv::Mat image;        // CV_32F grey crop at the working resolution
+  cv::Size size;        // the crop's size in working pixels
+  cv::Mat image;        // CV_32F grey crop at the working resolution (empty until rendered)
 
   Shape to_working(const Shape& s) const { return to_frame.apply(s); }
   Shape to_image(const Shape& s) const { return to_frame.inverse().apply(s); }
@@ -28,6 +30,24 @@ struct WorkingFrame {
 // that read the frame only near the points.
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
                                 double roll = 0.0, double margin = 0.35, int reach_px = -1);
+
+// The pixels [begin, end) of row y of a frame.
+struct PixelSpan {
+  int y = 0, begin = 0, end = 0;
+};
+
+// make_working_frame in two steps, for callers that read only some of the frame's pixels: the
+// frame's placement (to_frame, scale, size; no image), then its image, every pixel of it or only
+// the spans' (the rest zero). A pixel has the same value either way: each is sampled on its own
+// (bilinear, from the photo smoothed as the scale needs), not from its neighbours' samples.
+WorkingFrame place_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
+                                 double roll = 0.0, double margin = 0.35, int reach_px = -1);
+void render_working_frame(const cv::Mat& gray, WorkingFrame& frame,
+                          const std::vector<PixelSpan>* spans = nullptr);
+
+// The spans that cover the rectangles (clipped to `size`), each pixel once: per row, the
+// rectangles' column ranges merged where they touch or overlap.
+std::vector<PixelSpan> spans_covering(std::vector<cv::Rect> rectangles, cv::Size size);
 
 // The head roll of a shape: the angle of the line through its outer eye corners (0 when the scheme
 // names none).
