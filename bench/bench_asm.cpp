@@ -3,6 +3,7 @@
 // per 100 HELEN images (needs MIEN_DATA). Run: build/bench/mien_bench_asm
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -80,6 +81,45 @@ void BM_Fit(benchmark::State& state) {
                      : std::string("search only, profile, ") + to_string(o.method) + " shape fit");
 }
 BENCHMARK(BM_Fit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+// The fit on real photos (needs MIEN_DATA): 12 faces of the held-out HELEN split
+// (scripts/split_helen.sh: every tenth of the sorted training photos, from the first), 0.3-1 MP,
+// from their first detection. Their faces are larger than the sample's, so each frame reduces
+// more pixels of the photo. 0: the cascade with its restarts; 1: and its profile cost.
+void BM_FitHelen(benchmark::State& state) {
+  const char* data = std::getenv("MIEN_DATA");
+  if (!data) {
+    state.SkipWithError("MIEN_DATA unset");
+    return;
+  }
+  std::vector<ListEntry> entries = scan_image_dir(std::string(data) + "/helen68/trainset");
+  std::sort(entries.begin(), entries.end(),
+            [](const ListEntry& a, const ListEntry& b) { return a.image < b.image; });
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  std::vector<cv::Mat> photos;
+  std::vector<Shape> starts;
+  for (size_t i = 0; i < entries.size() && photos.size() < 12; i += 10) {
+    cv::Mat gray = cv::imread(entries[i].image, cv::IMREAD_GRAYSCALE);
+    const auto faces = detector.detect(gray);
+    if (gray.empty() || faces.empty()) continue;
+    photos.push_back(gray);
+    starts.push_back(initial_shape(f.model, faces.front(), BoxSource::kDetector));
+  }
+  FitOptions o;
+  o.search = SearchMethod::kCascade;
+  if (state.range(0) == 1) o.start_scales = {0.8, 1.25}, o.start_scales_above = 1e6;
+  for (auto _ : state)
+    for (size_t i = 0; i < photos.size(); ++i)
+      benchmark::DoNotOptimize(fit(f.model, photos[i], starts[i], o));
+  state.counters["per_face"] =
+      benchmark::Counter(double(photos.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                    benchmark::Counter::kInvert);
+  state.SetLabel(std::to_string(photos.size()) + " HELEN faces, " +
+                 std::to_string(o.cascade_restarts) + " restarts" +
+                 (state.range(0) == 1 ? ", its profile cost" : ""));
+}
+BENCHMARK(BM_FitHelen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Train100(benchmark::State& state) {
   const char* data = std::getenv("MIEN_DATA");

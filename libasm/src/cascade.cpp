@@ -155,9 +155,23 @@ std::vector<PixelSpan> cascade_cell_spans(const Shape& working, int cell, int gr
 
 namespace detail {
 
+namespace {
+
+double frame_roll(const AsmModel& model, const Shape& estimate) {
+  return model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
+}
+
+}  // namespace
+
+FrameSource run_source(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
+                       const Shape& start) {
+  return frame_source(
+      gray, place_working_frame(gray, start, face_rms_px, frame_roll(model, start), 0.35));
+}
+
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
-                       const Shape& estimate, int cell, int grid) {
-  const double roll = model.profiles.options.upright ? eye_roll(estimate, model.scheme) : 0.0;
+                       const Shape& estimate, int cell, int grid, const FrameSource& source) {
+  const double roll = frame_roll(model, estimate);
   // The features read the frame only within the cells around the points (plus the gradient's
   // pixel and a rounding): the whole crop is about twice those pixels (2026-12-22).
   const int cell_px = hog_cell_size(2 * cell), reach = grid * cell_px / 2 + 2;
@@ -167,7 +181,11 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
   in.working = frame.to_working(estimate);
   // Only the cells' pixels are sampled: about half the crop (2026-12-22).
   const std::vector<PixelSpan> spans = cascade_cell_spans(in.working, cell_px, grid, frame.size);
-  render_working_frame(gray, frame, &spans);
+  if (holds(source, frame)) {
+    render_working_frame(source, frame, &spans);
+  } else {
+    render_working_frame(gray, frame, &spans);
+  }
   Eigen::VectorXf features;
   frame_cascade_features(frame.image, cell_px, grid, in.working, features);
   in.features.resize(features.size() + 1);
@@ -202,11 +220,19 @@ Eigen::MatrixXf update_basis(const ShapeModel& sm) {
 }  // namespace detail
 
 Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start) {
+  FrameSource source;
+  return run_cascade(model, gray, start, source);
+}
+
+Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                  FrameSource& source) {
   if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
   Shape estimate = start;
+  const double face_rms_px = model.cascade.options.face_rms_px;
+  if (source.region.empty()) source = detail::run_source(model, face_rms_px, gray, start);
   for (const CascadeStage& stage : model.cascade.stages) {
-    const detail::StageInput in = detail::stage_input(model, model.cascade.options.face_rms_px,
-                                                      gray, estimate, stage.cell, stage.grid);
+    const detail::StageInput in =
+        detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);
     const Eigen::VectorXf coefficients = stage.map.transpose() * in.features;
     estimate = detail::apply_update(model, model.cascade.basis, in, coefficients);
   }

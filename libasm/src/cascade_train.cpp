@@ -111,6 +111,7 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     std::mt19937 rng(options.seed * 1000003u + unsigned(i));
     estimates[i] = perturbed_start(model, faces[i / options.starts].truth, options, rng);
   }
+  const std::vector<Shape> starts = estimates;
   for (int s = 0; s < options.stages; ++s) {
     const int cell = options.cell(s), grid = options.grid_of(s);
     const int d = model.n_points() * cascade_point_features(grid) + 1;
@@ -119,7 +120,10 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     const std::string stage = "train: cascade stage " + std::to_string(s + 1);
     parallel_for_progress(n, threads, stage, progress, [&](int i, int) {
       const Face& f = faces[i / options.starts];
-      inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid);
+      // The run's source, made again for each stage (the same pixels as run_cascade's).
+      const FrameSource source = detail::run_source(model, options.face_rms_px, f.gray, starts[i]);
+      inputs[i] =
+          detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid, source);
       x.row(i) = inputs[i].features.transpose();
       const Eigen::VectorXf target =
           (inputs[i].to_frame.apply(f.truth).as_vector() - inputs[i].working.as_vector())

@@ -50,9 +50,10 @@ namespace {
 Shape cascade_with_restarts(const AsmModel& model, const cv::Mat& gray, const Shape& start,
                             int restarts) {
   const Shape mean = model.shape_model.mean_shape();
-  Shape estimate = run_cascade(model, gray, start);
+  FrameSource source;
+  Shape estimate = run_cascade(model, gray, start, source);
   for (int k = 0; k < restarts; ++k)
-    estimate = run_cascade(model, gray, align_similarity(mean, estimate).apply(mean));
+    estimate = run_cascade(model, gray, align_similarity(mean, estimate).apply(mean), source);
   return estimate;
 }
 

@@ -55,48 +55,74 @@ WorkingFrame place_working_frame(const cv::Mat& gray, const Shape& estimate, dou
   return f;
 }
 
-void render_working_frame(const cv::Mat& gray, WorkingFrame& f,
-                          const std::vector<PixelSpan>* spans) {
-  if (gray.empty() || gray.type() != CV_8UC1) {
-    throw InvalidArgument("render_working_frame: needs a non-empty 8-bit grey image");
-  }
-  const cv::Size size = f.size;
-  // Downscaling: smooth first so that the resampling does not alias (sigma of half a working
-  // pixel in image pixels), on the image region the frame reads.
+namespace {
+
+// The photo's pixels a frame samples: the frame's corners mapped back, two pixels more, within
+// the photo.
+cv::Rect source_rect(const WorkingFrame& f, cv::Size photo) {
   const Similarity back = f.to_frame.inverse();
-  cv::Rect2d src_box;
+  cv::Rect2d box;
   for (const cv::Point2d corner :
-       {cv::Point2d(0, 0), cv::Point2d(size.width, 0), cv::Point2d(0, size.height),
-        cv::Point2d(size.width, size.height)}) {
+       {cv::Point2d(0, 0), cv::Point2d(f.size.width, 0), cv::Point2d(0, f.size.height),
+        cv::Point2d(f.size.width, f.size.height)}) {
     const Eigen::RowVector2d p = back.apply(Eigen::RowVector2d(corner.x, corner.y));
     const cv::Rect2d pt(p.x(), p.y(), 1, 1);
-    src_box = src_box.area() == 0 ? pt : (src_box | pt);
+    box = box.area() == 0 ? pt : (box | pt);
   }
-  cv::Rect src = cv::Rect(cv::Point(int(std::floor(src_box.x)) - 2, int(std::floor(src_box.y)) - 2),
-                          cv::Point(int(std::ceil(src_box.x + src_box.width)) + 2,
-                                    int(std::ceil(src_box.y + src_box.height)) + 2)) &
-                 cv::Rect(0, 0, gray.cols, gray.rows);
-  // A large reduction is done mostly by area averaging (cheap and alias-free), down to twice the
-  // working resolution; the rest by blur and warp.
-  cv::Mat region;
+  return cv::Rect(cv::Point(int(std::floor(box.x)) - 2, int(std::floor(box.y)) - 2),
+                  cv::Point(int(std::ceil(box.x + box.width)) + 2,
+                            int(std::ceil(box.y + box.height)) + 2)) &
+         cv::Rect(0, 0, photo.width, photo.height);
+}
+
+void check_grey(const cv::Mat& gray, const char* who) {
+  if (gray.empty() || gray.type() != CV_8UC1) {
+    throw InvalidArgument(std::string(who) + ": needs a non-empty 8-bit grey image");
+  }
+}
+
+}  // namespace
+
+FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& f) {
+  check_grey(gray, "frame_source");
+  FrameSource source;
+  source.image_rect = source_rect(f, gray.size());
+  source.photo_size = gray.size();
+  if (source.image_rect.empty())
+    throw InvalidArgument("frame_source: the frame lies outside the image");
+  const cv::Rect& src = source.image_rect;
+  // Downscaling: smooth first so that the resampling does not alias (sigma of half a working
+  // pixel in image pixels). A large reduction is done mostly by area averaging (cheap and
+  // alias-free), down to twice the working resolution; the rest by blur and bilinear sampling.
   double pre = 1.0;  // region pixels per image pixel
   if (f.scale < 0.5) {
     pre = 2.0 * f.scale;
     cv::Mat small;
     cv::resize(gray(src), small, cv::Size(), pre, pre, cv::INTER_AREA);
-    small.convertTo(region, CV_32F);
+    small.convertTo(source.region, CV_32F);
   } else {
-    gray(src).convertTo(region, CV_32F);
+    gray(src).convertTo(source.region, CV_32F);
   }
   const double rest = f.scale / pre;  // working pixels per region pixel
-  if (rest < 1.0) cv::GaussianBlur(region, region, cv::Size(), 0.5 / rest);
-  // The affine from region pixels to working pixels: image p = src.tl + (q + 0.5) / pre - 0.5
-  // (cv::resize's pixel-centre convention), then to_frame.
+  if (rest < 1.0) cv::GaussianBlur(source.region, source.region, cv::Size(), 0.5 / rest);
+  // Image p = src.tl + (q + 0.5) / pre - 0.5 for region pixel q (cv::resize's pixel-centre
+  // convention).
   const double o = 0.5 / pre - 0.5;
-  Similarity region_to_image{1.0 / pre, 0.0, src.x + o, src.y + o};
-  const Similarity region_to_frame = f.to_frame * region_to_image;
+  source.region_to_image = Similarity{1.0 / pre, 0.0, src.x + o, src.y + o};
+  return source;
+}
+
+bool holds(const FrameSource& source, const WorkingFrame& f) {
+  const cv::Rect wanted = source_rect(f, source.photo_size);
+  return !wanted.empty() && (wanted & source.image_rect) == wanted;
+}
+
+void render_working_frame(const FrameSource& source, WorkingFrame& f,
+                          const std::vector<PixelSpan>* spans) {
+  const cv::Size size = f.size;
   // Each frame pixel samples the region at frame_to_region of its own coordinates.
-  const Similarity frame_to_region = region_to_frame.inverse();
+  const Similarity frame_to_region = (f.to_frame * source.region_to_image).inverse();
+  const cv::Mat& region = source.region;
   f.image = cv::Mat(size, CV_32F, cv::Scalar(0));
   if (spans == nullptr) {
     for (int y = 0; y < size.height; ++y)
@@ -109,6 +135,12 @@ void render_working_frame(const cv::Mat& gray, WorkingFrame& f,
                             f.image.ptr<float>(s.y) + begin);
     }
   }
+}
+
+void render_working_frame(const cv::Mat& gray, WorkingFrame& f,
+                          const std::vector<PixelSpan>* spans) {
+  check_grey(gray, "render_working_frame");
+  render_working_frame(frame_source(gray, f), f, spans);
 }
 
 WorkingFrame make_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "mien/shape/working_frame.hpp"
 #include "synthetic.hpp"
@@ -139,6 +140,36 @@ TEST(WorkingFrame, SpansCoverTheRectanglesEachPixelOnce) {
   EXPECT_EQ(cv::countNonZero(count > 1), 0);
   EXPECT_EQ(cv::countNonZero(count != wanted), 0);
   EXPECT_GT(cv::countNonZero(wanted), 500);
+}
+
+// A source made for one frame holds that frame and one moved a little, not one moved far; a
+// frame sampled from a source made for a nearby, slightly larger estimate is its own frame up to
+// the smoothing (reduced 2.2 times where its own is reduced 2 times before the bilinear step).
+TEST(WorkingFrame, ANearbySourceHoldsTheFrameAndGivesNearlyItsPixels) {
+  cv::Mat gray(2000, 2000, CV_8U);
+  cv::randu(gray, 0, 256);
+  cv::GaussianBlur(gray, gray, cv::Size(), 6.0);
+  cv::normalize(gray, gray, 0, 255, cv::NORM_MINMAX);
+  const Shape face = mien::test::face68(1000, 1000);
+  const double to_size = 4.0;  // the face 4 times larger than face68's, the frame reduces it
+  const Shape big =
+      Similarity::from_scale_rotation(to_size, 0.0, 1000 * (1 - to_size), 1000 * (1 - to_size))
+          .apply(face);
+  const Shape larger =
+      Similarity::from_scale_rotation(1.1, 0.02, 1000 * (1 - 1.1), 1000 * (1 - 1.1)).apply(big);
+  const Shape moved = Similarity::from_scale_rotation(1.0, 0.0, 30, -20).apply(big);
+  const Shape far = Similarity::from_scale_rotation(1.0, 0.0, 800, 0).apply(big);
+  const FrameSource source = frame_source(gray, place_working_frame(gray, larger, 80.0));
+  WorkingFrame own = place_working_frame(gray, big, 80.0, 0.0, 0.35, 20);
+  ASSERT_LT(own.scale, 0.5);
+  EXPECT_TRUE(holds(source, own));
+  EXPECT_TRUE(holds(source, place_working_frame(gray, moved, 80.0, 0.0, 0.35, 20)));
+  EXPECT_FALSE(holds(source, place_working_frame(gray, far, 80.0, 0.0, 0.35, 20)));
+  WorkingFrame from_source = own;
+  render_working_frame(gray, own);
+  render_working_frame(source, from_source);
+  EXPECT_LT(cv::norm(own.image, from_source.image, cv::NORM_L1) / double(own.image.total()), 1.0);
+  EXPECT_GT(cv::norm(own.image, cv::NORM_L1) / double(own.image.total()), 50.0);  // not blank
 }
 
 }  // namespace

@@ -36,12 +36,28 @@ struct PixelSpan {
   int y = 0, begin = 0, end = 0;
 };
 
-// make_working_frame in two steps, for callers that read only some of the frame's pixels: the
-// frame's placement (to_frame, scale, size; no image), then its image, every pixel of it or only
-// the spans' (the rest zero). A pixel has the same value either way: each is sampled on its own
-// (bilinear, from the photo smoothed as the scale needs), not from its neighbours' samples.
+// make_working_frame in steps, for callers that read only some of the frame's pixels or make
+// many frames of one face: the frame's placement (to_frame, scale, size; no image), the photo
+// around it smoothed and reduced for its scale (its source), then its image from that source,
+// every pixel of it or only the spans' (the rest zero). A pixel has the same value either way:
+// each is sampled on its own (bilinear), not from its neighbours' samples.
 WorkingFrame place_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
                                  double roll = 0.0, double margin = 0.35, int reach_px = -1);
+
+struct FrameSource {
+  cv::Mat region;              // CV_32F: the photo's pixels in image_rect, smoothed and reduced
+  Similarity region_to_image;  // region pixel -> image coordinates
+  cv::Rect image_rect;         // the photo's pixels it was made from
+  cv::Size photo_size;
+};
+FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& placement);
+// Whether `source` holds every photo pixel that a frame of its own would be made from: a frame
+// placed near the source's (the next stage of a cascade) may then sample it, smoothed for the
+// source's scale instead of its own.
+bool holds(const FrameSource& source, const WorkingFrame& frame);
+void render_working_frame(const FrameSource& source, WorkingFrame& frame,
+                          const std::vector<PixelSpan>* spans = nullptr);
+// Both steps: the frame's own source, then its image.
 void render_working_frame(const cv::Mat& gray, WorkingFrame& frame,
                           const std::vector<PixelSpan>* spans = nullptr);
 
