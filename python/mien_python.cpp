@@ -100,13 +100,14 @@ class Landmarker {
   // 1 when the fallback cascade found it]]) given in the detector's convention; None when no face
   // is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
-  // `start_scales`, `start_scales_above`, `second_opinion_above`, `mirror_average` and
-  // `cascade_restarts` as mien-asm-fit's options of those names.
+  // `start_scales`, `start_scales_above`, `second_opinion_above`, `mirror_average`,
+  // `cascade_restarts` and `rescue_above` as mien-asm-fit's options of those names (a given box
+  // is rescued as mien-asm-fit --boxes rescues its boxes).
   std::optional<PointArray> fit(const ImageArray& image,
                                 const std::optional<std::vector<double>>& box,
                                 const std::string& search, const std::vector<double>& start_scales,
                                 double start_scales_above, double second_opinion_above,
-                                bool mirror_average, int cascade_restarts) {
+                                bool mirror_average, int cascade_restarts, double rescue_above) {
     const cv::Mat grey = grey_of(to_mat(image));
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
@@ -114,6 +115,7 @@ class Landmarker {
     o.fit.start_scales_above = start_scales_above;
     o.fit.mirror_average = mirror_average;
     o.fit.cascade_restarts = cascade_restarts;
+    o.fit.rescue_above = rescue_above;
     o.fit.validate();
     if (!(second_opinion_above >= 0.0 && second_opinion_above <= 1e6))
       throw InvalidArgument("second_opinion_above must be in 0..1e6");
@@ -125,8 +127,8 @@ class Landmarker {
       shape::FaceBox face(cv::Rect2d((*box)[0], (*box)[1], (*box)[2], (*box)[3]),
                           box->size() >= 5 ? (*box)[4] : 0.0);
       face.from_fallback = box->size() == 6 && (*box)[5] != 0.0;
-      const shape::Shape start = shape::initial_shape(model_, face, shape::BoxSource::kDetector);
-      return to_points(shape::fit(model_, grey, start, o.fit).shape);
+      return to_points(
+          shape::locate_in_box(model_, grey, face, shape::BoxSource::kDetector, o.fit).fit->shape);
     }
     const shape::LocateResult r = shape::locate_landmarks(model_, detector_, grey, o);
     if (!r.fit) return std::nullopt;
@@ -221,10 +223,11 @@ PYBIND11_MODULE(mien, m) {
            py::arg("second_opinion_above") = shape::LocateOptions{}.second_opinion_above,
            py::arg("mirror_average") = false,
            py::arg("cascade_restarts") = shape::FitOptions{}.cascade_restarts,
+           py::arg("rescue_above") = shape::FitOptions{}.rescue_above,
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
            "search: auto, profile (the paper's), cascade or both; the rest as mien-asm-fit's "
            "--start-scales, --start-scales-above, --second-opinion-above, --mirror-average, "
-           "--cascade-restarts")
+           "--cascade-restarts, --rescue-above")
       .def_property_readonly("points", [](const Landmarker& l) { return l.scheme().n_points; });
 
   py::class_<fap::FapTable>(m, "FapTable", "expression displacements in FAPU (eq 5-8)")

@@ -29,6 +29,9 @@ void FitOptions::validate() const {
         "0..10");
   check(start_scales_above >= 0.0 && start_scales_above <= 1e6, w, "start_scales_above",
         start_scales_above, "0..1e6");
+  for (double k : rescue_scales) check(k >= 0.25 && k <= 4.0, w, "rescue_scales", k, "0.25..4");
+  check(rescue_above >= 0.0 && rescue_above <= 1e6, w, "rescue_above", rescue_above, "0..1e6");
+  check(rescue_gain >= 0.0 && rescue_gain < 1.0, w, "rescue_gain", rescue_gain, "[0, 1)");
 }
 
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source) {
@@ -77,11 +80,8 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     double best_cost = profile_cost(model, gray, best.shape);
     best.profile_cost = best_cost;
     if (options.start_scales_above > 0 && best_cost <= options.start_scales_above) return best;
-    const Eigen::RowVector2d c = start.centroid();
     for (double k : options.start_scales) {
-      const Shape scaled =
-          Similarity::from_scale_rotation(k, 0.0, c.x() * (1 - k), c.y() * (1 - k)).apply(start);
-      FitResult other = fit(model, gray, scaled, one);
+      FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
       const double cost = profile_cost(model, gray, other.shape);
       if (cost < best_cost) {
         best = std::move(other);

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "mien/shape/similarity.hpp"
+
 namespace mien::shape {
 namespace {
 
@@ -54,8 +56,38 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
   return true;
 }
 
+// The fit's profile cost, computed unless the fit did.
+double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit) {
+  return std::isfinite(fit.profile_cost) ? fit.profile_cost : profile_cost(model, gray, fit.shape);
+}
+
+// FitOptions::rescue_above: a fit that looks unlike a face is fitted again from larger starts;
+// one is kept only where it costs clearly less.
+void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+            const FitOptions& options, LocateResult& r) {
+  if (options.rescue_above <= 0 || options.rescue_scales.empty() || model.profiles.models.empty())
+    return;
+  const double cost = cost_of(model, gray, *r.fit);
+  r.fit->profile_cost = cost;
+  if (cost <= options.rescue_above) return;
+  FitOptions one = options;
+  one.start_scales.clear();
+  double wanted = cost * (1.0 - options.rescue_gain);
+  for (double k : options.rescue_scales) {
+    FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
+    other.profile_cost = profile_cost(model, gray, other.shape);
+    if (other.profile_cost < wanted) {
+      wanted = other.profile_cost;
+      r.fit = std::move(other);
+      r.rescue_scale = k;
+    }
+  }
+}
+
+// `rescuable`: the box may hold part of the face (a detector's or a user's; an annotation's box
+// does not, and the protocol's fit from it measures the search alone).
 void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
-                  const FitOptions& options, LocateResult& r) {
+                  const FitOptions& options, LocateResult& r, bool rescuable = true) {
   const auto t0 = std::chrono::steady_clock::now();
   r.fit = fit(model, gray, initial_shape(model, r.box, source), options);
   // A face found only in the turned image may be an upright face the upright search missed: its
@@ -64,17 +96,17 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
   if (r.box.roll_deg != 0.0) {
     const FitResult upright =
         fit(model, gray, initial_shape(model, FaceBox(r.box.box, 0.0), source), options);
-    if (profile_cost(model, gray, upright.shape) < profile_cost(model, gray, r.fit->shape)) {
+    const double turned_cost = profile_cost(model, gray, r.fit->shape);
+    const double upright_cost = profile_cost(model, gray, upright.shape);
+    r.fit->profile_cost = turned_cost;
+    if (upright_cost < turned_cost) {
       r.fit = upright;
+      r.fit->profile_cost = upright_cost;
       r.box.roll_deg = 0.0;
     }
   }
+  if (rescuable) rescue(model, gray, initial_shape(model, r.box, source), options, r);
   r.fit_ms = ms_since(t0);
-}
-
-// The fit's profile cost, computed unless the fit did.
-double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit) {
-  return std::isfinite(fit.profile_cost) ? fit.profile_cost : profile_cost(model, gray, fit.shape);
 }
 
 // LocateOptions::second_opinion_above: a fit that looks unlike a face is compared with the fit
@@ -104,6 +136,7 @@ void second_opinion(const AsmModel& model, FaceDetector& detector, const cv::Mat
   if (other.fit->profile_cost < cost) {
     r.fit = other.fit;
     r.box = other.box;
+    r.rescue_scale = other.rescue_scale;
   }
 }
 
@@ -115,7 +148,7 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
   if (!find_box(detector, gray, options, truth, r)) return r;
   const BoxSource source =
       options.start == StartBox::kTruthBox ? BoxSource::kPoints : BoxSource::kDetector;
-  fit_from_box(model, gray, source, options.fit, r);
+  fit_from_box(model, gray, source, options.fit, r, options.start != StartBox::kTruthBox);
   if (source == BoxSource::kDetector && options.second_opinion_above > 0)
     second_opinion(model, detector, gray, options, truth, r);
   return r;

@@ -78,4 +78,9 @@ Similarity align_similarity_on(const Shape& from, const Shape& to,
   return align_similarity(from, to, &w);
 }
 
+Shape scaled_about_centroid(const Shape& s, double k) {
+  const Eigen::RowVector2d c = s.centroid();
+  return Similarity::from_scale_rotation(k, 0.0, c.x() * (1 - k), c.y() * (1 - k)).apply(s);
+}
+
 }  // namespace mien::shape

@@ -82,6 +82,10 @@ def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options
     np.testing.assert_allclose(landmarker.fit(photo, start_scales=[0.8, 1.25], start_scales_above=1e6),
                                landmarker.fit(photo), atol=1e-9)
     assert landmarker.fit(photo, second_opinion_above=1e6).shape == (68, 2)
+    # The astronaut's fit looks like a face: nothing to rescue, with the rescue on or off.
+    np.testing.assert_allclose(landmarker.fit(photo, rescue_above=0.0), landmarker.fit(photo), atol=1e-9)
+    with pytest.raises(ValueError, match="rescue_above"):
+        landmarker.fit(photo, rescue_above=-1.0)
     once = landmarker.fit(photo, cascade_restarts=0)
     assert once.shape == (68, 2) and np.abs(once - landmarker.fit(photo)).max() > 0
     with pytest.raises(ValueError, match="cascade_restarts"):

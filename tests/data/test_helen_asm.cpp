@@ -61,33 +61,40 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
   ASSERT_EQ(all.size(), 870u);
   const AsmModel& model = mien::test::shipped_model();
   FaceDetector detector(model.detector);
-  LocateOptions with, once;
-  with.start = once.start = StartBox::kMatchingDetection;
+  LocateOptions with, once, unrescued;
+  with.start = once.start = unrescued.start = StartBox::kMatchingDetection;
   once.fit.cascade_restarts = 0;
-  std::vector<double> errors, once_errors;
+  unrescued.fit.rescue_above = 0.0;
+  std::vector<double> errors, once_errors, unrescued_errors;
   for (size_t i = 0; i < all.size(); i += 10) {
     const Shape truth = *load_landmarks(all[i], 68);
     // Read and made grey as mien-asm-fit does (a JPEG decoded to grey directly differs a little).
     cv::Mat gray;
     cv::cvtColor(mien::read_image(all[i].image, cv::IMREAD_COLOR), gray, cv::COLOR_BGR2GRAY);
-    for (auto [options, out] : {std::pair{&with, &errors}, std::pair{&once, &once_errors}}) {
+    for (auto [options, out] : {std::pair{&with, &errors}, std::pair{&once, &once_errors},
+                                std::pair{&unrescued, &unrescued_errors}}) {
       const LocateResult r = locate_landmarks(model, detector, gray, *options, truth);
       ASSERT_TRUE(r.fit) << all[i].image << ": " << r.failure;
       out->push_back(nme(r.fit->shape, truth, model.scheme, NmeNormalisation::kOuterCorners));
     }
   }
   ASSERT_EQ(errors.size(), 87u);
-  const ErrorSummary s = summarise_errors(errors), s_once = summarise_errors(once_errors);
+  const ErrorSummary s = summarise_errors(errors), s_once = summarise_errors(once_errors),
+                     s_unrescued = summarise_errors(unrescued_errors);
   auto failures = [](const std::vector<double>& e) {
     return std::count_if(e.begin(), e.end(), [](double v) { return v > 0.08; });
   };
   std::cout << "shipped model, 87 held-out HELEN faces: mean NME " << s.mean << " (median "
             << s.median << ", " << failures(errors) << " over 0.08); the cascade once "
-            << s_once.mean << " (" << failures(once_errors) << ")\n";
-  // Tolerances above the figures measured, for another machine's float rounding and OpenCV.
-  EXPECT_LT(s.mean, 0.045);
+            << s_once.mean << " (" << failures(once_errors) << "); without the rescue "
+            << s_unrescued.mean << " (" << failures(unrescued_errors) << ")\n";
+  // Tolerances above the figures measured (0.0370 / 0.0337 / 1 failure; once 0.0440 / 5; without
+  // the rescue 0.0430 / 2, 2026-12-22), for another machine's float rounding and OpenCV.
+  EXPECT_LT(s.mean, 0.040);
   EXPECT_LT(s.median, 0.036);
-  EXPECT_LE(failures(errors), 4);
+  EXPECT_LE(failures(errors), 2);
   EXPECT_LT(s.mean, s_once.mean - 0.002);
   EXPECT_LT(failures(errors), failures(once_errors));
+  // The rescue takes the two faces whose box holds part of the face back to them.
+  EXPECT_LT(s.mean, s_unrescued.mean - 0.003);
 }

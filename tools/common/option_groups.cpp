@@ -18,6 +18,12 @@ std::vector<std::string> expression_list(const std::string& s) {
   return out;
 }
 
+std::string number_list(const std::vector<double>& values) {
+  std::ostringstream out;
+  for (size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  return out.str();
+}
+
 namespace {
 
 std::vector<double> parse_numbers(const std::string& s, const char* option) {
@@ -58,6 +64,14 @@ void add_fit_options(po::options_description& desc, FitOptionGroup& g) {
       "start-scales-above", defaulted(&f.start_scales_above),
       "with --start-scales: try them only where the first fit's profile cost is above this "
       "(0: always; the report gives each fit's cost)")(
+      "rescue-above", defaulted(&f.rescue_above),
+      "where a located fit's profile cost is above this, the start box may hold only part of the "
+      "face: fit again from it scaled by each of --rescue-scales, keeping such a fit where it "
+      "costs --rescue-gain less (0: never)")(
+      "rescue-scales", defaulted(&g.rescue_scales),
+      "comma-separated factors of the start box for --rescue-above")(
+      "rescue-gain", defaulted(&f.rescue_gain),
+      "the share of the first fit's profile cost a rescue fit must save to be kept")(
       "fit-levels", defaulted(&f.levels),
       "pyramid levels the profile search uses, counted from the finest (0: all of the model's)")(
       "method", defaulted(&g.method),
@@ -82,6 +96,7 @@ const shape::FitOptions& FitOptionGroup::resolve() {
   fit.bound = shape::bound_rule_from_string(bound);
   fit.start_scales.clear();
   if (!start_scales.empty()) fit.start_scales = parse_numbers(start_scales, "--start-scales");
+  fit.rescue_scales = parse_numbers(rescue_scales, "--rescue-scales");
   fit.validate();
   return fit;
 }

@@ -24,11 +24,15 @@ namespace mien::cli {
 // dropped.
 std::vector<std::string> expression_list(const std::string& s);
 
+// "1.6,2,2.5": numbers as a comma-separated list (shortest form).
+std::string number_list(const std::vector<double>& values);
+
 // --method, --bound, --max-iterations, --tolerance, --huber, --prior, --search-half-length.
 struct FitOptionGroup {
   shape::FitOptions fit;
   std::string method = shape::to_string(fit.method), bound = shape::to_string(fit.bound),
-              search = shape::to_string(fit.search), start_scales;
+              search = shape::to_string(fit.search), start_scales,
+              rescue_scales = number_list(fit.rescue_scales);
   const shape::FitOptions& resolve();  // parses the names and validates
 };
 void add_fit_options(po::options_description& desc, FitOptionGroup& group);

@@ -36,6 +36,7 @@ struct ItemResult {
   int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
   double profile_cost = std::numeric_limits<double>::quiet_NaN();  // the first face's, if known
   bool second_opinion = false;  // the detector's later passes were searched too
+  double rescue_scale = 0.0;    // the rescue start's scale whose fit was kept, 0 none
   std::string status;
   std::vector<ImglabBox> fitted;  // each face's start box and points (for --imglab)
 };
@@ -101,6 +102,7 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
       if (k == 0) r.status = to_string(located.fit->status);
       if (k == 0) r.profile_cost = located.fit->profile_cost;
       if (k == 0) r.second_opinion = located.second_opinion;
+      if (k == 0) r.rescue_scale = located.rescue_scale;
       const std::string stem = output_stem(e, rule, k);
       write_pts(out + "/" + stem + ".pts", located.fit->shape);
       if (overlay) {
@@ -220,6 +222,7 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
                       {"fit_ms", r.fit_ms}});
     if (std::isfinite(r.profile_cost)) images.back()["profile_cost"] = r.profile_cost;
     if (r.second_opinion) images.back()["second_opinion"] = true;
+    if (r.rescue_scale > 0) images.back()["rescue_scale"] = r.rescue_scale;
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");

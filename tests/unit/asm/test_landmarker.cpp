@@ -157,4 +157,31 @@ TEST(Landmarker, AFaceBoxTurnedTheWrongWayEndsOnTheUprightFace) {
   EXPECT_LT(mean_point_distance(turned.fit->shape, upright.fit->shape), 0.05 * eyes);
 }
 
+// A box on the nose and mouth alone (0.4 of the detector's, centred a fifth of its height below
+// its centre) leaves a small fit inside the face; the rescue fits from larger starts bring it to
+// the face, and a good box is not changed.
+TEST(Landmarker, AStartBoxOnPartOfTheFaceIsRescuedByLargerStarts) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const LocateResult good = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(good.fit);
+  EXPECT_EQ(good.rescue_scale, 0.0);
+  const cv::Rect2d b = good.box.box;
+  const double s = 0.4;
+  const cv::Rect2d part(b.x + b.width * (1 - s) / 2, b.y + b.height * (1 - s) / 2 + 0.2 * b.height,
+                        s * b.width, s * b.height);
+  FitOptions off;
+  off.rescue_above = 0.0;
+  const LocateResult small =
+      locate_in_box(f.model, f.gray, FaceBox(part, 0.0), BoxSource::kDetector, off);
+  const LocateResult rescued =
+      locate_in_box(f.model, f.gray, FaceBox(part, 0.0), BoxSource::kDetector);
+  ASSERT_TRUE(small.fit && rescued.fit);
+  const double eyes = cv::norm(good.fit->shape.point(36) - good.fit->shape.point(45));
+  EXPECT_GT(mean_point_distance(small.fit->shape, good.fit->shape), 0.3 * eyes);
+  EXPECT_GT(rescued.rescue_scale, 1.0);
+  EXPECT_LT(mean_point_distance(rescued.fit->shape, good.fit->shape), 0.05 * eyes);
+  EXPECT_LT(rescued.fit->profile_cost, 0.9 * profile_cost(f.model, f.gray, small.fit->shape));
+}
+
 }  // namespace

@@ -70,6 +70,17 @@ struct FitOptions {
   // With start_scales: try them only where the first fit's profile cost is above this (0: always),
   // so that a face the first start fits well costs one fit.
   double start_scales_above = 0.0;
+  // A start box far too small (a detection of part of the face: a nose and mouth under a hat's
+  // brim) leaves a small face-shaped fit inside the face, which costs more than a good fit.
+  // Where a located fit's profile cost is above rescue_above (0: never), the landmarker
+  // (locate_landmarks from a detection, locate_every_face, locate_in_box; not fit() alone, nor
+  // the fit from an annotation's box, which measures the search alone) fits again from the
+  // start scaled by each of rescue_scales and keeps such a fit only where its cost is below the
+  // first's by rescue_gain of it: a fit that merely grows over the same face costs a few percent
+  // less (docs/design-notes.md, "Finding the face").
+  std::vector<double> rescue_scales = {1.6, 2.0, 2.5, 3.0};
+  double rescue_above = 1.2;
+  double rescue_gain = 0.1;
   void validate() const;
 };
 

@@ -39,6 +39,8 @@ struct LocateResult {
   int n_faces = 0;              // faces detected (0 with kTruthBox)
   bool second_opinion = false;  // the detector's later passes were searched (and their box kept
                                 // when `box` came from them: box.from_fallback or a roll)
+  double rescue_scale = 0.0;    // the start's scale whose fit was kept (FitOptions::rescue_*),
+                                // 0 when none was
   double detect_ms = 0, fit_ms = 0;
 };
 

@@ -19,6 +19,9 @@ struct Similarity {
   Eigen::RowVector2d apply(const Eigen::RowVector2d& p) const;
 };
 
+// `s` scaled by k about its centroid (a start box made larger or smaller).
+Shape scaled_about_centroid(const Shape& s, double k);
+
 // Least-squares similarity mapping `from` onto `to` (Umeyama / Cootes-Taylor closed form).
 // `weights`, when given, weight each point's squared residual.
 Similarity align_similarity(const Shape& from, const Shape& to,
