@@ -9,6 +9,16 @@
 
 namespace mien::shape {
 
+namespace {
+
+void check_grey(const cv::Mat& gray, const char* who) {
+  if (gray.empty() || gray.type() != CV_8UC1) {
+    throw InvalidArgument(std::string(who) + ": needs a non-empty 8-bit grey image");
+  }
+}
+
+}  // namespace
+
 double eye_roll(const Shape& s, const Scheme& scheme) {
   if (scheme.outer_eye_corners.size() != 2) return 0.0;
   const int a = scheme.outer_eye_corners[0], b = scheme.outer_eye_corners[1];
@@ -18,17 +28,15 @@ double eye_roll(const Shape& s, const Scheme& scheme) {
 
 WorkingFrame place_working_frame(const cv::Mat& gray, const Shape& estimate, double face_rms_px,
                                  double roll, double margin, int reach_px) {
-  if (gray.empty() || gray.type() != CV_8UC1) {
-    throw InvalidArgument("make_working_frame: needs a non-empty 8-bit grey image");
-  }
+  check_grey(gray, "place_working_frame");
   const double rms = estimate.rms_radius();
   if (!(rms > 1e-3) || !estimate.all_finite() || !std::isfinite(roll)) {
-    throw InvalidArgument("make_working_frame: degenerate estimate (RMS radius " +
+    throw InvalidArgument("place_working_frame: degenerate estimate (RMS radius " +
                           std::to_string(rms) + ")");
   }
   const cv::Rect2d box = estimate.bounding_box();
   if (box.x + box.width < 0 || box.y + box.height < 0 || box.x > gray.cols || box.y > gray.rows) {
-    throw InvalidArgument("make_working_frame: the estimate lies outside the image");
+    throw InvalidArgument("place_working_frame: the estimate lies outside the image");
   }
   WorkingFrame f;
   f.scale = face_rms_px / rms;
@@ -75,12 +83,6 @@ cv::Rect source_rect(const WorkingFrame& f, cv::Size photo) {
          cv::Rect(0, 0, photo.width, photo.height);
 }
 
-void check_grey(const cv::Mat& gray, const char* who) {
-  if (gray.empty() || gray.type() != CV_8UC1) {
-    throw InvalidArgument(std::string(who) + ": needs a non-empty 8-bit grey image");
-  }
-}
-
 }  // namespace
 
 FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& f) {
@@ -119,6 +121,7 @@ bool holds(const FrameSource& source, const WorkingFrame& f) {
 
 void render_working_frame(const FrameSource& source, WorkingFrame& f,
                           const std::vector<PixelSpan>* spans) {
+  if (source.region.empty()) throw InvalidArgument("render_working_frame: an empty source");
   const cv::Size size = f.size;
   // Each frame pixel samples the region at frame_to_region of its own coordinates.
   const Similarity frame_to_region = (f.to_frame * source.region_to_image).inverse();
