@@ -18,7 +18,8 @@ struct StageInput {
 // frame, the start's box grown by 0.35 of its side on every side: of the 1164 stage frames of
 // the 87 held-out HELEN faces 3 reach beyond it, 186 with a fifth; kept for the restarts too, 30
 // of 1176): the run's stages sample it rather than reduce the photo again for each estimate (on
-// 0.3-1 MP HELEN photos a fit with two restarts 8.2 -> 5.4 ms on one core).
+// 0.3-1 MP HELEN photos a fit with two restarts 8.2 -> 5.4 ms on one core, 4.25 ms with the
+// restarts' source kept).
 FrameSource run_source(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
                        const Shape& start);
 
