@@ -1,6 +1,6 @@
 // Speed of the landmark stage: detection alone, the search alone (per face, one core: the profile
-// search and the cascade) and training
-// per 100 HELEN images (needs MIEN_DATA). Run: build/bench/mien_bench_asm
+// search and the cascade, on the sample and on 12 HELEN photos) and training per 100 HELEN images
+// (the HELEN ones need MIEN_DATA). Run: build/bench/mien_bench_asm
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
