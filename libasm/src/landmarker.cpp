@@ -63,6 +63,9 @@ double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit)
 
 // FitOptions::rescue_above: a fit that looks unlike a face is fitted again from larger starts;
 // one is kept only where it costs clearly less.
+// A rescue fit is kept only with its centre inside the start box grown to twice its size: a box
+// on part of a face lies around that face's centre, and a larger start in a photo of several
+// faces must not move to another.
 void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
             const FitOptions& options, LocateResult& r) {
   if (options.rescue_above <= 0 || options.rescue_scales.empty() || model.profiles.models.empty())
@@ -75,6 +78,11 @@ void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
   double wanted = cost * (1.0 - options.rescue_gain);
   for (double k : options.rescue_scales) {
     FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
+    const Eigen::RowVector2d c = other.shape.centroid();
+    const cv::Rect2d& b = r.box.box;
+    if (!cv::Rect2d(b.x - b.width / 2, b.y - b.height / 2, 2 * b.width, 2 * b.height)
+             .contains(cv::Point2d(c.x(), c.y())))
+      continue;
     other.profile_cost = profile_cost(model, gray, other.shape);
     if (other.profile_cost < wanted) {
       wanted = other.profile_cost;

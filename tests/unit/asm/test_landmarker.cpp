@@ -184,4 +184,35 @@ TEST(Landmarker, AStartBoxOnPartOfTheFaceIsRescuedByLargerStarts) {
   EXPECT_LT(rescued.fit->profile_cost, 0.9 * profile_cost(f.model, f.gray, small.fit->shape));
 }
 
+// A rescue keeps a fit only with its centre within the start box grown to twice its size, so that
+// in a photo of several faces a larger start from one face's box does not end on another's. On
+// the sample, from small boxes beside the face, no rescue fit reaches the face even without that
+// rule: the test holds the rule's invariant and that the fits stay off the face.
+TEST(Landmarker, ARescueStaysAroundItsStartBox) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const LocateResult good = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(good.fit);
+  const cv::Rect2d b = good.box.box;
+  const Eigen::RowVector2d face = good.fit->shape.centroid();
+  int tried = 0;
+  for (const cv::Point2d offset :
+       {cv::Point2d(-0.9, 0), cv::Point2d(0.9, 0), cv::Point2d(0, 0.9)}) {
+    const cv::Rect2d beside(b.x + b.width * (0.3 + offset.x), b.y + b.height * (0.3 + offset.y),
+                            0.4 * b.width, 0.4 * b.height);
+    if ((beside & cv::Rect2d(0, 0, f.gray.cols, f.gray.rows)).area() < beside.area()) continue;
+    ++tried;
+    const LocateResult r =
+        locate_in_box(f.model, f.gray, FaceBox(beside, 0.0), BoxSource::kDetector);
+    ASSERT_TRUE(r.fit);
+    const cv::Rect2d grown(beside.x - beside.width / 2, beside.y - beside.height / 2,
+                           2 * beside.width, 2 * beside.height);
+    EXPECT_FALSE(grown.contains(cv::Point2d(face.x(), face.y())));  // the face is not around it
+    const Eigen::RowVector2d c = r.fit->shape.centroid();
+    if (r.rescue_scale > 0) EXPECT_TRUE(grown.contains(cv::Point2d(c.x(), c.y()))) << offset;
+    EXPECT_GT((c - face).norm(), 0.3 * b.width) << offset;  // not moved onto the face
+  }
+  EXPECT_GE(tried, 2);
+}
+
 }  // namespace

@@ -76,8 +76,9 @@ struct FitOptions {
   // (locate_landmarks from a detection, locate_every_face, locate_in_box; not fit() alone, nor
   // the fit from an annotation's box, which measures the search alone) fits again from the
   // start scaled by each of rescue_scales and keeps such a fit only where its cost is below the
-  // first's by rescue_gain of it: a fit that merely grows over the same face costs a few percent
-  // less (docs/design-notes.md, "Finding the face").
+  // first's by rescue_gain of it (a fit that merely grows over the same face costs a few percent
+  // less) and its centre lies within the start box grown to twice its size (not another face's;
+  // docs/design-notes.md, "Finding the face").
   std::vector<double> rescue_scales = {1.6, 2.0, 2.5, 3.0};
   double rescue_above = 1.2;
   double rescue_gain = 0.1;
