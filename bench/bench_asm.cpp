@@ -101,8 +101,9 @@ void BM_FitHelen(benchmark::State& state) {
   std::vector<Shape> starts;
   for (size_t i = 0; i < entries.size() && photos.size() < 12; i += 10) {
     cv::Mat gray = cv::imread(entries[i].image, cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
     const auto faces = detector.detect(gray);
-    if (gray.empty() || faces.empty()) continue;
+    if (faces.empty()) continue;
     photos.push_back(gray);
     starts.push_back(initial_shape(f.model, faces.front(), BoxSource::kDetector));
   }

@@ -62,10 +62,9 @@ double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit)
 }
 
 // FitOptions::rescue_above: a fit that looks unlike a face is fitted again from larger starts;
-// one is kept only where it costs clearly less.
-// A rescue fit is kept only with its centre inside the start box grown to twice its size: a box
-// on part of a face lies around that face's centre, and a larger start in a photo of several
-// faces must not move to another.
+// one is kept only where it costs clearly less and its centre lies inside the start box grown to
+// twice its size (a box on part of a face lies around that face's centre; in a photo of several
+// faces a larger start must not move to another).
 void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
             const FitOptions& options, LocateResult& r) {
   if (options.rescue_above <= 0 || options.rescue_scales.empty() || model.profiles.models.empty())

@@ -52,8 +52,8 @@ TEST(HelenAsm, HeldOutErrorFromTheTrueBox) {
 
 // The shipped model (trained on the split's other 783 images) on the 87 held-out faces, from the
 // detection that matches each (the 300-W protocol, as models/README.md measures it): every face
-// found, and the cascade's restarts worth their cost. Measured 2026-12-22: mean NME 0.0429,
-// failures at 0.08 2 of 87, with the cascade run once 0.0480 and 6 of 87.
+// found, the mean within the 0.040, and the cascade's restarts and the rescue of boxes on
+// part of the face each worth their cost (the figures measured: below).
 TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
   const std::string root = mien::test::data_root();
   if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
