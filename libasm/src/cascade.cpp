@@ -170,7 +170,8 @@ FrameSource run_source(const AsmModel& model, double face_rms_px, const cv::Mat&
 }
 
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
-                       const Shape& estimate, int cell, int grid, const FrameSource& source) {
+                       const Shape& estimate, int cell, int grid, FrameSource& source,
+                       bool* remade) {
   const double roll = frame_roll(model, estimate);
   // The features read the frame only within the cells around the points (plus the gradient's
   // pixel and a rounding): the whole crop is about twice those pixels (2026-12-22).
@@ -181,11 +182,10 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
   in.working = frame.to_working(estimate);
   // Only the cells' pixels are sampled: about half the crop (2026-12-22).
   const std::vector<PixelSpan> spans = cascade_cell_spans(in.working, cell_px, grid, frame.size);
-  if (holds(source, frame)) {
-    render_working_frame(source, frame, &spans);
-  } else {
-    render_working_frame(gray, frame, &spans);
-  }
+  const bool remake = source.region.empty() || !holds(source, frame);
+  if (remake) source = run_source(model, face_rms_px, gray, estimate);
+  if (remade != nullptr) *remade = remake;
+  render_working_frame(source, frame, &spans);
   Eigen::VectorXf features;
   frame_cascade_features(frame.image, cell_px, grid, in.working, features);
   in.features.resize(features.size() + 1);
@@ -229,7 +229,6 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
   if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
   Shape estimate = start;
   const double face_rms_px = model.cascade.options.face_rms_px;
-  if (source.region.empty()) source = detail::run_source(model, face_rms_px, gray, start);
   for (const CascadeStage& stage : model.cascade.stages) {
     const detail::StageInput in =
         detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);

@@ -15,19 +15,23 @@ struct StageInput {
 };
 
 // The photo smoothed and reduced once for a cascade run from `start` (the scale of the start's
-// frame, the start's box grown by 0.35 of its side on every side: of the 1164 stage frames of
-// the 87 held-out HELEN faces 3 reach beyond it, 186 with a fifth; kept for the restarts too, 30
-// of 1176): the run's stages sample it rather than reduce the photo again for each estimate (on
-// 0.3-1 MP HELEN photos a fit with two restarts 8.2 -> 5.4 ms on one core, 4.25 ms with the
-// restarts' source kept).
+// frame, the start's box grown by 0.35 of its side on every side): the run's stages and its
+// restarts sample it rather than reduce the photo again for each estimate (on 0.3-1 MP HELEN
+// photos a fit with two restarts 8.2 -> 4.25 ms on one core), until an estimate's frame leaves
+// it or its scale drifts from the source's by more than a quarter (`holds`; of the 1530 stage
+// frames of the 128 fits of the 87 held-out HELEN faces, 35 made it again, 2026-12-22).
 FrameSource run_source(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
                        const Shape& start);
 
 // The estimate's frame (upright, the face's RMS radius face_rms_px) and its features with
-// grid x grid cells of `cell` pixels around each point, sampled from `source` where it holds the
-// frame's pixels (else from the frame's own source).
+// grid x grid cells of `cell` pixels around each point, sampled from `source`. Where the source
+// is empty, lacks some of the frame's pixels or was reduced for a scale more than a quarter off
+// the frame's (the estimate has moved or grown away from the run's start), it is first made again
+// for the estimate (run_source) and `remade` (if given) says so: the later stages and restarts
+// sample the new one.
 StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat& gray,
-                       const Shape& estimate, int cell, int grid, const FrameSource& source);
+                       const Shape& estimate, int cell, int grid, FrameSource& source,
+                       bool* remade = nullptr);
 
 // The estimate moved by basis * coefficients in its working frame, back in the image, projected
 // onto the shape model within its three-sigma bounds.

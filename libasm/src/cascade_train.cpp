@@ -111,7 +111,10 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     std::mt19937 rng(options.seed * 1000003u + unsigned(i));
     estimates[i] = perturbed_start(model, faces[i / options.starts].truth, options, rng);
   }
-  const std::vector<Shape> starts = estimates;
+  // Where each start's run made its source last (its start, or the estimate of the stage that
+  // made it again): the source is made again from it for each stage, the same pixels as
+  // run_cascade's, without keeping one per start.
+  std::vector<Shape> source_made_at = estimates;
   for (int s = 0; s < options.stages; ++s) {
     const int cell = options.cell(s), grid = options.grid_of(s);
     const int d = model.n_points() * cascade_point_features(grid) + 1;
@@ -120,10 +123,12 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     const std::string stage = "train: cascade stage " + std::to_string(s + 1);
     parallel_for_progress(n, threads, stage, progress, [&](int i, int) {
       const Face& f = faces[i / options.starts];
-      // The run's source, made again for each stage (the same pixels as run_cascade's).
-      const FrameSource source = detail::run_source(model, options.face_rms_px, f.gray, starts[i]);
-      inputs[i] =
-          detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid, source);
+      FrameSource source =
+          detail::run_source(model, options.face_rms_px, f.gray, source_made_at[i]);
+      bool remade = false;
+      inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid,
+                                      source, &remade);
+      if (remade) source_made_at[i] = estimates[i];
       x.row(i) = inputs[i].features.transpose();
       const Eigen::VectorXf target =
           (inputs[i].to_frame.apply(f.truth).as_vector() - inputs[i].working.as_vector())

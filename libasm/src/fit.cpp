@@ -49,11 +49,11 @@ Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source)
 
 namespace {
 
-// The cascade from `start`, then `restarts` times from the mean shape at the last result's pose.
+// The cascade from `start`, then `restarts` times from the mean shape at the last result's pose;
+// `source` is the runs' reduced photo.
 Shape cascade_with_restarts(const AsmModel& model, const cv::Mat& gray, const Shape& start,
-                            int restarts) {
+                            int restarts, FrameSource& source) {
   const Shape mean = model.shape_model.mean_shape();
-  FrameSource source;
   Shape estimate = run_cascade(model, gray, start, source);
   for (int k = 0; k < restarts; ++k)
     estimate = run_cascade(model, gray, align_similarity(mean, estimate).apply(mean), source);
@@ -77,12 +77,12 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     FitOptions one = options;
     one.start_scales.clear();
     FitResult best = fit(model, gray, start, one);
-    double best_cost = profile_cost(model, gray, best.shape);
+    double best_cost = profile_cost(model, gray, best.shape, best.source);
     best.profile_cost = best_cost;
     if (options.start_scales_above > 0 && best_cost <= options.start_scales_above) return best;
     for (double k : options.start_scales) {
       FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
-      const double cost = profile_cost(model, gray, other.shape);
+      const double cost = profile_cost(model, gray, other.shape, other.source);
       if (cost < best_cost) {
         best = std::move(other);
         best_cost = cost;
@@ -99,14 +99,16 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
                           " needs a model with a cascade (mien-asm-train --cascade-stages)");
   if (search != SearchMethod::kProfile) {
     const int restarts = options.cascade_restarts;
-    Shape refined = cascade_with_restarts(model, gray, start, restarts);
+    FrameSource source;
+    Shape refined = cascade_with_restarts(model, gray, start, restarts, source);
     if (options.mirror_average) {
       cv::Mat flipped;
       cv::flip(gray, flipped, 1);
-      const Shape other =
-          mirror_shape(cascade_with_restarts(
-                           model, flipped, mirror_shape(start, model.scheme, gray.cols), restarts),
-                       model.scheme, gray.cols);
+      FrameSource flipped_source;
+      const Shape other = mirror_shape(
+          cascade_with_restarts(model, flipped, mirror_shape(start, model.scheme, gray.cols),
+                                restarts, flipped_source),
+          model.scheme, gray.cols);
       refined = Shape::from_vector(0.5 * (refined.as_vector() + other.as_vector()));
     }
     if (search == SearchMethod::kBoth) {
@@ -117,6 +119,7 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     FitResult r;
     r.shape = refined;
     r.status = FitStatus::kConverged;
+    r.source = std::move(source);
     return r;
   }
   const ProfileModel& pm = model.profiles;

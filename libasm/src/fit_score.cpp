@@ -22,35 +22,57 @@ double median_cost(const ProfileModel& pm, const Eigen::MatrixXd& rows) {
   return costs[costs.size() / 2];
 }
 
+// The HOG descriptors of the shape's points in `frame` (placed), sampled from `source` or, where
+// it is null, from the frame's own reduction of the photo: the cascade's features with the
+// descriptors' grid, summed from the pixels the cells cover alone, and only those pixels sampled.
+Eigen::MatrixXd hog_rows(const AsmModel& model, const cv::Mat& gray, const Shape& shape,
+                         WorkingFrame& frame, const FrameSource* source) {
+  const int cell = hog_cell_size(model.profiles.options.half_length);
+  const Shape at = frame.to_working(shape);
+  const std::vector<PixelSpan> spans = cascade_cell_spans(at, cell, kHogCells, frame.size);
+  if (source != nullptr) {
+    render_working_frame(*source, frame, &spans);
+  } else {
+    render_working_frame(gray, frame, &spans);
+  }
+  Eigen::VectorXf features;
+  frame_cascade_features(frame.image, cell, kHogCells, at, features);
+  const int n = cascade_point_features(kHogCells);
+  return Eigen::Map<const Eigen::MatrixXf>(features.data(), n, shape.size())
+      .transpose()
+      .cast<double>();
+}
+
 }  // namespace
 
 double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape) {
+  return profile_cost(model, gray, shape, FrameSource{});
+}
+
+double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape,
+                    const FrameSource& source) {
   const ProfileModel& pm = model.profiles;
   if (pm.models.empty() || shape.size() != model.n_points())
     throw InvalidArgument("profile_cost: the shape does not fit the model");
   const double roll = pm.options.upright ? eye_roll(shape, model.scheme) : 0.0;
   const Descriptor& kind = descriptor(pm.options.kind);
   const int k = pm.options.half_length;
+  if (pm.options.kind == DescriptorKind::kHog) {
+    if (!source.region.empty()) {
+      // From a fit's reduced photo, only the part of the crop the cells read need be placed
+      // (its pixels are the whole crop's), which the source holds more often than the crop.
+      const int reach = kHogCells * hog_cell_size(k) / 2 + 2;
+      WorkingFrame cut =
+          place_working_frame(gray, shape, pm.options.face_rms_px, roll, 0.35, reach);
+      if (holds(source, cut)) return median_cost(pm, hog_rows(model, gray, shape, cut, &source));
+    }
+    // The whole crop, placed as the profile models were trained on it: a crop cut near the
+    // points reduces the photo from another origin, which moved the costs by 0.1%.
+    WorkingFrame frame = place_working_frame(gray, shape, pm.options.face_rms_px, roll);
+    return median_cost(pm, hog_rows(model, gray, shape, frame, nullptr));
+  }
   WorkingFrame frame = place_working_frame(gray, shape, pm.options.face_rms_px, roll);
   Eigen::MatrixXd rows;
-  if (pm.options.kind == DescriptorKind::kHog) {
-    // A HOG descriptor is kHogCells x kHogCells cells centred on its point: the cascade's
-    // features with that grid, summed from the pixels the cells cover alone, and only those
-    // pixels sampled. The frame is placed as the profile models were trained on it (the whole
-    // crop): a crop cut near the points reduces the photo from another origin, which moved the
-    // costs by 0.1%.
-    const Shape at = frame.to_working(shape);
-    const std::vector<PixelSpan> spans =
-        cascade_cell_spans(at, hog_cell_size(k), kHogCells, frame.size);
-    render_working_frame(gray, frame, &spans);
-    Eigen::VectorXf features;
-    frame_cascade_features(frame.image, hog_cell_size(k), kHogCells, at, features);
-    const int n = kind.length(k);
-    rows = Eigen::Map<const Eigen::MatrixXf>(features.data(), n, shape.size())
-               .transpose()
-               .cast<double>();
-    return median_cost(pm, rows);
-  }
   // The features are prepared only around the points, as far as a descriptor reads (a HOG one two
   // cells either side of its point, a profile k pixels; Sobel one more): every filter there reads
   // the crop's own pixels around that box (an ROI's filters read its parent's), so the values at

@@ -90,6 +90,7 @@ FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& f) {
   FrameSource source;
   source.image_rect = source_rect(f, gray.size());
   source.photo_size = gray.size();
+  source.scale = f.scale;
   if (source.image_rect.empty())
     throw InvalidArgument("frame_source: the frame lies outside the image");
   const cv::Rect& src = source.image_rect;
@@ -115,6 +116,10 @@ FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& f) {
 }
 
 bool holds(const FrameSource& source, const WorkingFrame& f) {
+  // A source reduced for a much coarser scale blurs the frame; for a much finer one, aliases it.
+  constexpr double kScaleTolerance = 1.25;
+  const double ratio = f.scale / source.scale;
+  if (!(ratio <= kScaleTolerance && ratio >= 1.0 / kScaleTolerance)) return false;
   const cv::Rect wanted = source_rect(f, source.photo_size);
   return !wanted.empty() && (wanted & source.image_rect) == wanted;
 }

@@ -278,11 +278,12 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
   o.start_scales_above = 0.5 * (good_cost + plain_cost);
   const FitResult between = fit(model, gray, placed(1.0), o);
   EXPECT_LT(mean_point_distance(between.shape, good), 0.5 * mean_point_distance(plain, good));
-  EXPECT_NEAR(between.profile_cost, profile_cost(model, gray, between.shape), 1e-9);
+  EXPECT_EQ(between.profile_cost, profile_cost(model, gray, between.shape, between.source));
   o.start_scales_above = 2 * plain_cost;
   const FitResult above = fit(model, gray, placed(1.0), o);
   EXPECT_EQ(mean_point_distance(above.shape, plain), 0.0);
-  EXPECT_NEAR(above.profile_cost, plain_cost, 1e-9);
+  // The fit's cost is sampled from its reduced photo: near the photo's (TheCostFromTheFitsSource).
+  EXPECT_NEAR(above.profile_cost, plain_cost, 0.02 * plain_cost);
   EXPECT_TRUE(std::isnan(fit(model, gray, placed(1.0), FitOptions{}).profile_cost));
   o.start_scales_above = 0;
   o.start_scales_above = -1;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "mien/shape/descriptor.hpp"
@@ -70,18 +71,19 @@ TEST(Landmarker, ASecondOpinionIsAskedAboveItsCostAndKeepsTheCheaperFit) {
   FaceDetector detector(f.model.detector);
   const LocateResult plain = locate_landmarks(f.model, detector, f.gray);
   ASSERT_TRUE(plain.fit);
-  const double cost = profile_cost(f.model, f.gray, plain.fit->shape);
+  const double cost = plain.fit->profile_cost;  // from the fit's source (below)
+  ASSERT_TRUE(std::isfinite(cost));
   LocateOptions o;
   o.second_opinion_above = 2 * cost;  // the face looks like a face: no second opinion
   const LocateResult trusted = locate_landmarks(f.model, detector, f.gray, o);
   EXPECT_FALSE(trusted.second_opinion);
   EXPECT_EQ(mean_point_distance(trusted.fit->shape, plain.fit->shape), 0.0);
-  EXPECT_NEAR(trusted.fit->profile_cost, cost, 1e-9);
+  EXPECT_EQ(trusted.fit->profile_cost, cost);
   o.second_opinion_above = 0.5 * cost;  // asked: the later passes are searched
   const LocateResult asked = locate_landmarks(f.model, detector, f.gray, o);
   EXPECT_TRUE(asked.second_opinion);
   ASSERT_TRUE(asked.fit);
-  EXPECT_LE(profile_cost(f.model, f.gray, asked.fit->shape), cost + 1e-9);
+  EXPECT_LE(asked.fit->profile_cost, cost);
   // A face the first cascade matches to no detection may be found by the later passes; one far
   // from any face is still refused.
   o.start = StartBox::kMatchingDetection;
@@ -137,6 +139,28 @@ TEST(Landmarker, TheProfileCostIsTheWholeCropsCost) {
   corner.col(0).array() -= fitted.centroid()(0);
   corner.col(1).array() -= fitted.centroid()(1);
   EXPECT_EQ(profile_cost(f.model, f.gray, Shape(corner)), whole_crop_cost(Shape(corner)));
+}
+
+// A cascade fit keeps the photo it reduced for its stages; its profile cost is sampled from it
+// (no second reduction of the photo) and comes within a stated share of the photo's own: the
+// source was smoothed for the run's scale, not the final shape's (on the 126 costs of the HELEN
+// test split's fits 0.5% apart on average, 3.5% at most: docs/design-notes.md).
+TEST(Landmarker, TheCostFromTheFitsSourceIsNearThePhotosCost) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const LocateResult r = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(r.fit);
+  ASSERT_FALSE(r.fit->source.region.empty());
+  const double from_source = profile_cost(f.model, f.gray, r.fit->shape, r.fit->source);
+  const double from_photo = profile_cost(f.model, f.gray, r.fit->shape);
+  EXPECT_EQ(r.fit->profile_cost, from_source);
+  EXPECT_NEAR(from_source, from_photo, 0.02 * from_photo);
+  // A source that lacks the shape's pixels is not used: the photo's cost, to the bit.
+  Points away = r.fit->shape.points();
+  away.col(0).array() += 0.5 * f.gray.cols;
+  const Shape moved(away);
+  EXPECT_EQ(profile_cost(f.model, f.gray, moved, r.fit->source),
+            profile_cost(f.model, f.gray, moved));
 }
 
 TEST(Landmarker, AFaceBoxTurnedTheWrongWayEndsOnTheUprightFace) {
@@ -209,7 +233,9 @@ TEST(Landmarker, ARescueStaysAroundItsStartBox) {
                            2 * beside.width, 2 * beside.height);
     EXPECT_FALSE(grown.contains(cv::Point2d(face.x(), face.y())));  // the face is not around it
     const Eigen::RowVector2d c = r.fit->shape.centroid();
-    if (r.rescue_scale > 0) EXPECT_TRUE(grown.contains(cv::Point2d(c.x(), c.y()))) << offset;
+    if (r.rescue_scale > 0) {
+      EXPECT_TRUE(grown.contains(cv::Point2d(c.x(), c.y()))) << offset;
+    }
     EXPECT_GT((c - face).norm(), 0.3 * b.width) << offset;  // not moved onto the face
   }
   EXPECT_GE(tried, 2);

@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mien/shape/similarity.hpp"
 #include "mien/shape/working_frame.hpp"
 #include "synthetic.hpp"
 
@@ -92,7 +93,9 @@ TEST(WorkingFrame, RepeatsTheBorderBeyondThePhoto) {
   for (int y = 0; y < f.image.rows; ++y)
     for (int x = 0; x < f.image.cols; ++x) {
       const Eigen::RowVector2d p = back.apply(Eigen::RowVector2d(x, y));
-      if (p.x() < -1.0 && p.y() > 2 && p.y() < 97) ASSERT_FLOAT_EQ(f.image.at<float>(y, x), 200.f);
+      if (p.x() < -1.0 && p.y() > 2 && p.y() < 97) {
+        ASSERT_FLOAT_EQ(f.image.at<float>(y, x), 200.f);
+      }
     }
 }
 
@@ -165,6 +168,11 @@ TEST(WorkingFrame, ANearbySourceHoldsTheFrameAndGivesNearlyItsPixels) {
   EXPECT_TRUE(holds(source, own));
   EXPECT_TRUE(holds(source, place_working_frame(gray, moved, 80.0, 0.0, 0.35, 20)));
   EXPECT_FALSE(holds(source, place_working_frame(gray, far, 80.0, 0.0, 0.35, 20)));
+  // Within the source's pixels but at a scale more than a quarter off its own (a fit that grew
+  // or shrank away from its start): a frame of its own, neither blurred nor aliased.
+  const Shape shrunk = scaled_about_centroid(big, 0.7);
+  EXPECT_TRUE(holds(source, place_working_frame(gray, scaled_about_centroid(big, 0.95), 80.0)));
+  EXPECT_FALSE(holds(source, place_working_frame(gray, shrunk, 80.0, 0.0, 0.35, 20)));
   WorkingFrame from_source = own;
   render_working_frame(gray, own);
   render_working_frame(source, from_source);

@@ -9,6 +9,7 @@
 
 #include "mien/core/enum_names.hpp"
 #include "mien/shape/asm_model.hpp"
+#include "mien/shape/working_frame.hpp"
 
 namespace mien::shape {
 
@@ -94,6 +95,9 @@ struct FitResult {
   std::vector<int> level_iterations;  // coarsest first
   // profile_cost of `shape` where the fit computed it (with start_scales), else NaN.
   double profile_cost = std::numeric_limits<double>::quiet_NaN();
+  // The cascade's: the photo reduced for its last stages (empty for the profile search), which
+  // profile_cost may sample instead of reducing the photo again.
+  FrameSource source;
 };
 
 // Searches from `start` (image coordinates). `gray` is an 8-bit grey image.
@@ -104,6 +108,12 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
 // finest level's profile Mahalanobis distance, per descriptor value (lower: a better fit). It
 // tells two fits of one face apart (a start turned the wrong way, a box on part of the face).
 double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape);
+// The same sampled from `source` where it holds the cost's frame (a fit's FitResult::source), else
+// from the photo: no second reduction of the photo (on HELEN photos the cost 0.88 -> 0.50 ms on
+// one core), at a cost 0.5% from the photo's on average (3.5% at most; the source was smoothed
+// for the fit's start, not its result).
+double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape,
+                    const FrameSource& source);
 
 // The initial shape for a box of the given convention.
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source);

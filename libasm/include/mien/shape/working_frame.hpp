@@ -49,11 +49,12 @@ struct FrameSource {
   Similarity region_to_image;  // region pixel -> image coordinates
   cv::Rect image_rect;         // the photo's pixels it was made from
   cv::Size photo_size;
+  double scale = 0.0;  // the working pixels per image pixel it was smoothed and reduced for
 };
 FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& placement);
-// Whether `source` holds every photo pixel that a frame of its own would be made from: a frame
-// placed near the source's (the next stage of a cascade) may then sample it, smoothed for the
-// source's scale instead of its own.
+// Whether `source` holds every photo pixel that a frame of its own would be made from and was
+// reduced for the frame's scale within a quarter: a frame placed near the source's (the next
+// stage of a cascade) may then sample it, smoothed for the source's scale instead of its own.
 bool holds(const FrameSource& source, const WorkingFrame& frame);
 void render_working_frame(const FrameSource& source, WorkingFrame& frame,
                           const std::vector<PixelSpan>* spans = nullptr);
