@@ -88,8 +88,8 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
             << s.median << ", " << failures(errors) << " over 0.08); the cascade once "
             << s_once.mean << " (" << failures(once_errors) << "); without the rescue "
             << s_unrescued.mean << " (" << failures(unrescued_errors) << ")\n";
-  // Tolerances above the figures measured (0.0370 / 0.0337 / 1 failure; once 0.0440 / 5; without
-  // the rescue 0.0430 / 2, 2026-12-22), for another machine's float rounding and OpenCV.
+  // Tolerances above the figures measured (0.0369 / 0.0335 / 1 failure; once 0.0415 / 4; without
+  // the rescue 0.0429 / 2, 2026-12-22), for another machine's float rounding and OpenCV.
   EXPECT_LT(s.mean, 0.040);
   EXPECT_LT(s.median, 0.036);
   EXPECT_LE(failures(errors), 2);
