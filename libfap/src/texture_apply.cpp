@@ -22,6 +22,18 @@ void check_request(const Mesh& mesh, const shape::Shape& expressed, const Textur
     throw InvalidArgument("texture: the canonical and expression shapes do not fit the mesh");
 }
 
+// How far a pixel is into the photo's clipping, 0 (its brightest channel at most kClipFadeFrom) to
+// 1 (at 255). A clipped pixel hides how bright the skin under it is, and its colour is washed
+// out: darkened by the ratio it keeps that colour and turns into a grey or bluish stain beside the
+// warmer unclipped skin (HELEN 1240746154_1's and 2195358708_1's cheeks), where real shading of
+// such skin would mostly stay above the clip. So darkening fades out over the top of the range.
+constexpr int kClipFadeFrom = 239;
+double clipped_share(const uchar* p, int channels) {
+  int top = 0;
+  for (int c = 0; c < channels && c < 3; ++c) top = std::max(top, int(p[c]));
+  return std::clamp((top - kClipFadeFrom) / double(255 - kClipFadeFrom), 0.0, 1.0);
+}
+
 }  // namespace
 
 TextureRequest texture_request(const FapTable& table, const std::string& expression,
@@ -62,9 +74,11 @@ int apply_ratio_image(cv::Mat& warped, const Mesh& mesh, const shape::Shape& exp
       // Bounded as learned: at a large mu the ratio's noise and the lighting of the set it was
       // learned from (white patches under sleepy eyes, dark smears on a winking cheek) would
       // grow without end.
-      const double f = std::exp(
-          bounded_log_ratio(r.strength * l[x], r.max_darken, r.max_brighten, r.ratio_bound));
+      double log_f =
+          bounded_log_ratio(r.strength * l[x], r.max_darken, r.max_brighten, r.ratio_bound);
       uchar* p = px + x * channels;
+      if (log_f < 0.0) log_f *= 1.0 - clipped_share(p, channels);
+      const double f = std::exp(log_f);
       // The ratio is of luma: the luma is scaled and the colour differences kept (the same offset
       // on every channel), so that shading keeps the skin's colour. Scaling every channel alike
       // turned shaded skin grey-green.

@@ -428,6 +428,35 @@ TEST(Texture, BrighteningStopsAtTheGamutAndKeepsTheColour) {
   }
 }
 
+// A darkening ratio scales the luma of unclipped skin as learned, fades out on skin near the top
+// of the range and leaves clipped skin (a channel at 255: its colour washed out) as it is, where
+// darkened it became a grey stain beside the unclipped skin.
+TEST(Texture, DarkeningFadesOutOnClippedSkin) {
+  FapTable table = textured_table();
+  cv::Mat& ratio_image = table.textures.expressions.front().log_ratio;
+  ratio_image.setTo(-0.1, ratio_image != 0);  // inside the face: darken by e^-0.1 = 0.905
+  table.textures.ratio_bound = RatioBound::kHard;
+  table.textures.max_darken = 0.3;
+  const shape::Shape face = closed_mouth(200, 200);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
+  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
+  const cv::Point cheek(int(200 + kCheek.x), int(200 + kCheek.y));
+  auto shaded = [&](const cv::Vec3b& skin) {
+    const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(skin[0], skin[1], skin[2]));
+    return synthesise_expression(flat, test::ibug68(), face, face, plain, &ratio)
+        .image.at<cv::Vec3b>(cheek);
+  };
+  const cv::Vec3b mid(90, 110, 150), light(180, 215, 239), half(200, 230, 247),
+      clipped(225, 242, 255);
+  EXPECT_NEAR(luma(shaded(mid)), std::exp(-0.1) * luma(mid), 1.0);
+  EXPECT_NEAR(luma(shaded(light)), std::exp(-0.1) * luma(light), 1.0);
+  // Half way into the fade (brightest channel 247 of 239..255): half the log ratio.
+  EXPECT_NEAR(luma(shaded(half)), std::exp(-0.05) * luma(half), 1.0);
+  EXPECT_EQ(shaded(clipped), clipped);
+}
+
 TEST(Texture, ModeNoneAsksForNothing) {
   const FapTable table = textured_table();
   EXPECT_EQ(texture_request(table, "happy", {}, TextureMode::kNone).texture, nullptr);
