@@ -111,20 +111,32 @@ cv::Scalar eye_white_colour(const cv::Mat& photo, const shape::Scheme& scheme,
     return photo.channels() < 3 ? cv::Scalar(m[0], m[0], m[0]) : m;
   }
   const uchar threshold = upper_fifth(values);
-  cv::Vec3d sum(0, 0, 0);
-  int n = 0;
+  std::vector<cv::Vec3d> bright;
   for (size_t k = 0; k < values.size(); ++k) {
     if (values[k] < threshold) continue;
     const cv::Point& p = places[k];
     if (photo.channels() >= 3) {
       const cv::Vec3b& v = photo.at<cv::Vec3b>(p);
-      sum += cv::Vec3d(v[0], v[1], v[2]);
+      bright.emplace_back(v[0], v[1], v[2]);
     } else {
       const double g = photo.at<uchar>(p);
-      sum += cv::Vec3d(g, g, g);
+      bright.emplace_back(g, g, g);
     }
-    ++n;
   }
+  // Of the brightest fifth, the less colourful half: a light iris (blue, grey-green) is as light
+  // as the whites of a small or shadowed eye and would give the teeth its colour (lavender teeth
+  // on a blue-eyed child, HELEN 1063957157_1); the sclera and the catchlights are nearly grey.
+  const auto chroma = [](const cv::Vec3d& v) {
+    return std::max({v[0], v[1], v[2]}) - std::min({v[0], v[1], v[2]});
+  };
+  std::vector<double> chromas;
+  for (const cv::Vec3d& v : bright) chromas.push_back(chroma(v));
+  const auto middle = chromas.begin() + std::ptrdiff_t((chromas.size() - 1) / 2);
+  std::nth_element(chromas.begin(), middle, chromas.end());
+  cv::Vec3d sum(0, 0, 0);
+  int n = 0;
+  for (const cv::Vec3d& v : bright)
+    if (chroma(v) <= *middle) sum += v, ++n;
   return cv::Scalar(sum[0] / n, sum[1] / n, sum[2] / n);
 }
 

@@ -544,6 +544,25 @@ TEST(Texture, EyeWhiteLumaIsTheEyeWhitesNotTheSkin) {
   }
 }
 
+// A light blue iris as bright as the whites (a small or shadowed eye) does not tint them: the less
+// colourful half of the brightest pixels is the sclera's.
+TEST(Texture, EyeWhiteColourIsNotALightIrisColour) {
+  const shape::Shape face = test::face68();
+  cv::Mat photo(400, 400, CV_8UC3, cv::Scalar(120, 150, 200));  // skin
+  // BGR; the iris a little lighter than the whites (luma 206 against 201) and a tenth of the eye.
+  const cv::Scalar whites(196, 200, 206), iris(255, 215, 170);
+  for (int first : {36, 42}) {
+    std::vector<cv::Point> eye;
+    for (int i = first; i < first + 6; ++i)
+      eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
+    cv::fillConvexPoly(photo, eye, whites);
+    const cv::Rect box = cv::boundingRect(eye);
+    cv::circle(photo, (box.tl() + box.br()) / 2, box.height / 4, iris, cv::FILLED);
+  }
+  const cv::Scalar c = eye_white_colour(photo, test::ibug68(), face);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], whites[k], 1.0) << k;
+}
+
 // The eye whites' colour, channel by channel: warm whites under a warm light, not the skin's or
 // the irises' colour; the face's mean colour where the scheme has no eyes.
 TEST(Texture, EyeWhiteColourIsTheWhitesColour) {
