@@ -124,6 +124,20 @@ FapTable textured_table() {
   return table;
 }
 
+double luma_of(const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; }
+
+// The cheek of a photo of flat `skin` under `table`'s happy ratio image alone, the face unmoved.
+cv::Vec3b shaded_flat_cheek(const FapTable& table, const cv::Vec3b& skin) {
+  const shape::Shape face = closed_mouth(200, 200);
+  SynthesisOptions plain;
+  plain.fill_mouth = false;
+  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
+  const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(skin[0], skin[1], skin[2]));
+  const cv::Point cheek(int(200 + kCheek.x), int(200 + kCheek.y));
+  return synthesise_expression(flat, test::ibug68(), face, face, plain, &ratio)
+      .image.at<cv::Vec3b>(cheek);
+}
+
 }  // namespace
 
 TEST(Texture, LearnsTheKnownRatioAndInterior) {
@@ -411,18 +425,10 @@ TEST(Texture, BrighteningStopsAtTheGamutAndKeepsTheColour) {
   FapTable table = textured_table();
   cv::Mat& ratio_image = table.textures.expressions.front().log_ratio;
   ratio_image.setTo(0.08, ratio_image != 0);  // inside the face: brighten by e^0.08 = 1.083
-  const shape::Shape face = closed_mouth(200, 200);
-  SynthesisOptions plain;
-  plain.fill_mouth = false;
-  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
-  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
-  const cv::Point cheek(int(200 + kCheek.x), int(200 + kCheek.y));
   for (const cv::Vec3b& skin : {cv::Vec3b(170, 200, 245), cv::Vec3b(90, 110, 150)}) {
-    const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(skin[0], skin[1], skin[2]));
-    const cv::Vec3b out = synthesise_expression(flat, test::ibug68(), face, face, plain, &ratio)
-                              .image.at<cv::Vec3b>(cheek);
-    const double before = luma(skin), headroom = 255 - (double(skin[2]) - before);
-    EXPECT_NEAR(luma(out), std::min(std::exp(0.08) * before, headroom), 1.0) << skin;
+    const cv::Vec3b out = shaded_flat_cheek(table, skin);
+    const double before = luma_of(skin), headroom = 255 - (double(skin[2]) - before);
+    EXPECT_NEAR(luma_of(out), std::min(std::exp(0.08) * before, headroom), 1.0) << skin;
     EXPECT_NEAR(int(out[2]) - int(out[1]), int(skin[2]) - int(skin[1]), 1) << skin;
     EXPECT_NEAR(int(out[1]) - int(out[0]), int(skin[1]) - int(skin[0]), 1) << skin;
   }
@@ -437,24 +443,13 @@ TEST(Texture, DarkeningFadesOutOnClippedSkin) {
   ratio_image.setTo(-0.1, ratio_image != 0);  // inside the face: darken by e^-0.1 = 0.905
   table.textures.ratio_bound = RatioBound::kHard;
   table.textures.max_darken = 0.3;
-  const shape::Shape face = closed_mouth(200, 200);
-  SynthesisOptions plain;
-  plain.fill_mouth = false;
-  const TextureRequest ratio = texture_request(table, "happy", {}, TextureMode::kRatio);
-  auto luma = [](const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; };
-  const cv::Point cheek(int(200 + kCheek.x), int(200 + kCheek.y));
-  auto shaded = [&](const cv::Vec3b& skin) {
-    const cv::Mat flat(400, 400, CV_8UC3, cv::Scalar(skin[0], skin[1], skin[2]));
-    return synthesise_expression(flat, test::ibug68(), face, face, plain, &ratio)
-        .image.at<cv::Vec3b>(cheek);
-  };
   const cv::Vec3b mid(90, 110, 150), light(180, 215, 239), half(200, 230, 247),
       clipped(225, 242, 255);
-  EXPECT_NEAR(luma(shaded(mid)), std::exp(-0.1) * luma(mid), 1.0);
-  EXPECT_NEAR(luma(shaded(light)), std::exp(-0.1) * luma(light), 1.0);
+  EXPECT_NEAR(luma_of(shaded_flat_cheek(table, mid)), std::exp(-0.1) * luma_of(mid), 1.0);
+  EXPECT_NEAR(luma_of(shaded_flat_cheek(table, light)), std::exp(-0.1) * luma_of(light), 1.0);
   // Half way into the fade (brightest channel 247 of 239..255): half the log ratio.
-  EXPECT_NEAR(luma(shaded(half)), std::exp(-0.05) * luma(half), 1.0);
-  EXPECT_EQ(shaded(clipped), clipped);
+  EXPECT_NEAR(luma_of(shaded_flat_cheek(table, half)), std::exp(-0.05) * luma_of(half), 1.0);
+  EXPECT_EQ(shaded_flat_cheek(table, clipped), clipped);
 }
 
 TEST(Texture, ModeNoneAsksForNothing) {
