@@ -124,6 +124,20 @@ FapTable textured_table() {
   return table;
 }
 
+// Both of face68's eyes painted `whites`, each with a disc of `iris` centred in its box, of
+// radius iris_share of the box's height.
+void paint_eyes(cv::Mat& photo, const shape::Shape& face, const cv::Scalar& whites,
+                const cv::Scalar& iris, double iris_share) {
+  for (int first : {36, 42}) {
+    std::vector<cv::Point> eye;
+    for (int i = first; i < first + 6; ++i)
+      eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
+    cv::fillConvexPoly(photo, eye, whites);
+    const cv::Rect box = cv::boundingRect(eye);
+    cv::circle(photo, (box.tl() + box.br()) / 2, int(iris_share * box.height), iris, cv::FILLED);
+  }
+}
+
 double luma_of(const cv::Vec3b& p) { return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2]; }
 
 // The cheek of a photo of flat `skin` under `table`'s happy ratio image alone, the face unmoved.
@@ -546,14 +560,7 @@ TEST(Texture, EyeWhiteColourIsNotALightIrisColour) {
   cv::Mat photo(400, 400, CV_8UC3, cv::Scalar(120, 150, 200));  // skin
   // BGR; the iris a little lighter than the whites (luma 206 against 201) and a tenth of the eye.
   const cv::Scalar whites(196, 200, 206), iris(255, 215, 170);
-  for (int first : {36, 42}) {
-    std::vector<cv::Point> eye;
-    for (int i = first; i < first + 6; ++i)
-      eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
-    cv::fillConvexPoly(photo, eye, whites);
-    const cv::Rect box = cv::boundingRect(eye);
-    cv::circle(photo, (box.tl() + box.br()) / 2, box.height / 4, iris, cv::FILLED);
-  }
+  paint_eyes(photo, face, whites, iris, 0.25);
   const cv::Scalar c = eye_white_colour(photo, test::ibug68(), face);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], whites[k], 1.0) << k;
 }
@@ -564,15 +571,7 @@ TEST(Texture, EyeWhiteColourIsTheWhitesColour) {
   const shape::Shape face = test::face68();
   cv::Mat photo(400, 400, CV_8UC3, cv::Scalar(90, 130, 200));  // skin
   const cv::Scalar whites(170, 200, 235);
-  for (int first : {36, 42}) {
-    std::vector<cv::Point> eye;
-    for (int i = first; i < first + 6; ++i)
-      eye.emplace_back(int(std::lround(face.x(i))), int(std::lround(face.y(i))));
-    cv::fillConvexPoly(photo, eye, whites);
-    const cv::Rect box = cv::boundingRect(eye);
-    cv::circle(photo, (box.tl() + box.br()) / 2, box.height / 2, cv::Scalar(30, 40, 60),
-               cv::FILLED);
-  }
+  paint_eyes(photo, face, whites, cv::Scalar(30, 40, 60), 0.5);
   const cv::Scalar c = eye_white_colour(photo, test::ibug68(), face);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], whites[k], 1.0) << k;
   shape::Scheme no_eyes = test::ibug68();
