@@ -82,17 +82,25 @@ void BM_Fit(benchmark::State& state) {
 }
 BENCHMARK(BM_Fit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
+// The shared data's HELEN training photos with their landmarks, in `entries`; false (the
+// benchmark skipped) without MIEN_DATA.
+bool helen_photos(benchmark::State& state, std::vector<ListEntry>& entries) {
+  const char* data = std::getenv("MIEN_DATA");
+  if (!data) {
+    state.SkipWithError("MIEN_DATA unset");
+    return false;
+  }
+  entries = scan_image_dir(std::string(data) + "/helen68/trainset");
+  return true;
+}
+
 // The fit on real photos (needs MIEN_DATA): 12 faces of the held-out HELEN split
 // (scripts/split_helen.sh: every tenth of the sorted training photos, from the first), 0.3-1 MP,
 // from their first detection. Their faces are larger than the sample's, so each frame reduces
 // more pixels of the photo. 0: the cascade with its restarts; 1: and its profile cost.
 void BM_FitHelen(benchmark::State& state) {
-  const char* data = std::getenv("MIEN_DATA");
-  if (!data) {
-    state.SkipWithError("MIEN_DATA unset");
-    return;
-  }
-  std::vector<ListEntry> entries = scan_image_dir(std::string(data) + "/helen68/trainset");
+  std::vector<ListEntry> entries;
+  if (!helen_photos(state, entries)) return;
   std::sort(entries.begin(), entries.end(),
             [](const ListEntry& a, const ListEntry& b) { return a.image < b.image; });
   const Fixture& f = fixture();
@@ -123,12 +131,8 @@ void BM_FitHelen(benchmark::State& state) {
 BENCHMARK(BM_FitHelen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Train100(benchmark::State& state) {
-  const char* data = std::getenv("MIEN_DATA");
-  if (!data) {
-    state.SkipWithError("MIEN_DATA unset");
-    return;
-  }
-  std::vector<ListEntry> entries = scan_image_dir(std::string(data) + "/helen68/trainset");
+  std::vector<ListEntry> entries;
+  if (!helen_photos(state, entries)) return;
   entries.resize(100);
   TrainOptions o;
   o.learn_detector_box = state.range(0) != 0;

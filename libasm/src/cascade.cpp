@@ -182,7 +182,7 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
   in.working = frame.to_working(estimate);
   // Only the cells' pixels are sampled: about half the crop (2026-12-22).
   const std::vector<PixelSpan> spans = cascade_cell_spans(in.working, cell_px, grid, frame.size);
-  const bool remake = source.region.empty() || !holds(source, frame);
+  const bool remake = !holds(source, frame);
   if (remake) source = run_source(model, face_rms_px, gray, estimate);
   if (remade != nullptr) *remade = remake;
   render_working_frame(source, frame, &spans);

@@ -58,7 +58,7 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   const Descriptor& kind = descriptor(pm.options.kind);
   const int k = pm.options.half_length;
   if (pm.options.kind == DescriptorKind::kHog) {
-    if (!source.region.empty()) {
+    if (!source.region.empty()) {  // no frame to place for an empty source
       // From a fit's reduced photo, only the part of the crop the cells read need be placed
       // (its pixels are the whole crop's), which the source holds more often than the crop.
       const int reach = kHogCells * hog_cell_size(k) / 2 + 2;

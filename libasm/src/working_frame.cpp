@@ -116,6 +116,7 @@ FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& f) {
 }
 
 bool holds(const FrameSource& source, const WorkingFrame& f) {
+  if (source.region.empty()) return false;
   // A source reduced for a much coarser scale blurs the frame; for a much finer one, aliases it.
   constexpr double kScaleTolerance = 1.25;
   const double ratio = f.scale / source.scale;

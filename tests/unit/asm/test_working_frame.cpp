@@ -168,6 +168,7 @@ TEST(WorkingFrame, ANearbySourceHoldsTheFrameAndGivesNearlyItsPixels) {
   EXPECT_TRUE(holds(source, own));
   EXPECT_TRUE(holds(source, place_working_frame(gray, moved, 80.0, 0.0, 0.35, 20)));
   EXPECT_FALSE(holds(source, place_working_frame(gray, far, 80.0, 0.0, 0.35, 20)));
+  EXPECT_FALSE(holds(FrameSource{}, own));
   // Within the source's pixels but at a scale more than a quarter off its own (a fit that grew
   // or shrank away from its start): a frame of its own, neither blurred nor aliased.
   const Shape shrunk = scaled_about_centroid(big, 0.7);

@@ -55,6 +55,7 @@ FrameSource frame_source(const cv::Mat& gray, const WorkingFrame& placement);
 // Whether `source` holds every photo pixel that a frame of its own would be made from and was
 // reduced for the frame's scale within a quarter: a frame placed near the source's (the next
 // stage of a cascade) may then sample it, smoothed for the source's scale instead of its own.
+// An empty source holds nothing.
 bool holds(const FrameSource& source, const WorkingFrame& frame);
 void render_working_frame(const FrameSource& source, WorkingFrame& frame,
                           const std::vector<PixelSpan>* spans = nullptr);
