@@ -1,6 +1,7 @@
-// Speed of the landmark stage: detection alone, the search alone (per face, one core: the profile
-// search and the cascade, on the sample and on 12 HELEN photos) and training per 100 HELEN images
-// (the HELEN ones need MIEN_DATA). Run: build/bench/mien_bench_asm
+// Speed of the landmark stage: detection alone (on the sample and on the held-out HELEN photos),
+// the search alone (per face, one core: the profile search and the cascade, on the sample and on
+// 12 HELEN photos) and training per 100 HELEN images (the HELEN ones need MIEN_DATA).
+// Run: build/bench/mien_bench_asm
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -93,6 +94,38 @@ bool helen_photos(benchmark::State& state, std::vector<ListEntry>& entries) {
   entries = scan_image_dir(std::string(data) + "/helen68/trainset");
   return true;
 }
+
+// The detector on the held-out HELEN split's photos (needs MIEN_DATA; scripts/split_helen.sh:
+// every tenth of the sorted training photos, from the first; 0.2-1 MP), one core: its cost per
+// photo and per megapixel of photo.
+void BM_DetectHelen(benchmark::State& state) {
+  std::vector<ListEntry> entries;
+  if (!helen_photos(state, entries)) return;
+  std::sort(entries.begin(), entries.end(),
+            [](const ListEntry& a, const ListEntry& b) { return a.image < b.image; });
+  std::vector<cv::Mat> photos;
+  double megapixels = 0.0;
+  for (size_t i = 0; i < entries.size(); i += 10) {
+    cv::Mat gray = cv::imread(entries[i].image, cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
+    megapixels += gray.total() / 1e6;
+    photos.push_back(gray);
+  }
+  FaceDetector detector(fixture().model.detector);
+  const int threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  for (auto _ : state)
+    for (const cv::Mat& photo : photos) benchmark::DoNotOptimize(detector.detect(photo));
+  cv::setNumThreads(threads);
+  state.counters["per_photo"] =
+      benchmark::Counter(double(photos.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                    benchmark::Counter::kInvert);
+  state.counters["per_MP"] = benchmark::Counter(
+      megapixels, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::to_string(photos.size()) + " HELEN photos, " +
+                 std::to_string(megapixels).substr(0, 5) + " MP, one core");
+}
+BENCHMARK(BM_DetectHelen)->Unit(benchmark::kMillisecond);
 
 // The fit on real photos (needs MIEN_DATA): 12 faces of the held-out HELEN split
 // (scripts/split_helen.sh: every tenth of the sorted training photos, from the first), 0.3-1 MP,

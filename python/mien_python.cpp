@@ -90,7 +90,7 @@ class Landmarker {
         detector_(model_.detector) {}
   std::vector<std::array<double, 6>> detect(const ImageArray& image) {
     std::vector<std::array<double, 6>> out;
-    for (const auto& face : detector_.detect(grey_of(to_mat(image)))) {
+    for (const auto& face : detector_.detect_all_sizes(grey_of(to_mat(image)))) {
       const cv::Rect2d& r = face.box;
       out.push_back({r.x, r.y, r.width, r.height, face.roll_deg, face.from_fallback ? 1.0 : 0.0});
     }
@@ -215,8 +215,9 @@ PYBIND11_MODULE(mien, m) {
       .def(py::init<const std::optional<std::string>&>(), py::arg("model") = py::none(),
            "loads a model file (default: the shipped asm_helen68.yml)")
       .def("detect", &Landmarker::detect, py::arg("image"),
-           "face boxes as (x, y, w, h, roll, fallback): roll is the face's turn in degrees, "
-           "counter-clockwise on screen; fallback 1 where the model's second cascade found it")
+           "every face's box, large and small (as mien-asm-fit --all-faces), largest first, as "
+           "(x, y, w, h, roll, fallback): roll is the face's turn in degrees, counter-clockwise "
+           "on screen; fallback 1 where the model's second cascade found it")
       .def("fit", &Landmarker::fit, py::arg("image"), py::arg("box") = py::none(),
            py::arg("search") = "auto", py::arg("start_scales") = std::vector<double>{},
            py::arg("start_scales_above") = 0.0,

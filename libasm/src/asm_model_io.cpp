@@ -181,6 +181,7 @@ void save_model(const std::string& path, const AsmModel& model) {
            << "border" << d.border << "roll_deg" << d.roll_deg;
         // Only with a fallback cascade: models without one read as before.
         if (!d.fallback_cascade.empty()) fs << "fallback_cascade" << d.fallback_cascade;
+        if (d.small_min_size_px > 0) fs << "small_min_size_px" << d.small_min_size_px;
         fs << "}";
         write_mapping(fs, "detector_box", model.detector_box);
         write_mapping(fs, "points_box", model.points_box);
@@ -255,6 +256,9 @@ static AsmModel read_model_file(const std::string& path) {
   m.detector.roll_deg = detector["roll_deg"].empty() ? 0.0 : r.real("detector.roll_deg");
   if (!detector["fallback_cascade"].empty())
     m.detector.fallback_cascade = r.str("detector.fallback_cascade");
+  // Models before the small faces' last pass (2026-12-22, sixth session) have none.
+  m.detector.small_min_size_px =
+      detector["small_min_size_px"].empty() ? 0 : r.integer("detector.small_min_size_px");
   try {
     m.detector.validate();
   } catch (const InvalidArgument& e) {

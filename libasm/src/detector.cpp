@@ -18,6 +18,8 @@ void DetectorConfig::validate() const {
   }
   if (min_neighbors < 0) throw InvalidArgument("DetectorConfig: min_neighbors must be >= 0");
   if (min_size_px < 8) throw InvalidArgument("DetectorConfig: min_size_px must be >= 8");
+  if (small_min_size_px != 0 && small_min_size_px < 8)
+    throw InvalidArgument("DetectorConfig: small_min_size_px must be 0 or >= 8");
   if (max_side_px < 64) throw InvalidArgument("DetectorConfig: max_side_px must be >= 64");
   if (!(border >= 0.0 && border <= 1.0))
     throw InvalidArgument("DetectorConfig: border must be in [0, 1], got " +
@@ -63,14 +65,24 @@ cv::Matx22d turn(double deg) {
 }  // namespace
 
 std::vector<cv::Rect> FaceDetector::run_cascade(cv::CascadeClassifier& cascade,
-                                                const cv::Mat& image) {
+                                                const cv::Mat& image, int min_size_px) {
   std::vector<cv::Rect> found;
   cascade.detectMultiScale(image, found, config_.scale_factor, config_.min_neighbors, 0,
-                           cv::Size(config_.min_size_px, config_.min_size_px));
+                           cv::Size(min_size_px, min_size_px));
   return found;
 }
 
 std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray, bool past_first) {
+  return search(gray, past_first, config_.min_size_px);
+}
+
+std::vector<FaceBox> FaceDetector::detect_all_sizes(const cv::Mat& gray) {
+  const int small = config_.small_min_size_px;
+  return search(gray, false,
+                small > 0 ? std::min(small, config_.min_size_px) : config_.min_size_px);
+}
+
+std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, int min_size_px) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("FaceDetector::detect: needs a non-empty 8-bit grey image");
   }
@@ -117,10 +129,10 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray, bool past_first) 
   };
   const auto upright_passes = [&](cv::CascadeClassifier& cascade) {
     pad = {0, 0};
-    keep(run_cascade(cascade, plain), 0.0, {0, 0});
+    keep(run_cascade(cascade, plain, min_size_px), 0.0, {0, 0});
     if (out.empty() && config_.border > 0.0) {
       pad = {double(pad_x), double(pad_y)};
-      keep(run_cascade(cascade, padded_copy()), 0.0, {0, 0});
+      keep(run_cascade(cascade, padded_copy(), min_size_px), 0.0, {0, 0});
     }
   };
   if (!past_first) upright_passes(cascade_);
@@ -139,9 +151,16 @@ std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray, bool past_first) 
       cv::Mat turned;
       cv::warpAffine(image, turned, cv::getRotationMatrix2D(cv::Point2f(centre), angle, 1.0),
                      image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-      keep(run_cascade(cascade_, turned), angle, centre);
+      keep(run_cascade(cascade_, turned, min_size_px), angle, centre);
       if (!out.empty()) break;
     }
+  }
+  // A face smaller than the passes look for: searched last, as the photo is, since small faces
+  // cost the most windows (a face of a fifth of the copy's side and more is found in a third of
+  // the time a search down to an eighth takes).
+  if (out.empty() && config_.small_min_size_px > 0 && config_.small_min_size_px < min_size_px) {
+    pad = {0, 0};
+    keep(run_cascade(cascade_, plain, config_.small_min_size_px), 0.0, {0, 0});
   }
   std::sort(out.begin(), out.end(),
             [](const FaceBox& a, const FaceBox& b) { return a.box.area() > b.box.area(); });

@@ -165,7 +165,7 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
 std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector& detector,
                                             const cv::Mat& gray, const FitOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<FaceBox> faces = detector.detect(gray);
+  const std::vector<FaceBox> faces = detector.detect_all_sizes(gray);
   const double detect_ms = ms_since(t0);
   std::vector<LocateResult> out(faces.size());
   for (size_t k = 0; k < faces.size(); ++k) {

@@ -175,7 +175,10 @@ int main(int argc, char** argv) {
       "detector-side", cli::defaulted(&opt.detector.max_side_px),
       "the detector searches a copy of the photo whose longer side is at most this (pixels)")(
       "detector-min-face", cli::defaulted(&opt.detector.min_size_px),
-      "smallest face the detector looks for, in pixels of that copy")(
+      "smallest face the detector's passes look for, in pixels of that copy")(
+      "detector-small-face", cli::defaulted(&opt.detector.small_min_size_px),
+      "where no pass finds a face, search that copy once more for faces down to this size "
+      "(pixels; 0: not)")(
       "detector-border", cli::defaulted(&opt.detector.border),
       "share of each side added around that copy (edge replicated) so that faces cut by the "
       "frame are found")(

@@ -95,10 +95,14 @@ TEST(AsmModelFile, AFallbackCascadeAndItsMappingSurviveTheFile) {
   r.model.fallback_box.n_samples = 5;
   r.model.fallback_box.rms_error = 0.125;
   r.model.detector.fallback_cascade = "haarcascade_frontalface_default.xml";
+  r.model.detector.min_size_px = 64;
+  r.model.detector.small_min_size_px = 30;
   const std::string path = train_set.dir + "/model.yml";
   save_model(path, r.model);
   const AsmModel back = load_model(path);
   EXPECT_EQ(back.detector.fallback_cascade, "haarcascade_frontalface_default.xml");
+  EXPECT_EQ(back.detector.min_size_px, 64);
+  EXPECT_EQ(back.detector.small_min_size_px, 30);
   EXPECT_EQ(back.fallback_box.n_samples, 5);
   EXPECT_EQ(back.fallback_box.rms_error, 0.125);
   EXPECT_EQ(back.fallback_box.mean_in_box.points(), r.model.fallback_box.mean_in_box.points());
@@ -110,9 +114,12 @@ TEST(AsmModelFile, AFallbackCascadeAndItsMappingSurviveTheFile) {
   EXPECT_EQ(second.points(), place_in_box(back.fallback_box, box).points());
   EXPECT_GT(mean_point_distance(first, second), 10.0);
   // Without a fallback mapping (a model from before it) the first cascade's is used.
-  save_model(path, train_patch_model(train_set).model);
+  TrainResult before = train_patch_model(train_set);
+  before.model.detector.small_min_size_px = 0;  // not written, as in a file from before it
+  save_model(path, before.model);
   AsmModel old = load_model(path);
   EXPECT_TRUE(old.detector.fallback_cascade.empty());
+  EXPECT_EQ(old.detector.small_min_size_px, 0);  // nor a last pass for small faces
   EXPECT_FALSE(old.fallback_box.valid());
   old.detector_box = back.detector_box;
   EXPECT_EQ(initial_shape(old, box, BoxSource::kDetector).points(), first.points());

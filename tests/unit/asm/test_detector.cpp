@@ -66,7 +66,12 @@ TEST(Detector, ATiltedFaceIsFoundTurnedWithItsRoll) {
 
 TEST(Detector, AFaceCutByTheFrameIsFoundInThePaddedImage) {
   const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
-  DetectorConfig plain;
+  // Faces of 30 px and more in every pass (the settings of models before the small faces' pass):
+  // the sample's face box is then the one the cut below was chosen for.
+  DetectorConfig padded;
+  padded.min_size_px = 30;
+  padded.small_min_size_px = 0;
+  DetectorConfig plain = padded;
   plain.border = 0.0;
   plain.roll_deg = 0.0;
   const auto whole = FaceDetector(plain).detect(gray);
@@ -78,7 +83,7 @@ TEST(Detector, AFaceCutByTheFrameIsFoundInThePaddedImage) {
                      int(0.76 * b.height));
   const cv::Mat face_only = gray(cut).clone();
   EXPECT_TRUE(FaceDetector(plain).detect(face_only).empty());
-  const auto faces = FaceDetector(DetectorConfig{}).detect(face_only);
+  const auto faces = FaceDetector(padded).detect(face_only);
   ASSERT_FALSE(faces.empty());
   const cv::Point2d expected = centre(whole[0]) - cv::Point2d(cut.x, cut.y);
   EXPECT_LT(cv::norm(centre(faces[0]) - expected), 0.15 * b.width);
@@ -131,9 +136,72 @@ TEST(Detector, ASecondOpinionSearchesOnlyThePassesAfterTheFirstCascade) {
   const auto alone = FaceDetector(only_fallback).detect(gray);
   ASSERT_EQ(alone.size(), later.size());
   EXPECT_EQ(alone[0].box, later[0].box);
-  // Without a fallback only the turned passes remain: whatever they find is turned.
-  for (const auto& f : FaceDetector(DetectorConfig{}).detect(gray, true))
-    EXPECT_NE(f.roll_deg, 0.0);
+  // Without a fallback (nor the small faces' pass) only the turned passes remain: whatever they
+  // find is turned.
+  DetectorConfig turned_only;
+  turned_only.small_min_size_px = 0;
+  for (const auto& f : FaceDetector(turned_only).detect(gray, true)) EXPECT_NE(f.roll_deg, 0.0);
+}
+
+TEST(Detector, AFaceSmallerThanThePassesLookForIsFoundByTheLastPass) {
+  // The shipped London face (1024 x 1024, frontal): its face is 91 px wide in the 240 px copy.
+  const cv::Mat gray = cv::imread(
+      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  const auto alone = FaceDetector(DetectorConfig{}).detect(gray);
+  ASSERT_FALSE(alone.empty());
+  // The photo in the corner of a canvas twice its size (the photo enlarged and blurred beyond
+  // any face, so that the copy's histogram stays a photo's): the face is about 46 px wide there.
+  cv::Mat canvas;
+  cv::resize(gray, canvas, gray.size() * 2, 0, 0, cv::INTER_LINEAR);
+  cv::GaussianBlur(canvas, canvas, cv::Size(), 25);
+  gray.copyTo(canvas(cv::Rect(0, 0, gray.cols, gray.rows)));
+  DetectorConfig large_only;
+  large_only.min_size_px = 64;
+  large_only.small_min_size_px = 0;
+  EXPECT_TRUE(FaceDetector(large_only).detect(canvas).empty());
+  DetectorConfig with_small = large_only;
+  with_small.small_min_size_px = 30;
+  const auto faces = FaceDetector(with_small).detect(canvas);
+  ASSERT_FALSE(faces.empty());
+  // The same face as in the photo alone, within 3 pixels of the canvas's copy and a quarter of
+  // its width.
+  EXPECT_LT(cv::norm(centre(faces[0]) - centre(alone[0])), 3 * canvas.cols / 240.0);
+  EXPECT_NEAR(faces[0].box.width, alone[0].box.width, 0.25 * alone[0].box.width);
+  EXPECT_EQ(faces[0].roll_deg, 0.0);
+  // Where a pass finds the face, the last pass does not run: the boxes are the passes' own.
+  const auto large = FaceDetector(large_only).detect(gray);
+  const auto large_with_small = FaceDetector(with_small).detect(gray);
+  ASSERT_FALSE(large.empty());
+  ASSERT_EQ(large.size(), large_with_small.size());
+  EXPECT_EQ(large[0].box, large_with_small[0].box);
+}
+
+TEST(Detector, EveryFaceSizeIsSearchedWhenAllFacesAreAsked) {
+  const cv::Mat gray = cv::imread(
+      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  // The photo and beside it the same face at 0.6 of its size, on the photo enlarged and blurred:
+  // in the 240 px copy the faces are about 60 and 36 px wide.
+  const int small_side = int(0.6 * gray.cols);
+  cv::Mat canvas;
+  cv::resize(gray, canvas, cv::Size(gray.cols + small_side, gray.rows), 0, 0, cv::INTER_LINEAR);
+  cv::GaussianBlur(canvas, canvas, cv::Size(), 25);
+  gray.copyTo(canvas(cv::Rect(0, 0, gray.cols, gray.rows)));
+  cv::resize(gray, canvas(cv::Rect(gray.cols, 0, small_side, small_side)),
+             cv::Size(small_side, small_side), 0, 0, cv::INTER_AREA);
+  DetectorConfig config;
+  config.min_size_px = 48;
+  config.small_min_size_px = 30;
+  FaceDetector detector(config);
+  const auto largest = detector.detect(canvas);
+  ASSERT_EQ(largest.size(), 1u);  // the large face found, so the small faces' pass never runs
+  EXPECT_LT(centre(largest[0]).x, gray.cols);
+  const auto every = detector.detect_all_sizes(canvas);
+  ASSERT_EQ(every.size(), 2u);
+  EXPECT_LT(centre(every[0]).x, gray.cols);  // largest first
+  EXPECT_GT(centre(every[1]).x, gray.cols);
+  EXPECT_LT(centre(every[1]).y, small_side);
 }
 
 TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
@@ -146,6 +214,9 @@ TEST(Detector, BadSettingsAndMissingCascadesAreRefused) {
   DetectorConfig roll;
   roll.roll_deg = std::nan("");
   EXPECT_THROW(roll.validate(), mien::InvalidArgument);
+  DetectorConfig small;
+  small.small_min_size_px = 4;
+  EXPECT_THROW(small.validate(), mien::InvalidArgument);
   DetectorConfig missing;
   missing.cascade = "no_such_cascade.xml";
   EXPECT_THROW(FaceDetector{missing}, std::exception);

@@ -22,10 +22,15 @@ struct DetectorConfig {
   double scale_factor = 1.1;
   int min_neighbors = 3;
   // The search runs on a copy whose longer side is at most max_side_px: the cascade's cost is
-  // mostly that copy's (about 20 ms at 240 px on one core, whatever the photo's size). Faces
-  // smaller than min_size_px there (an eighth of the longer side) are not looked for.
-  int min_size_px = 30;
+  // mostly that copy's and its smallest faces' (on one core about 21 ms at 240 px for faces of
+  // 30 px, 10-12 ms for faces of 48 px, whatever the photo's size). The passes look for faces of
+  // min_size_px there (a fifth of the longer side) and more.
+  int min_size_px = 48;
   int max_side_px = 240;
+  // When no pass finds a face, the copy as it is is searched once more for faces down to this
+  // size (an eighth of the longer side; 0, or not below min_size_px: no such pass, as in models
+  // before 2026-12-22 (sixth session), whose passes looked for faces of 30 px).
+  int small_min_size_px = 30;
   // When the copy holds no face: it is searched again padded by this share of each side (its
   // edge replicated), for a face that fills the photo, its forehead or chin cut by the frame.
   double border = 0.15;
@@ -60,10 +65,15 @@ class FaceDetector {
   // passes after the first cascade's upright ones only (the fallback cascade, then the turned
   // passes), as if the first had found nothing: a second opinion where its face looks wrong.
   std::vector<FaceBox> detect(const cv::Mat& gray, bool past_first = false);
+  // Every face: the passes look for faces down to small_min_size_px at once (as detect() does
+  // for a model without a last pass), so a photo's small faces are found beside its large ones.
+  std::vector<FaceBox> detect_all_sizes(const cv::Mat& gray);
   const DetectorConfig& config() const { return config_; }
 
  private:
-  std::vector<cv::Rect> run_cascade(cv::CascadeClassifier& cascade, const cv::Mat& image);
+  std::vector<FaceBox> search(const cv::Mat& gray, bool past_first, int min_size_px);
+  std::vector<cv::Rect> run_cascade(cv::CascadeClassifier& cascade, const cv::Mat& image,
+                                    int min_size_px);
   DetectorConfig config_;
   cv::CascadeClassifier cascade_, fallback_;
 };
