@@ -1,5 +1,6 @@
 #include "mien/shape/detector.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -65,24 +66,23 @@ cv::Matx22d turn(double deg) {
 }  // namespace
 
 std::vector<cv::Rect> FaceDetector::run_cascade(cv::CascadeClassifier& cascade,
-                                                const cv::Mat& image, int min_size_px) {
+                                                const cv::Mat& image, int min_size_px,
+                                                int max_size_px) {
   std::vector<cv::Rect> found;
   cascade.detectMultiScale(image, found, config_.scale_factor, config_.min_neighbors, 0,
-                           cv::Size(min_size_px, min_size_px));
+                           cv::Size(min_size_px, min_size_px), cv::Size(max_size_px, max_size_px));
   return found;
 }
 
 std::vector<FaceBox> FaceDetector::detect(const cv::Mat& gray, bool past_first) {
-  return search(gray, past_first, config_.min_size_px);
+  return search(gray, past_first, false);
 }
 
 std::vector<FaceBox> FaceDetector::detect_all_sizes(const cv::Mat& gray) {
-  const int small = config_.small_min_size_px;
-  return search(gray, false,
-                small > 0 ? std::min(small, config_.min_size_px) : config_.min_size_px);
+  return search(gray, false, true);
 }
 
-std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, int min_size_px) {
+std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, bool all_sizes) {
   if (gray.empty() || gray.type() != CV_8UC1) {
     throw InvalidArgument("FaceDetector::detect: needs a non-empty 8-bit grey image");
   }
@@ -127,6 +127,7 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
       cv::copyMakeBorder(plain, padded, pad_y, pad_y, pad_x, pad_x, cv::BORDER_REPLICATE);
     return padded;
   };
+  const int min_size_px = config_.min_size_px;
   const auto upright_passes = [&](cv::CascadeClassifier& cascade) {
     pad = {0, 0};
     keep(run_cascade(cascade, plain, min_size_px), 0.0, {0, 0});
@@ -158,9 +159,27 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
   // A face smaller than the passes look for: searched last, as the photo is, since small faces
   // cost the most windows (a face of a fifth of the copy's side and more is found in a third of
   // the time a search down to an eighth takes).
-  if (out.empty() && config_.small_min_size_px > 0 && config_.small_min_size_px < min_size_px) {
+  const int smallest = config_.small_min_size_px;
+  if (smallest > 0 && smallest < min_size_px && (out.empty() || all_sizes)) {
     pad = {0, 0};
-    keep(run_cascade(cascade_, plain, config_.small_min_size_px), 0.0, {0, 0});
+    if (out.empty()) {
+      keep(run_cascade(cascade_, plain, smallest), 0.0, {0, 0});
+    } else {
+      // Every face: beside the passes' faces (their boxes as detect() gives them), the faces
+      // below their size, each where no face already found holds its centre.
+      const std::vector<FaceBox> large = out;
+      out.clear();
+      keep(run_cascade(cascade_, plain, smallest, min_size_px), 0.0, {0, 0});
+      std::vector<FaceBox> smaller;
+      for (const FaceBox& f : out) {
+        const cv::Point2d c(f.box.x + f.box.width / 2, f.box.y + f.box.height / 2);
+        if (std::none_of(large.begin(), large.end(),
+                         [&](const FaceBox& l) { return l.box.contains(c); }))
+          smaller.push_back(f);
+      }
+      out = large;
+      out.insert(out.end(), smaller.begin(), smaller.end());
+    }
   }
   std::sort(out.begin(), out.end(),
             [](const FaceBox& a, const FaceBox& b) { return a.box.area() > b.box.area(); });

@@ -200,6 +200,7 @@ TEST(Detector, EveryFaceSizeIsSearchedWhenAllFacesAreAsked) {
   const auto every = detector.detect_all_sizes(canvas);
   ASSERT_EQ(every.size(), 2u);
   EXPECT_LT(centre(every[0]).x, gray.cols);  // largest first
+  EXPECT_EQ(every[0].box, largest[0].box);   // in the convention the model was trained with
   EXPECT_GT(centre(every[1]).x, gray.cols);
   EXPECT_LT(centre(every[1]).y, small_side);
 }

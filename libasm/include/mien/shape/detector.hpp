@@ -65,15 +65,18 @@ class FaceDetector {
   // passes after the first cascade's upright ones only (the fallback cascade, then the turned
   // passes), as if the first had found nothing: a second opinion where its face looks wrong.
   std::vector<FaceBox> detect(const cv::Mat& gray, bool past_first = false);
-  // Every face: the passes look for faces down to small_min_size_px at once (as detect() does
-  // for a model without a last pass), so a photo's small faces are found beside its large ones.
+  // Every face: detect()'s and, where it finds some, beside them the faces smaller than the
+  // passes look for (down to small_min_size_px, in the copy as it is), each where no face
+  // already found holds its centre. The large faces' boxes are detect()'s, in the convention the
+  // model's box mapping was learned with.
   std::vector<FaceBox> detect_all_sizes(const cv::Mat& gray);
   const DetectorConfig& config() const { return config_; }
 
  private:
-  std::vector<FaceBox> search(const cv::Mat& gray, bool past_first, int min_size_px);
+  std::vector<FaceBox> search(const cv::Mat& gray, bool past_first, bool all_sizes);
+  // max_size_px 0: no largest size.
   std::vector<cv::Rect> run_cascade(cv::CascadeClassifier& cascade, const cv::Mat& image,
-                                    int min_size_px);
+                                    int min_size_px, int max_size_px = 0);
   DetectorConfig config_;
   cv::CascadeClassifier cascade_, fallback_;
 };
