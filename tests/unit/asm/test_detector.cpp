@@ -151,7 +151,7 @@ TEST(Detector, AFaceSmallerThanThePassesLookForIsFoundByTheLastPass) {
   const auto alone = FaceDetector(DetectorConfig{}).detect(gray);
   ASSERT_FALSE(alone.empty());
   // The photo in the corner of a canvas twice its size (the photo enlarged and blurred beyond
-  // any face, so that the copy's histogram stays a photo's): the face is about 46 px wide there.
+  // any face, so that the copy's histogram stays a photo's): the face is about 48 px wide there.
   cv::Mat canvas;
   cv::resize(gray, canvas, gray.size() * 2, 0, 0, cv::INTER_LINEAR);
   cv::GaussianBlur(canvas, canvas, cv::Size(), 25);
