@@ -156,14 +156,19 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
       if (!out.empty()) break;
     }
   }
-  // A face smaller than the passes look for: searched last, as the photo is, since small faces
-  // cost the most windows (a face of a fifth of the copy's side and more is found in a third of
-  // the time a search down to an eighth takes).
+  // A face smaller than the passes look for: searched last, as the photo is and then padded (a
+  // small face at the frame's edge), since small faces cost the most windows (a face of a fifth
+  // of the copy's side and more is found in a third of the time a search down to an eighth
+  // takes).
   const int smallest = config_.small_min_size_px;
   if (smallest > 0 && smallest < min_size_px && (out.empty() || all_sizes)) {
     pad = {0, 0};
     if (out.empty()) {
       keep(run_cascade(cascade_, plain, smallest), 0.0, {0, 0});
+      if (out.empty() && config_.border > 0.0) {
+        pad = {double(pad_x), double(pad_y)};
+        keep(run_cascade(cascade_, padded_copy(), smallest), 0.0, {0, 0});
+      }
     } else {
       // Every face: beside the passes' faces (their boxes as detect() gives them), the faces
       // below their size, each where no face already found holds its centre.

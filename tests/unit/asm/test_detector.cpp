@@ -177,6 +177,34 @@ TEST(Detector, AFaceSmallerThanThePassesLookForIsFoundByTheLastPass) {
   EXPECT_EQ(large[0].box, large_with_small[0].box);
 }
 
+TEST(Detector, ASmallFaceCutByTheFrameIsFoundByTheLastPassPadded) {
+  const cv::Mat gray = cv::imread(
+      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  const auto alone = FaceDetector(DetectorConfig{}).detect(gray);
+  ASSERT_FALSE(alone.empty());
+  // The photo cut a tenth of the face's box inside its top and left sides, in the corner of a
+  // canvas 3.4 times the cut's side (the photo reduced to 4 x 4 and enlarged: no structure): the
+  // face, cut by the frame, is about 41 px wide in the copy.
+  const cv::Rect2d b = alone[0].box;
+  const cv::Point origin(int(b.x + 0.1 * b.width), int(b.y + 0.1 * b.height));
+  const cv::Mat cut = gray(cv::Rect(origin, gray.size() - cv::Size(origin)));
+  const int side = int(3.4 * std::max(cut.cols, cut.rows));
+  cv::Mat tiny, canvas;
+  cv::resize(gray, tiny, cv::Size(4, 4), 0, 0, cv::INTER_AREA);
+  cv::resize(tiny, canvas, cv::Size(side, side), 0, 0, cv::INTER_CUBIC);
+  cut.copyTo(canvas(cv::Rect(0, 0, cut.cols, cut.rows)));
+  DetectorConfig no_small;
+  no_small.small_min_size_px = 0;
+  EXPECT_TRUE(FaceDetector(no_small).detect(canvas).empty());
+  const auto faces = FaceDetector(DetectorConfig{}).detect(canvas);
+  ASSERT_EQ(faces.size(), 1u);
+  const cv::Point2d expected = centre(alone[0]) - cv::Point2d(origin);
+  EXPECT_LT(cv::norm(centre(faces[0]) - expected), 0.15 * b.width);
+  EXPECT_NEAR(faces[0].box.width, b.width, 0.25 * b.width);
+  EXPECT_LT(std::min(faces[0].box.x, faces[0].box.y), 0.0);  // beyond the frame: from the padding
+}
+
 TEST(Detector, EveryFaceSizeIsSearchedWhenAllFacesAreAsked) {
   const cv::Mat gray = cv::imread(
       std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);

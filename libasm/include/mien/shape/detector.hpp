@@ -27,9 +27,9 @@ struct DetectorConfig {
   // min_size_px there (a fifth of the longer side) and more.
   int min_size_px = 48;
   int max_side_px = 240;
-  // When no pass finds a face, the copy as it is is searched once more for faces down to this
-  // size (an eighth of the longer side; 0, or not below min_size_px: no such pass, as in models
-  // before 2026-12-22 (sixth session), whose passes looked for faces of 30 px).
+  // When no pass finds a face, the copy as it is (then padded) is searched once more for faces
+  // down to this size (an eighth of the longer side; 0, or not below min_size_px: no such pass, as
+  // in models before 2026-12-22 (sixth session), whose passes looked for faces of 30 px).
   int small_min_size_px = 30;
   // When the copy holds no face: it is searched again padded by this share of each side (its
   // edge replicated), for a face that fills the photo, its forehead or chin cut by the frame.
