@@ -143,10 +143,15 @@ TEST(Detector, ASecondOpinionSearchesOnlyThePassesAfterTheFirstCascade) {
   for (const auto& f : FaceDetector(turned_only).detect(gray, true)) EXPECT_NE(f.roll_deg, 0.0);
 }
 
+// The shipped London face (1024 x 1024, frontal), grey.
+cv::Mat london_sample() {
+  return cv::imread(std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg",
+                    cv::IMREAD_GRAYSCALE);
+}
+
 TEST(Detector, AFaceSmallerThanThePassesLookForIsFoundByTheLastPass) {
-  // The shipped London face (1024 x 1024, frontal): its face is 91 px wide in the 240 px copy.
-  const cv::Mat gray = cv::imread(
-      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  // The London face is 91 px wide in the 240 px copy.
+  const cv::Mat gray = london_sample();
   ASSERT_FALSE(gray.empty());
   const auto alone = FaceDetector(DetectorConfig{}).detect(gray);
   ASSERT_FALSE(alone.empty());
@@ -178,8 +183,7 @@ TEST(Detector, AFaceSmallerThanThePassesLookForIsFoundByTheLastPass) {
 }
 
 TEST(Detector, ASmallFaceCutByTheFrameIsFoundByTheLastPassPadded) {
-  const cv::Mat gray = cv::imread(
-      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  const cv::Mat gray = london_sample();
   ASSERT_FALSE(gray.empty());
   const auto alone = FaceDetector(DetectorConfig{}).detect(gray);
   ASSERT_FALSE(alone.empty());
@@ -206,8 +210,7 @@ TEST(Detector, ASmallFaceCutByTheFrameIsFoundByTheLastPassPadded) {
 }
 
 TEST(Detector, EveryFaceSizeIsSearchedWhenAllFacesAreAsked) {
-  const cv::Mat gray = cv::imread(
-      std::string(MIEN_SOURCE_DIR) + "/data/samples/london_010_neutral.jpg", cv::IMREAD_GRAYSCALE);
+  const cv::Mat gray = london_sample();
   ASSERT_FALSE(gray.empty());
   // The photo and beside it the same face at 0.6 of its size, on the photo enlarged and blurred:
   // in the 240 px copy the faces are about 60 and 36 px wide.
