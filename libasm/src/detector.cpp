@@ -128,18 +128,18 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
     return padded;
   };
   const int min_size_px = config_.min_size_px;
-  const auto upright_passes = [&](cv::CascadeClassifier& cascade) {
+  const auto upright_passes = [&](cv::CascadeClassifier& cascade, int smallest_face) {
     pad = {0, 0};
-    keep(run_cascade(cascade, plain, min_size_px), 0.0, {0, 0});
+    keep(run_cascade(cascade, plain, smallest_face), 0.0, {0, 0});
     if (out.empty() && config_.border > 0.0) {
       pad = {double(pad_x), double(pad_y)};
-      keep(run_cascade(cascade, padded_copy(), min_size_px), 0.0, {0, 0});
+      keep(run_cascade(cascade, padded_copy(), smallest_face), 0.0, {0, 0});
     }
   };
-  if (!past_first) upright_passes(cascade_);
+  if (!past_first) upright_passes(cascade_, min_size_px);
   if (out.empty() && !config_.fallback_cascade.empty()) {
     fallback = true;
-    upright_passes(fallback_);
+    upright_passes(fallback_, min_size_px);
     fallback = false;
   }
   if (out.empty() && config_.border > 0.0) {
@@ -161,29 +161,21 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
   // of the copy's side and more is found in a third of the time a search down to an eighth
   // takes).
   const int smallest = config_.small_min_size_px;
-  if (smallest > 0 && smallest < min_size_px && (out.empty() || all_sizes)) {
-    pad = {0, 0};
+  if (smallest > 0 && smallest < min_size_px) {
     if (out.empty()) {
-      keep(run_cascade(cascade_, plain, smallest), 0.0, {0, 0});
-      if (out.empty() && config_.border > 0.0) {
-        pad = {double(pad_x), double(pad_y)};
-        keep(run_cascade(cascade_, padded_copy(), smallest), 0.0, {0, 0});
-      }
-    } else {
+      upright_passes(cascade_, smallest);
+    } else if (all_sizes) {
       // Every face: beside the passes' faces (their boxes as detect() gives them), the faces
       // below their size, each where no face already found holds its centre.
-      const std::vector<FaceBox> large = out;
-      out.clear();
+      const auto large_end = std::ptrdiff_t(out.size());
+      pad = {0, 0};
       keep(run_cascade(cascade_, plain, smallest, min_size_px), 0.0, {0, 0});
-      std::vector<FaceBox> smaller;
-      for (const FaceBox& f : out) {
+      const auto inside_a_large_face = [&](const FaceBox& f) {
         const cv::Point2d c(f.box.x + f.box.width / 2, f.box.y + f.box.height / 2);
-        if (std::none_of(large.begin(), large.end(),
-                         [&](const FaceBox& l) { return l.box.contains(c); }))
-          smaller.push_back(f);
-      }
-      out = large;
-      out.insert(out.end(), smaller.begin(), smaller.end());
+        return std::any_of(out.begin(), out.begin() + large_end,
+                           [&](const FaceBox& l) { return l.box.contains(c); });
+      };
+      out.erase(std::remove_if(out.begin() + large_end, out.end(), inside_a_large_face), out.end());
     }
   }
   std::sort(out.begin(), out.end(),
