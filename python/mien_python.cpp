@@ -101,13 +101,14 @@ class Landmarker {
   // is found.
   // `search`: as mien-asm-fit --search (auto, profile, cascade, both).
   // `start_scales`, `start_scales_above`, `second_opinion_above`, `mirror_average`,
-  // `cascade_restarts` and `rescue_above` as mien-asm-fit's options of those names (a given box
-  // is rescued as mien-asm-fit --boxes rescues its boxes).
+  // `cascade_restarts`, `rescue_above` and `reject_above` as mien-asm-fit's options of those
+  // names (a given box is rescued as mien-asm-fit --boxes rescues its boxes).
   std::optional<PointArray> fit(const ImageArray& image,
                                 const std::optional<std::vector<double>>& box,
                                 const std::string& search, const std::vector<double>& start_scales,
                                 double start_scales_above, double second_opinion_above,
-                                bool mirror_average, int cascade_restarts, double rescue_above) {
+                                bool mirror_average, int cascade_restarts, double rescue_above,
+                                double reject_above) {
     const cv::Mat grey = grey_of(to_mat(image));
     shape::LocateOptions o;
     o.fit.search = shape::search_method_from_string(search);
@@ -120,6 +121,9 @@ class Landmarker {
     if (!(second_opinion_above >= 0.0 && second_opinion_above <= 1e6))
       throw InvalidArgument("second_opinion_above must be in 0..1e6");
     o.second_opinion_above = second_opinion_above;
+    if (!(reject_above >= 0.0 && reject_above <= 1e6))
+      throw InvalidArgument("reject_above must be in 0..1e6");
+    o.reject_above = reject_above;
     if (box) {
       if (box->size() < 4 || box->size() > 6)
         throw InvalidArgument(
@@ -225,10 +229,11 @@ PYBIND11_MODULE(mien, m) {
            py::arg("mirror_average") = false,
            py::arg("cascade_restarts") = shape::FitOptions{}.cascade_restarts,
            py::arg("rescue_above") = shape::FitOptions{}.rescue_above,
+           py::arg("reject_above") = shape::LocateOptions{}.reject_above,
            "landmarks (n x 2) of the largest face, or from a detector box; None without a face; "
            "search: auto, profile (the paper's), cascade or both; the rest as mien-asm-fit's "
            "--start-scales, --start-scales-above, --second-opinion-above, --mirror-average, "
-           "--cascade-restarts, --rescue-above")
+           "--cascade-restarts, --rescue-above, --reject-above")
       .def_property_readonly("points", [](const Landmarker& l) { return l.scheme().n_points; });
 
   py::class_<fap::FapTable>(m, "FapTable", "expression displacements in FAPU (eq 5-8)")

@@ -36,7 +36,7 @@ option(MIEN_BUILD_DATA_TESTS "Build the real-data tests" ON)
 if(MIEN_BUILD_DATA_TESTS)
   add_executable(mien_data_tests data/test_helen_asm.cpp data/test_formats_data.cpp
     data/test_fap_data.cpp data/test_mu_data.cpp data/test_texture_data.cpp
-    data/test_portrait_data.cpp data/test_mouth_data.cpp)
+    data/test_portrait_data.cpp data/test_mouth_data.cpp data/test_every_face_data.cpp)
   target_link_libraries(mien_data_tests PRIVATE mien_test_support mien::fap mien::stylize
     GTest::gtest_main)
   gtest_discover_tests(mien_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)

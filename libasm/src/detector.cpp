@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "mien/core/error.hpp"
 
@@ -178,8 +179,12 @@ std::vector<FaceBox> FaceDetector::search(const cv::Mat& gray, bool past_first, 
       out.erase(std::remove_if(out.begin() + large_end, out.end(), inside_a_large_face), out.end());
     }
   }
-  std::sort(out.begin(), out.end(),
-            [](const FaceBox& a, const FaceBox& b) { return a.box.area() > b.box.area(); });
+  // Largest first; boxes of one size by position, since the cascade's threads hand its boxes
+  // over in no fixed order (two faces of one size came out in either order from run to run).
+  std::sort(out.begin(), out.end(), [](const FaceBox& a, const FaceBox& b) {
+    return std::make_tuple(-a.box.area(), a.box.y, a.box.x, a.roll_deg) <
+           std::make_tuple(-b.box.area(), b.box.y, b.box.x, b.roll_deg);
+  });
   return out;
 }
 

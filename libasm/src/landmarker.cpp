@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "mien/shape/similarity.hpp"
 
@@ -13,8 +14,9 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 
 // The start box, or a failure, by the options' rule.
+// `others`: with the largest detection, the detector's other boxes (largest first).
 bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& options,
-              const std::optional<Shape>& truth, LocateResult& r) {
+              const std::optional<Shape>& truth, LocateResult& r, std::vector<FaceBox>& others) {
   if (options.start == StartBox::kTruthBox) {
     if (!truth) {
       r.failure = "no landmarks to make the start box from";
@@ -32,6 +34,7 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
     return false;
   }
   r.box = faces.front();  // largest first
+  if (options.start == StartBox::kLargestDetection) others.assign(faces.begin() + 1, faces.end());
   if (options.start == StartBox::kMatchingDetection && truth) {
     const int k = match_detection(faces, *truth);
     if (k >= 0) {
@@ -117,6 +120,61 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
   r.fit_ms = ms_since(t0);
 }
 
+bool rejects_false_boxes(const AsmModel& model, const LocateOptions& options) {
+  return options.reject_above > 0 && !model.profiles.models.empty();
+}
+
+// LocateOptions::reject_above: the fit of a detector's box by `options`, unless the fit from the
+// box's own start looks like no face (its profile cost above reject_above; the judgement is made
+// before any other start size is tried, since those can fit a face-like shape to clutter).
+// Returns false for no face, `r.fit` then the one-start fit.
+bool fit_if_a_face(const AsmModel& model, const cv::Mat& gray, const LocateOptions& options,
+                   LocateResult& r) {
+  FitOptions one = options.fit;
+  one.start_scales.clear();
+  fit_from_box(model, gray, BoxSource::kDetector, one, r);
+  r.fit->profile_cost = cost_of(model, gray, *r.fit);
+  if (r.fit->profile_cost > options.reject_above) return false;
+  if (!options.fit.start_scales.empty()) {
+    const double ms = r.fit_ms;
+    fit_from_box(model, gray, BoxSource::kDetector, options.fit, r);
+    r.fit_ms += ms;
+  }
+  return true;
+}
+
+// From the largest detection (`r.box`; `others`: the detector's other boxes, largest first): the
+// first box whose fit looks like a face is kept; where none does, the box whose fit costs least.
+void fit_the_largest_face(const AsmModel& model, const cv::Mat& gray, const LocateOptions& options,
+                          const std::vector<FaceBox>& others, LocateResult& r) {
+  std::vector<FaceBox> boxes{r.box};
+  boxes.insert(boxes.end(), others.begin(), others.end());
+  double spent_ms = 0.0;
+  std::optional<LocateResult> cheapest;
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    LocateResult c;
+    c.box = boxes[k];
+    const bool face = fit_if_a_face(model, gray, options, c);
+    spent_ms += c.fit_ms;
+    if (face || !cheapest || c.fit->profile_cost < cheapest->fit->profile_cost) {
+      c.rejected = int(k);
+      cheapest = std::move(c);
+    }
+    if (face) break;
+  }
+  const bool face = cheapest->fit->profile_cost <= options.reject_above;
+  if (!face && !options.fit.start_scales.empty()) {  // the cheapest, fitted by the options
+    const double ms = spent_ms;
+    fit_from_box(model, gray, BoxSource::kDetector, options.fit, *cheapest);
+    spent_ms = ms + cheapest->fit_ms;
+  }
+  r.fit = cheapest->fit;
+  r.box = cheapest->box;
+  r.rescue_scale = cheapest->rescue_scale;
+  r.rejected = cheapest->rejected;
+  r.fit_ms = spent_ms;
+}
+
 // LocateOptions::second_opinion_above: a fit that looks unlike a face is compared with the fit
 // of the detector's later passes' box (matching the truth where the protocol asks), and the one
 // that costs less is kept.
@@ -153,28 +211,42 @@ void second_opinion(const AsmModel& model, FaceDetector& detector, const cv::Mat
 LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, const cv::Mat& gray,
                               const LocateOptions& options, const std::optional<Shape>& truth) {
   LocateResult r;
-  if (!find_box(detector, gray, options, truth, r)) return r;
+  std::vector<FaceBox> others;
+  if (!find_box(detector, gray, options, truth, r, others)) return r;
   const BoxSource source =
       options.start == StartBox::kTruthBox ? BoxSource::kPoints : BoxSource::kDetector;
-  fit_from_box(model, gray, source, options.fit, r, options.start != StartBox::kTruthBox);
+  if (!others.empty() && rejects_false_boxes(model, options)) {
+    fit_the_largest_face(model, gray, options, others, r);
+  } else {
+    fit_from_box(model, gray, source, options.fit, r, options.start != StartBox::kTruthBox);
+  }
   if (source == BoxSource::kDetector && options.second_opinion_above > 0)
     second_opinion(model, detector, gray, options, truth, r);
   return r;
 }
 
 std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector& detector,
-                                            const cv::Mat& gray, const FitOptions& options) {
+                                            const cv::Mat& gray, const LocateOptions& options,
+                                            int* rejected) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<FaceBox> faces = detector.detect_all_sizes(gray);
   const double detect_ms = ms_since(t0);
-  std::vector<LocateResult> out(faces.size());
-  for (size_t k = 0; k < faces.size(); ++k) {
-    LocateResult& r = out[k];
-    r.box = faces[k];
+  std::vector<LocateResult> out;
+  int dropped = 0;
+  for (const FaceBox& face : faces) {
+    LocateResult r;
+    r.box = face;
     r.n_faces = int(faces.size());
-    r.detect_ms = detect_ms / double(faces.size());  // the one search, shared out
-    fit_from_box(model, gray, BoxSource::kDetector, options, r);
+    if (!rejects_false_boxes(model, options)) {
+      fit_from_box(model, gray, BoxSource::kDetector, options.fit, r);
+    } else if (!fit_if_a_face(model, gray, options, r)) {
+      ++dropped;
+      continue;
+    }
+    out.push_back(std::move(r));
   }
+  for (LocateResult& r : out) r.detect_ms = detect_ms / double(out.size());  // the one search
+  if (rejected) *rejected = dropped;
   return out;
 }
 

@@ -46,7 +46,9 @@ shape::Shape Pipeline::find_landmarks(const cv::Mat& photo, PipelineResult& resu
   const auto located = shape::locate_landmarks(*model_, *detector_, gray, options_.locate);
   if (!located.fit) throw StageError("landmarks", located.failure);
   result.landmarks = "fitted (" + std::to_string(located.n_faces) + " face" +
-                     (located.n_faces > 1 ? "s, the largest used)" : ")");
+                     (located.n_faces == 1   ? ")"
+                      : located.rejected > 0 ? "s, the largest that fits like a face used)"
+                                             : "s, the largest used)");
   return located.fit->shape;
 }
 

@@ -9,6 +9,7 @@ import mien
 
 SOURCE = pathlib.Path(os.environ.get("MIEN_SOURCE", pathlib.Path(__file__).parents[2]))
 SAMPLE = SOURCE / "data" / "samples" / "london_010_neutral.jpg"
+ASTRONAUT = SOURCE / "data" / "samples" / "astronaut.png"
 DATA = os.environ.get("MIEN_DATA")
 needs_data = pytest.mark.skipif(not DATA, reason="MIEN_DATA is unset")
 
@@ -46,7 +47,7 @@ def test_fit_expressions_warp_and_portrait_on_the_sample():
     landmarker = mien.Landmarker()
     boxes = landmarker.detect(photo)
     assert len(boxes) >= 1
-    # x, y, w, h, roll, and 0: the first cascade found the astronaut.
+    # x, y, w, h, roll, and 0: the first cascade found the face.
     assert len(boxes[0]) == 6 and boxes[0][5] == 0
     neutral = landmarker.fit(photo)
     assert neutral.shape == (68, 2)
@@ -86,6 +87,15 @@ def test_synthesise_is_mien_portraits_expression_and_fit_takes_the_tools_options
     np.testing.assert_allclose(landmarker.fit(photo, rescue_above=0.0), landmarker.fit(photo), atol=1e-9)
     with pytest.raises(ValueError, match="rescue_above"):
         landmarker.fit(photo, rescue_above=-1.0)
+    # The detector's largest box on the astronaut is on her suit: its fit looks like no face and
+    # is passed over for her face; without the rejection it is kept.
+    astronaut = mien.read_image(str(ASTRONAUT))
+    face = landmarker.fit(astronaut)
+    suit = landmarker.fit(astronaut, reject_above=0.0, second_opinion_above=0.0)
+    assert 120 < face[:, 0].mean() < 320 and face[:, 1].mean() < 260
+    assert not (120 < suit[:, 0].mean() < 320 and suit[:, 1].mean() < 260)
+    with pytest.raises(ValueError, match="reject_above"):
+        landmarker.fit(photo, reject_above=-1.0)
     once = landmarker.fit(photo, cascade_restarts=0)
     assert once.shape == (68, 2) and np.abs(once - landmarker.fit(photo)).max() > 0
     with pytest.raises(ValueError, match="cascade_restarts"):

@@ -55,8 +55,13 @@ printf '%s 1 2 0 4\n' "$abs_sample" > "$work/badboxes.txt"
 check "a malformed box file" 1 "$work/badboxes.txt:1: the box's width and height must be > 0" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/badboxes.txt" "$sample"
 check "--boxes with --match-truth" 2 "give one of" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/boxes.txt" --match-truth "$sample"
 check "a bad --box-convention" 2 "--box-convention must be points or detector" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --boxes "$work/boxes.txt" --box-convention corners "$sample"
-check "--all-faces" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/all" --all-faces "$sample"
+check "--all-faces" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/all" --all-faces --report "$work/all.json" "$sample"
 expect_file "$work/all/astronaut_0.pts"
+# The detector's boxes on her suit fit like no face: dropped, and counted in the report.
+[ ! -e "$work/all/astronaut_1.pts" ] && grep -q '"rejected": 2' "$work/all.json" && ok ||
+  fail "--all-faces kept a box on the astronaut's suit, or did not report the boxes dropped"
+check "--all-faces --reject-above 0" 0 "(3 faces)" -- "$tools/mien-asm-fit" --model "$model" --out "$work/allkept" --all-faces --reject-above 0 "$sample"
+check "a negative --reject-above" 2 "--reject-above must be in 0..1e6" -- "$tools/mien-asm-fit" --model "$model" --out "$work/o" --reject-above -1 "$sample"
 # astronaut's first face would be astronaut_0.pts: the annotation of the input astronaut_0.png.
 mkdir -p "$work/numbered" && cp "$sample" "$work/numbered/" && cp "$sample" "$work/numbered/astronaut_0.png" &&
   cp "$work/fit/astronaut.pts" "$work/numbered/astronaut_0.pts"

@@ -35,8 +35,10 @@ struct ItemResult {
   double detect_ms = 0.0, fit_ms = 0.0;
   int iterations = 0, faces = 0;  // faces: fitted (more than one with --all-faces or --boxes)
   double profile_cost = std::numeric_limits<double>::quiet_NaN();  // the first face's, if known
-  bool second_opinion = false;  // the detector's later passes were searched too
-  double rescue_scale = 0.0;    // the rescue start's scale whose fit was kept, 0 none
+  bool second_opinion = false;     // the detector's later passes were searched too
+  double rescue_scale = 0.0;       // the rescue start's scale whose fit was kept, 0 none
+  std::vector<double> face_costs;  // every fitted face's profile cost, where known
+  int rejected = 0;                // detected boxes passed over as no face (--reject-above)
   std::string status;
   std::vector<ImglabBox> fitted;  // each face's start box and points (for --imglab)
 };
@@ -53,7 +55,7 @@ struct StartRule {
 // The fits of one image by the rule; a failure to find a face is thrown.
 std::vector<LocateResult> locate_faces(const ListEntry& e, const AsmModel& model,
                                        const StartRule& rule, const cv::Mat& gray,
-                                       std::unique_ptr<FaceDetector>& detector) {
+                                       std::unique_ptr<FaceDetector>& detector, int& rejected) {
   const LocateOptions& lo = rule.locate;
   if (rule.boxes) {
     const auto found = rule.boxes->find(box_key(e.image));
@@ -66,7 +68,12 @@ std::vector<LocateResult> locate_faces(const ListEntry& e, const AsmModel& model
   }
   if (!detector) detector = std::make_unique<FaceDetector>(model.detector);
   if (rule.all_faces) {
-    std::vector<LocateResult> out = locate_every_face(model, *detector, gray, lo.fit);
+    std::vector<LocateResult> out = locate_every_face(model, *detector, gray, lo, &rejected);
+    if (out.empty() && rejected > 0) {
+      throw mien::IoError(e.image + ": no face found (" + std::to_string(rejected) +
+                          " detected boxes fitted like no face: profile cost above " +
+                          mien::format_number(lo.reject_above) + ", --reject-above)");
+    }
     if (out.empty()) throw mien::IoError(e.image + ": no face found");
     return out;
   }
@@ -92,7 +99,8 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
     const cv::Mat colour = mien::read_image(e.image, cv::IMREAD_COLOR);
     cv::Mat gray;
     cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
-    const std::vector<LocateResult> faces = locate_faces(e, model, rule, gray, detector);
+    const std::vector<LocateResult> faces =
+        locate_faces(e, model, rule, gray, detector, r.rejected);
     for (size_t k = 0; k < faces.size(); ++k) {
       const LocateResult& located = faces[k];
       r.detect_ms += located.detect_ms;
@@ -103,6 +111,9 @@ ItemResult fit_one(const ListEntry& e, const AsmModel& model, const StartRule& r
       if (k == 0) r.profile_cost = located.fit->profile_cost;
       if (k == 0) r.second_opinion = located.second_opinion;
       if (k == 0) r.rescue_scale = located.rescue_scale;
+      if (k == 0 && located.rejected > 0) r.rejected = located.rejected;
+      if (std::isfinite(located.fit->profile_cost))
+        r.face_costs.push_back(located.fit->profile_cost);
       const std::string stem = output_stem(e, rule, k);
       write_pts(out + "/" + stem + ".pts", located.fit->shape);
       if (overlay) {
@@ -223,6 +234,8 @@ void write_report(const std::string& path, const std::vector<ListEntry>& entries
     if (std::isfinite(r.profile_cost)) images.back()["profile_cost"] = r.profile_cost;
     if (r.second_opinion) images.back()["second_opinion"] = true;
     if (r.rescue_scale > 0) images.back()["rescue_scale"] = r.rescue_scale;
+    if (r.face_costs.size() > 1) images.back()["face_costs"] = r.face_costs;
+    if (r.rejected > 0) images.back()["rejected"] = r.rejected;
   }
   const nlohmann::json j = {{"run", std::move(run)}, {"images", std::move(images)}};
   mien::write_text_atomically(path, j.dump(2) + "\n");
@@ -236,6 +249,7 @@ int main(int argc, char** argv) {
   cli::FitOptionGroup fit_group;
   std::string model_path = cli::default_asm_model(), out, list, report_path, shard_text = "1/1";
   double second_opinion = LocateOptions{}.second_opinion_above;
+  double reject_above = LocateOptions{}.reject_above;
   std::string boxes_path, box_convention = "points", imglab_path;
   std::vector<std::string> images;
   bool overlay = false, box_from_pts = false, match_truth = false, all_faces = false;
@@ -265,7 +279,10 @@ int main(int argc, char** argv) {
       "second-opinion-above", cli::defaulted(&second_opinion),
       "from the detector: where the fit's profile cost is above this, also search the "
       "detector's later passes (fallback cascade, turned) and keep the fit that costs less (0: "
-      "never)")(
+      "never)")("reject-above", cli::defaulted(&reject_above),
+                "from the detector: a fit whose profile cost is above this looks like no face (a "
+                "false detection): the next box is fitted instead (with --all-faces: dropped; "
+                "0: never)")(
       "variance", cli::defaulted(&variance),
       "keep only the model's first shape modes, those that hold this share of the variance (as "
       "if trained with --variance; 0: all the model keeps)")(
@@ -286,6 +303,9 @@ int main(int argc, char** argv) {
     if (!(second_opinion >= 0.0 && second_opinion <= 1e6))
       throw cli::UsageError("--second-opinion-above must be in 0..1e6");
     lo.second_opinion_above = second_opinion;
+    if (!(reject_above >= 0.0 && reject_above <= 1e6))
+      throw cli::UsageError("--reject-above must be in 0..1e6");
+    lo.reject_above = reject_above;
     lo.start = box_from_pts  ? StartBox::kTruthBox
                : match_truth ? StartBox::kMatchingDetection
                              : StartBox::kLargestDetection;

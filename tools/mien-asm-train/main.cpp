@@ -174,6 +174,10 @@ int main(int argc, char** argv) {
       "Haar cascade of the face detector (name in the opencv-data folder, or a path)")(
       "detector-side", cli::defaulted(&opt.detector.max_side_px),
       "the detector searches a copy of the photo whose longer side is at most this (pixels)")(
+      "detector-scale-step", cli::defaulted(&opt.detector.scale_factor),
+      "the detector's ratio between one window size and the next (OpenCV's scaleFactor)")(
+      "detector-neighbours", cli::defaulted(&opt.detector.min_neighbors),
+      "windows a face needs to be kept (OpenCV's minNeighbors)")(
       "detector-min-face", cli::defaulted(&opt.detector.min_size_px),
       "smallest face the detector's passes look for, in pixels of that copy")(
       "detector-small-face", cli::defaulted(&opt.detector.small_min_size_px),

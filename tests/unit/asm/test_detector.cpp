@@ -1,6 +1,7 @@
 // The real Haar cascade (opencv-data) on the shipped public-domain sample face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,20 +19,38 @@ cv::Point2d centre(const FaceBox& f) {
   return {f.box.x + f.box.width / 2, f.box.y + f.box.height / 2};
 }
 
+// The settings of models before 2026-12-22 (seventh session): finer scale steps, and three
+// windows a face, so fewer false boxes: the cases below were chosen with them.
+DetectorConfig strict_config() {
+  DetectorConfig c;
+  c.scale_factor = 1.1;
+  c.min_neighbors = 3;
+  return c;
+}
+
+// The astronaut's face is in the upper middle of the 512x512 photo, upright.
+bool on_the_sample_face(const FaceBox& f) {
+  const cv::Point2d c = centre(f);
+  return c.x > 120 && c.x < 320 && c.y < 260 && f.roll_deg == 0.0;
+}
+
 TEST(Detector, FindsTheSampleFaceAndNothingOnAFlatImage) {
-  FaceDetector detector{DetectorConfig{}};
   const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
-  const auto faces = detector.detect(gray);
-  ASSERT_GE(faces.size(), 1u);
-  for (size_t i = 1; i < faces.size(); ++i) EXPECT_GE(faces[i - 1].box.area(), faces[i].box.area());
-  // The astronaut's face is in the upper middle of the 512x512 photo, upright.
-  const cv::Point2d c = centre(faces[0]);
-  EXPECT_GT(c.x, 120);
-  EXPECT_LT(c.x, 320);
-  EXPECT_LT(c.y, 260);
-  EXPECT_EQ(faces[0].roll_deg, 0.0);
-  EXPECT_TRUE(detector.detect(cv::Mat(300, 300, CV_8U, cv::Scalar(128))).empty());
+  for (const DetectorConfig& config : {DetectorConfig{}, strict_config()}) {
+    FaceDetector detector(config);
+    const auto faces = detector.detect(gray);
+    ASSERT_GE(faces.size(), 1u);
+    for (size_t i = 1; i < faces.size(); ++i)
+      EXPECT_GE(faces[i - 1].box.area(), faces[i].box.area());
+    EXPECT_TRUE(std::any_of(faces.begin(), faces.end(), on_the_sample_face));
+    EXPECT_TRUE(detector.detect(cv::Mat(300, 300, CV_8U, cv::Scalar(128))).empty());
+  }
+  // The strict settings find her face alone; the defaults also a larger false box on her suit,
+  // which the fitted shape's score passes over (Landmarker.ALargerBoxThatFitsLikeNoFace...).
+  const auto strict = FaceDetector(strict_config()).detect(gray);
+  ASSERT_EQ(strict.size(), 1u);
+  EXPECT_TRUE(on_the_sample_face(strict[0]));
 }
 
 // The photo turned about the face's centre by `deg` (counter-clockwise on screen).
@@ -45,12 +64,14 @@ cv::Mat turned(const cv::Mat& gray, cv::Point2d about, double deg) {
 TEST(Detector, ATiltedFaceIsFoundTurnedWithItsRoll) {
   const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
-  DetectorConfig upright_only;
+  // The strict settings: the defaults' upright pass finds false boxes in the turned photo, and
+  // the turned pass is then reached through the landmarker's second opinion.
+  DetectorConfig upright_only = strict_config();
   upright_only.roll_deg = 0.0;
   const auto upright = FaceDetector(upright_only).detect(gray);
   ASSERT_FALSE(upright.empty());
   const cv::Point2d face = centre(upright[0]);
-  FaceDetector detector{DetectorConfig{}};
+  FaceDetector detector{strict_config()};
   for (const double deg : {30.0, -30.0}) {
     const cv::Mat tilted = turned(gray, face, deg);
     // Beyond what the cascade was trained on: upright, the face is not found where it is.
@@ -66,9 +87,9 @@ TEST(Detector, ATiltedFaceIsFoundTurnedWithItsRoll) {
 
 TEST(Detector, AFaceCutByTheFrameIsFoundInThePaddedImage) {
   const cv::Mat gray = cv::imread(kSample, cv::IMREAD_GRAYSCALE);
-  // Faces of 30 px and more in every pass (the settings of models before the small faces' pass):
-  // the sample's face box is then the one the cut below was chosen for.
-  DetectorConfig padded;
+  // Faces of 30 px and more in every pass (the settings of models before the small faces' pass),
+  // strict: the sample's face box is then the one the cut below was chosen for.
+  DetectorConfig padded = strict_config();
   padded.min_size_px = 30;
   padded.small_min_size_px = 0;
   DetectorConfig plain = padded;

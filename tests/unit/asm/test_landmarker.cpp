@@ -36,6 +36,39 @@ TEST(Landmarker, LargestDetectionFitsAFaceInsideItsBox) {
   EXPECT_TRUE(r.box.box.contains(c));
 }
 
+// The shipped detector finds a box on the astronaut's suit larger than her face; its fit looks
+// like no face (profile cost above reject_above), so the next box, her face, is fitted and kept.
+// Without the rejection the suit's fit is kept. In every face's search the suit's boxes go.
+TEST(Landmarker, ALargerBoxThatFitsLikeNoFaceIsPassedOver) {
+  const Fixture& f = fixture();
+  FaceDetector detector(f.model.detector);
+  const std::vector<FaceBox> boxes = detector.detect(f.gray);
+  ASSERT_GE(boxes.size(), 2u) << "the case this test was written for: the shipped model's "
+                                 "detector finds a false box on the suit";
+  const auto on_her_face = [](const Shape& s) {  // the upper middle of the 512x512 photo
+    return s.centroid()(0) > 120 && s.centroid()(0) < 320 && s.centroid()(1) < 260;
+  };
+  LocateOptions keep_first;
+  keep_first.reject_above = 0.0;
+  keep_first.second_opinion_above = 0.0;
+  const LocateResult first = locate_landmarks(f.model, detector, f.gray, keep_first);
+  ASSERT_TRUE(first.fit);
+  EXPECT_FALSE(on_her_face(first.fit->shape));
+  EXPECT_GT(profile_cost(f.model, f.gray, first.fit->shape, first.fit->source),
+            LocateOptions{}.reject_above);
+  const LocateResult r = locate_landmarks(f.model, detector, f.gray);
+  ASSERT_TRUE(r.fit);
+  EXPECT_TRUE(on_her_face(r.fit->shape));
+  EXPECT_EQ(r.rejected, 1);
+  EXPECT_LE(r.fit->profile_cost, LocateOptions{}.reject_above);
+  int dropped = -1;
+  const std::vector<LocateResult> every =
+      locate_every_face(f.model, detector, f.gray, {}, &dropped);
+  ASSERT_EQ(every.size(), 1u);
+  EXPECT_TRUE(on_her_face(every[0].fit->shape));
+  EXPECT_EQ(dropped, int(detector.detect_all_sizes(f.gray).size()) - 1);
+}
+
 TEST(Landmarker, TruthBoxNeedsTheTruthAndStartsFromIt) {
   const Fixture& f = fixture();
   FaceDetector detector(f.model.detector);

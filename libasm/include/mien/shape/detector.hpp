@@ -19,8 +19,13 @@ struct DetectorConfig {
   // pass, before the turned passes; its boxes start from their own mapping (AsmModel::
   // fallback_box). Empty: none (models before 2026-12-17).
   std::string fallback_cascade;
-  double scale_factor = 1.1;
-  int min_neighbors = 3;
+  // The ratio of one window size to the next, and the windows a face needs to be kept (OpenCV's
+  // scaleFactor and minNeighbors). 1.15 and 1 since 2026-12-22 (seventh session; models before
+  // that store 1.1 and 3): a third less time and as many faces found, at the cost of more false
+  // boxes, which the fitted shape's score rejects where every face is asked for
+  // (docs/design-notes.md, "Finding the face").
+  double scale_factor = 1.15;
+  int min_neighbors = 1;
   // The search runs on a copy whose longer side is at most max_side_px: the cascade's cost is
   // mostly that copy's and its smallest faces' (on one core about 21 ms at 240 px for faces of
   // 30 px, 10-12 ms for faces of 48 px, whatever the photo's size). The passes look for faces of

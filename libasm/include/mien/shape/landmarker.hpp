@@ -30,6 +30,13 @@ struct LocateOptions {
   // (models/README.md). The cost's scale is that of HOG profile models; models with other
   // descriptors may want another threshold.
   double second_opinion_above = 1.1;
+  // A fit with a profile cost above this (0: never) looks like no face: its box is a false
+  // detection (clutter, an animal). From the largest detection, the next boxes are fitted in
+  // turn and the first that looks like a face is kept (the cheapest fit where none does);
+  // locate_every_face drops such faces. 1.65 since 2026-12-22 (seventh session): above every
+  // fit of the HELEN validation split's 165 faces (largest 1.64, 99th percentile 1.39), so no
+  // true face of that split is taken for a false one (docs/design-notes.md, "Finding the face").
+  double reject_above = 1.65;
 };
 
 struct LocateResult {
@@ -41,6 +48,7 @@ struct LocateResult {
                                 // when `box` came from them: box.from_fallback or a roll)
   double rescue_scale = 0.0;    // the start's scale whose fit was kept (FitOptions::rescue_*),
                                 // 0 when none was
+  int rejected = 0;             // larger boxes passed over as no face (reject_above)
   double detect_ms = 0, fit_ms = 0;
 };
 
@@ -51,9 +59,12 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
                               const LocateOptions& options = {},
                               const std::optional<Shape>& truth = std::nullopt);
 
-// Every face the detector finds, each fitted from its own box (largest first; empty when none).
+// Every face the detector finds, each fitted from its own box (largest first), less those whose
+// fit looks like no face (options.reject_above; empty when none is left; `rejected`, if given,
+// counts those). options.start and options.second_opinion_above do not apply.
 std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector& detector,
-                                            const cv::Mat& gray, const FitOptions& options = {});
+                                            const cv::Mat& gray, const LocateOptions& options = {},
+                                            int* rejected = nullptr);
 
 // The fit from a box the caller brings (a user's detector), in the convention of `source`: the
 // model's detector's boxes (kDetector) or tight boxes around the landmarks (kPoints, the 300-W
