@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mien/shape/fit.hpp"
+#include "mien/shape/landmarker.hpp"
 #include "mien/shape/train.hpp"
 
 using namespace mien::shape;
@@ -22,9 +23,11 @@ struct Fixture {
   AsmModel model = load_model(kSource + "/models/asm_helen68.yml");
   cv::Mat gray = cv::imread(kSource + "/data/samples/astronaut.png", cv::IMREAD_GRAYSCALE);
   FaceBox box;
-  Fixture() {
-    const auto faces = FaceDetector(model.detector).detect(gray);
-    if (!faces.empty()) box = faces.front();
+  Fixture() {  // the face's box as the landmarker chooses it (the detector's largest is a false
+               // box on her suit, which the landmarker passes over)
+    FaceDetector detector(model.detector);
+    const LocateResult located = locate_landmarks(model, detector, gray);
+    if (located.fit) box = located.box;
   }
 };
 
