@@ -152,10 +152,10 @@ void BM_FitHelen(benchmark::State& state) {
   for (size_t i = 0; i < entries.size() && photos.size() < 12; i += 10) {
     cv::Mat gray = cv::imread(entries[i].image, cv::IMREAD_GRAYSCALE);
     if (gray.empty()) continue;
-    const auto faces = detector.detect(gray);
-    if (faces.empty()) continue;
+    const LocateResult located = locate_landmarks(f.model, detector, gray);  // the face's box
+    if (!located.fit) continue;
     photos.push_back(gray);
-    starts.push_back(initial_shape(f.model, faces.front(), BoxSource::kDetector));
+    starts.push_back(initial_shape(f.model, located.box, BoxSource::kDetector));
   }
   FitOptions o;
   o.search = SearchMethod::kCascade;
