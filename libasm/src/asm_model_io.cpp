@@ -62,6 +62,9 @@ void write_cascade(cv::FileStorage& fs, const Cascade& c) {
      << "face_rms_px" << o.face_rms_px << "starts" << o.starts << "jitter_shift" << o.jitter_shift
      << "jitter_scale" << o.jitter_scale << "jitter_roll" << o.jitter_roll << "regularisation"
      << o.regularisation << "seed" << int(o.seed);
+  // Written only when used, so that models trained without them keep their bytes.
+  if (o.affine_copies > 0)
+    fs << "affine_copies" << o.affine_copies << "affine_jitter" << o.affine_jitter;
   write_matrix(fs, "basis", c.basis.cast<double>(), true);
   fs << "stages"
      << "[";
@@ -86,6 +89,10 @@ Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::stri
   o.jitter_roll = r.real("cascade.jitter_roll");
   o.regularisation = r.real("cascade.regularisation");
   o.seed = unsigned(r.integer("cascade.seed"));
+  if (!in.root()["cascade"]["affine_copies"].empty()) {  // absent before 2026-12-22: none
+    o.affine_copies = r.integer("cascade.affine_copies");
+    o.affine_jitter = r.real("cascade.affine_jitter");
+  }
   c.basis = r.matrix("cascade.basis", 2 * n, -1).cast<float>();
   if (c.basis.cols() > 2 * n)
     throw FormatError(path + ": key 'cascade.basis' has too many columns");

@@ -24,6 +24,8 @@ void CascadeOptions::validate() const {
   check(jitter_roll >= 0 && jitter_roll <= 0.5, w, "jitter_roll", jitter_roll, "0..0.5");
   check(regularisation > 0 && regularisation <= 1e3, w, "regularisation", regularisation,
         "(0, 1000]");
+  check(affine_copies >= 0 && affine_copies <= 10, w, "affine_copies", affine_copies, "0..10");
+  check(affine_jitter >= 0 && affine_jitter <= 0.3, w, "affine_jitter", affine_jitter, "0..0.3");
 }
 
 void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out, int grid) {

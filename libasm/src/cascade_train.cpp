@@ -2,8 +2,11 @@
 // training face, then stage by stage the features at the current estimates, the ridge regression
 // of the true update on them, and every estimate moved by the learned stage.
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
 
@@ -20,10 +23,10 @@ struct Face {
   Shape truth;
 };
 
-// Every readable image with landmarks, and its flip with `mirror`; the others are left out (the
-// profile training reports them).
+// Every readable image with landmarks, its flip with `mirror`, and their affine copies; the
+// others are left out (the profile training reports them).
 std::vector<Face> read_faces(const std::vector<ListEntry>& entries, const Scheme& scheme,
-                             bool mirror, int threads) {
+                             bool mirror, const CascadeOptions& options, int threads) {
   std::vector<std::vector<Face>> per(entries.size());
   parallel_for(int(entries.size()), threads, [&](int i) {
     try {
@@ -37,6 +40,16 @@ std::vector<Face> read_faces(const std::vector<ListEntry>& entries, const Scheme
         per[i].push_back(std::move(m));
       }
       per[i].insert(per[i].begin(), std::move(f));
+      const size_t originals = per[i].size();
+      for (size_t k = 0; k < originals; ++k) {
+        for (int a = 0; a < options.affine_copies; ++a) {
+          // Each copy's generator seeded by its own number: the copies do not depend on threads.
+          const unsigned copy = unsigned((i * 2 + k) * options.affine_copies + a);
+          AffineCopy c = affine_copy(per[i][k].gray, per[i][k].truth, options.affine_jitter,
+                                     options.seed * 7919u + copy);
+          per[i].push_back({std::move(c.gray), std::move(c.truth)});
+        }
+      }
     } catch (const std::exception&) {
     }
   });
@@ -98,7 +111,7 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
                       const ProgressFn& progress) {
   options.validate();
   threads = resolve_threads(threads);
-  const std::vector<Face> faces = read_faces(entries, model.scheme, mirror, threads);
+  const std::vector<Face> faces = read_faces(entries, model.scheme, mirror, options, threads);
   if (faces.size() < 2) throw InvalidArgument("train_cascade: fewer than 2 readable faces");
   Cascade cascade;
   cascade.options = options;

@@ -1,9 +1,12 @@
 // Training, first half: from image files to samples in memory (section 2.1 of the paper: the
 // landmarks, and the descriptors around them at every pyramid level).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
@@ -170,6 +173,29 @@ TrainingSamples collect_samples(const std::vector<ListEntry>& entries, const Sch
     out.used.push_back(std::move(c.sample));
     out.used_at.push_back(i);
   }
+  return out;
+}
+
+AffineCopy affine_copy(const cv::Mat& gray, const Shape& truth, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, jitter);
+  const double sx = std::exp(g(rng)), sy = std::exp(g(rng)), shear = g(rng);
+  const Eigen::RowVector2d c = truth.centroid();
+  Points p = truth.points();
+  for (int i = 0; i < p.rows(); ++i) {
+    const double dx = p(i, 0) - c.x(), dy = p(i, 1) - c.y();
+    p(i, 0) = sx * dx + shear * dy;
+    p(i, 1) = sy * dy;
+  }
+  const double half = 1.25 * std::max(p.col(0).maxCoeff() - p.col(0).minCoeff(),
+                                      p.col(1).maxCoeff() - p.col(1).minCoeff());
+  p.array() += half;  // the copy's origin at the cut's corner
+  const cv::Matx23d warp(sx, shear, half - sx * c.x() - shear * c.y(), 0, sy, half - sy * c.y());
+  AffineCopy out;
+  const int side = int(std::ceil(2 * half));
+  cv::warpAffine(gray, out.gray, warp, cv::Size(side, side), cv::INTER_LINEAR,
+                 cv::BORDER_REPLICATE);
+  out.truth = Shape(std::move(p));
   return out;
 }
 

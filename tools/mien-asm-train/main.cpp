@@ -203,6 +203,11 @@ int main(int argc, char** argv) {
       "cells per side of each stage's HOG grid around a point, 2 (32 features) to 4 (SIFT's 128); "
       "comma-separated, the last repeats")("cascade-starts", cli::defaulted(&opt.cascade.starts),
                                            "perturbed starts per training face for the cascade")(
+      "cascade-affine-copies", cli::defaulted(&opt.cascade.affine_copies),
+      "the cascade also learns from this many affine copies of every face (stretched and "
+      "sheared beyond the similarity the working frame takes out)")(
+      "cascade-affine-jitter", cli::defaulted(&opt.cascade.affine_jitter),
+      "those copies' stretch (log) and shear sigma")(
       "cascade-regularisation", cli::defaulted(&opt.cascade.regularisation),
       "ridge weight of the cascade's regression, times the mean feature variance")(
       "cascade-jitter-shift", cli::defaulted(&opt.cascade.jitter_shift),

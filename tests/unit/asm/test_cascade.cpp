@@ -105,6 +105,12 @@ TEST(Cascade, OptionsOutOfRangeAreRefused) {
   o = CascadeOptions();
   o.regularisation = 0;
   EXPECT_THROW(o.validate(), mien::InvalidArgument);
+  o = CascadeOptions();
+  o.affine_copies = 11;
+  EXPECT_THROW(o.validate(), mien::InvalidArgument);
+  o = CascadeOptions();
+  o.affine_jitter = 0.5;
+  EXPECT_THROW(o.validate(), mien::InvalidArgument);
 }
 
 }  // namespace
@@ -239,6 +245,29 @@ TEST(Cascade, StagesKeepTheirGridsAndOldFilesReadAsTwoByTwo) {
   const AsmModel old = load_model(dir + "/old.yml");
   EXPECT_EQ(old.cascade.stages[0].grid, 2);
   EXPECT_EQ(old.cascade.stages[0].map, model.cascade.stages[0].map);
+}
+
+// Affine copies of the training faces change what the stages learn, are stored with the model,
+// and a model trained without them writes no such keys (its file as before).
+TEST(Cascade, AffineCopiesAreLearnedFromAndStoredWithTheModel) {
+  const auto set = mien::test::make_star_set("cascade_affine", 12, 35);
+  const Scheme scheme = mien::test::ring_scheme(mien::test::kStarPoints);
+  TrainOptions o = cascade_options();
+  const AsmModel plain = train(set.entries, scheme, o).model;
+  o.cascade.affine_copies = 1;
+  o.cascade.affine_jitter = 0.1;
+  const AsmModel copied = train(set.entries, scheme, o).model;
+  EXPECT_GT((copied.cascade.stages[0].map - plain.cascade.stages[0].map).norm(), 0.0);
+  const std::string dir = mien::test::temp_dir("cascade_affine_io");
+  save_model(dir + "/copied.yml", copied);
+  save_model(dir + "/plain.yml", plain);
+  const AsmModel back = load_model(dir + "/copied.yml");
+  EXPECT_EQ(back.cascade.options.affine_copies, 1);
+  EXPECT_DOUBLE_EQ(back.cascade.options.affine_jitter, 0.1);
+  std::stringstream text;
+  text << std::ifstream(dir + "/plain.yml").rdbuf();
+  EXPECT_EQ(text.str().find("affine_"), std::string::npos);
+  EXPECT_EQ(load_model(dir + "/plain.yml").cascade.options.affine_copies, 0);
 }
 
 }  // namespace

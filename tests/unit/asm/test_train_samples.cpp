@@ -1,7 +1,11 @@
 // Training in two halves: collecting samples from files, training from samples in memory.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
 #include "mien/core/error.hpp"
+#include "mien/shape/similarity.hpp"
 #include "mien/shape/train.hpp"
 #include "stars.hpp"
 #include "synthetic.hpp"
@@ -63,6 +67,35 @@ TEST(TrainSamples, MirrorShapeRenumbersThroughTheScheme) {
     EXPECT_DOUBLE_EQ(m.x(scheme.mirror[i]), 199 - s.x(i));
     EXPECT_DOUBLE_EQ(m.y(scheme.mirror[i]), s.y(i));
   }
+}
+
+// The affine copy moves the pixels and the landmarks alike: a bright dot drawn at every point of
+// a star comes out at the copy's point (the brightest pixel within 2 px of it lies within 1 px),
+// the map is more than a similarity, and the same seed gives the same copy.
+TEST(TrainSamples, AnAffineCopyMovesThePixelsWithTheLandmarks) {
+  const Shape s = mien::test::star(100, 90, 50, 1.0, 0.1);
+  cv::Mat gray(200, 200, CV_8U, cv::Scalar(20));
+  for (int i = 0; i < s.size(); ++i)
+    cv::circle(gray, cv::Point(int(std::lround(s.x(i))), int(std::lround(s.y(i)))), 1,
+               cv::Scalar(255), cv::FILLED);
+  const AffineCopy c = affine_copy(gray, s, 0.15, 7);
+  ASSERT_EQ(c.truth.size(), s.size());
+  for (int i = 0; i < s.size(); ++i) {
+    const cv::Rect near(int(c.truth.x(i)) - 2, int(c.truth.y(i)) - 2, 5, 5);
+    ASSERT_TRUE((cv::Rect(0, 0, c.gray.cols, c.gray.rows) & near) == near) << i;
+    cv::Point peak;
+    cv::minMaxLoc(c.gray(near), nullptr, nullptr, nullptr, &peak);
+    EXPECT_LE(cv::norm(cv::Point2d(near.x + peak.x, near.y + peak.y) -
+                       cv::Point2d(c.truth.x(i), c.truth.y(i))),
+              1.5)
+        << i;
+  }
+  // Not a similarity: the best similarity from the star to its copy leaves a residual.
+  const Similarity fit = align_similarity(s, c.truth);
+  EXPECT_GT(mean_point_distance(fit.apply(s), c.truth), 0.5);
+  const AffineCopy again = affine_copy(gray, s, 0.15, 7);
+  EXPECT_EQ(mean_point_distance(again.truth, c.truth), 0.0);
+  EXPECT_EQ(cv::norm(again.gray, c.gray, cv::NORM_INF), 0.0);
 }
 
 }  // namespace

@@ -33,6 +33,12 @@ struct CascadeOptions {
   double jitter_scale = 0.06;   // start log-scale sigma
   double jitter_roll = 0.06;    // start rotation sigma, radians
   double regularisation = 0.3;  // ridge weight, times the mean feature variance
+  // Training faces seen through random affine warps beyond similarity (which the working frame
+  // takes out): `affine_copies` more copies of every face (and mirrored copy), each stretched by
+  // exp(N(0, affine_jitter)) along x and along y and sheared by N(0, affine_jitter), about the
+  // face's centre; 0: none.
+  int affine_copies = 0;
+  double affine_jitter = 0.08;
   unsigned seed = 1;
   void validate() const;
   int cell(int stage) const { return cell_px[std::min<size_t>(stage, cell_px.size() - 1)]; }

@@ -88,4 +88,13 @@ TrainResult train(const std::vector<ListEntry>& entries, const Scheme& scheme,
 // the scheme's mirror map.
 Shape mirror_shape(const Shape& s, const Scheme& scheme, int image_width);
 
+// A training face seen through a random affine map beyond similarity (CascadeOptions::affine_*):
+// stretched by exp(N(0, jitter)) along x and along y and sheared by N(0, jitter) about its
+// landmarks' centre, cut to the landmarks' box grown 2.5 times, from a generator seeded by `seed`.
+struct AffineCopy {
+  cv::Mat gray;
+  Shape truth;
+};
+AffineCopy affine_copy(const cv::Mat& gray, const Shape& truth, double jitter, unsigned seed);
+
 }  // namespace mien::shape
