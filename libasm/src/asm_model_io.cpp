@@ -71,6 +71,7 @@ void write_cascade(cv::FileStorage& fs, const Cascade& c) {
   for (const CascadeStage& st : c.stages) {
     fs << "{"
        << "cell" << st.cell << "grid" << st.grid;
+    if (st.local) fs << "local" << 1 << "reach" << st.reach;  // older models keep their bytes
     write_matrix(fs, "map", st.map.cast<double>(), true);
     fs << "}";
   }
@@ -111,9 +112,21 @@ Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::stri
       throw FormatError(path + ": key 'grid' out of range: " + std::to_string(st.grid) +
                         " (1..6; in cascade.stages[" + std::to_string(s) + "])");
     }
+    st.local = !stages[s]["local"].empty() && sr.integer("local") != 0;
+    if (st.local) {
+      st.reach = sr.integer("reach");
+      if (st.reach < 0 || st.reach > 8) {
+        throw FormatError(path + ": key 'reach' out of range: " + std::to_string(st.reach) +
+                          " (0..8; in cascade.stages[" + std::to_string(s) + "])");
+      }
+    }
     try {
-      st.map = sr.matrix("map", n * cascade_point_features(st.grid) + 1, int(c.basis.cols()))
-                   .cast<float>();
+      st.map =
+          st.local
+              ? sr.matrix("map", (2 * st.reach + 1) * cascade_point_features(st.grid) + 1, 2 * n)
+                    .cast<float>()
+              : sr.matrix("map", n * cascade_point_features(st.grid) + 1, int(c.basis.cols()))
+                    .cast<float>();
     } catch (const FormatError& e) {
       throw FormatError(std::string(e.what()) + " (in cascade.stages[" + std::to_string(s) + "])");
     }
@@ -122,6 +135,16 @@ Cascade read_cascade(const cv::FileStorage& in, const Reader& r, const std::stri
     c.stages.push_back(std::move(st));
   }
   o.stages = int(c.stages.size());
+  // The local stages are the last ones.
+  for (int s = 0; s < o.stages; ++s) {
+    if (c.stages[s].local) {
+      ++o.local_stages;
+      o.local_reach = c.stages[s].reach;
+    } else if (o.local_stages > 0) {
+      throw FormatError(path + ": key 'cascade.stages': a global stage after a local one (stage " +
+                        std::to_string(s) + ")");
+    }
+  }
   try {
     o.validate();
   } catch (const InvalidArgument& e) {

@@ -26,6 +26,8 @@ void CascadeOptions::validate() const {
         "(0, 1000]");
   check(affine_copies >= 0 && affine_copies <= 10, w, "affine_copies", affine_copies, "0..10");
   check(affine_jitter >= 0 && affine_jitter <= 0.3, w, "affine_jitter", affine_jitter, "0..0.3");
+  check(local_stages >= 0 && local_stages <= stages, w, "local_stages", local_stages, "0..stages");
+  check(local_reach >= 0 && local_reach <= 8, w, "local_reach", local_reach, "0..8");
 }
 
 void cascade_features(const FeatureImage& f, const Shape& working, Eigen::VectorXf& out, int grid) {
@@ -205,6 +207,40 @@ Shape apply_update(const AsmModel& model, const Eigen::MatrixXf& basis, const St
   return c.pose.apply(sm.reconstruct(c.b));
 }
 
+void local_features(const Eigen::VectorXf& all, int p, int n, int per_point, int reach,
+                    Eigen::VectorXf& out) {
+  out.resize((2 * reach + 1) * per_point + 1);
+  for (int k = -reach; k <= reach; ++k) {
+    const int q = std::clamp(p + k, 0, n - 1);
+    out.segment((k + reach) * per_point, per_point) = all.segment(q * per_point, per_point);
+  }
+  out(out.size() - 1) = 1.f;
+}
+
+Eigen::VectorXf local_move(const CascadeStage& stage, const StageInput& in, double face_rms_px) {
+  const int n = in.working.size(), per_point = cascade_point_features(stage.grid);
+  const float limit = float(kLocalMoveLimit * face_rms_px);
+  Eigen::VectorXf move(2 * n), point;
+  for (int p = 0; p < n; ++p) {
+    local_features(in.features, p, n, per_point, stage.reach, point);
+    Eigen::Vector2f m = stage.map.middleCols<2>(2 * p).transpose() * point;
+    if (m.norm() > limit) m *= limit / m.norm();
+    move.segment<2>(2 * p) = m;
+  }
+  return move;
+}
+
+// A local stage's moves are not projected onto the shape model: on the validation split
+// (docs/design-notes.md) projecting them kept half of their gain, since the 98% model cannot
+// hold the last pixels of a face.
+Shape apply_stage(const AsmModel& model, const Eigen::MatrixXf& basis, const CascadeStage& stage,
+                  const StageInput& in, double face_rms_px) {
+  if (!stage.local) return apply_update(model, basis, in, stage.map.transpose() * in.features);
+  const Eigen::VectorXd moved =
+      in.working.as_vector() + local_move(stage, in, face_rms_px).cast<double>();
+  return in.to_frame.inverse().apply(Shape::from_vector(moved));
+}
+
 Eigen::MatrixXf update_basis(const ShapeModel& sm) {
   const int n2 = int(sm.mean.size()), t = sm.n_modes();
   Eigen::MatrixXd span(n2, 4 + t);
@@ -227,15 +263,28 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
 }
 
 Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start,
-                  FrameSource& source) {
+                  FrameSource& source, bool local_stages) {
   if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
   Shape estimate = start;
   const double face_rms_px = model.cascade.options.face_rms_px;
   for (const CascadeStage& stage : model.cascade.stages) {
+    if (stage.local && !local_stages) break;
     const detail::StageInput in =
         detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);
-    const Eigen::VectorXf coefficients = stage.map.transpose() * in.features;
-    estimate = detail::apply_update(model, model.cascade.basis, in, coefficients);
+    estimate = detail::apply_stage(model, model.cascade.basis, stage, in, face_rms_px);
+  }
+  return estimate;
+}
+
+Shape run_local_stages(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                       FrameSource& source) {
+  Shape estimate = start;
+  const double face_rms_px = model.cascade.options.face_rms_px;
+  for (const CascadeStage& stage : model.cascade.stages) {
+    if (!stage.local) continue;
+    const detail::StageInput in =
+        detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);
+    estimate = detail::apply_stage(model, model.cascade.basis, stage, in, face_rms_px);
   }
   return estimate;
 }

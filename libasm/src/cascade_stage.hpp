@@ -38,6 +38,20 @@ StageInput stage_input(const AsmModel& model, double face_rms_px, const cv::Mat&
 Shape apply_update(const AsmModel& model, const Eigen::MatrixXf& basis, const StageInput& in,
                    const Eigen::VectorXf& coefficients);
 
+// What a local stage reads for point p of n: the features of points p - reach .. p + reach
+// (clamped to 0 .. n - 1), then 1 (the bias).
+void local_features(const Eigen::VectorXf& all, int p, int n, int per_point, int reach,
+                    Eigen::VectorXf& out);
+
+// A local stage's move of every point (working frame, x0 y0 x1 y1 ...) from the features around
+// it, each at most kLocalMoveLimit times face_rms_px long.
+Eigen::VectorXf local_move(const CascadeStage& stage, const StageInput& in, double face_rms_px);
+
+// The estimate moved by `stage` in its working frame, back in the image: a global stage's move
+// (in `basis`) projected onto the shape model (apply_update), a local stage's as it is.
+Shape apply_stage(const AsmModel& model, const Eigen::MatrixXf& basis, const CascadeStage& stage,
+                  const StageInput& in, double face_rms_px);
+
 // The basis of the updates: translation, scale and rotation of the mean shape and the modes,
 // orthonormalised.
 Eigen::MatrixXf update_basis(const ShapeModel& sm);

@@ -104,6 +104,30 @@ Eigen::MatrixXf ridge(const Eigen::MatrixXf& x, const Eigen::MatrixXf& y, double
   return a.selfadjointView<Eigen::Lower>().llt().solve(rhs).cast<float>();
 }
 
+// A local stage's maps: for each point, the ridge regression of its own residual (working frame)
+// on its own features and the bias.
+Eigen::MatrixXf local_maps(const std::vector<Face>& faces,
+                           const std::vector<detail::StageInput>& inputs, int starts, int grid,
+                           int reach, double regularisation, int threads) {
+  const int n = int(inputs.size()), points = inputs.front().working.size();
+  const int per_point = cascade_point_features(grid);
+  const int d = (2 * reach + 1) * per_point + 1;
+  Eigen::MatrixXf maps(d, 2 * points);
+  parallel_for(points, threads, [&](int p) {
+    Eigen::MatrixXf xp(n, d), yp(n, 2);
+    Eigen::VectorXf row;
+    for (int i = 0; i < n; ++i) {
+      detail::local_features(inputs[i].features, p, points, per_point, reach, row);
+      xp.row(i) = row.transpose();
+      const Shape truth = inputs[i].to_frame.apply(faces[i / starts].truth);
+      yp(i, 0) = float(truth.x(p) - inputs[i].working.x(p));
+      yp(i, 1) = float(truth.y(p) - inputs[i].working.y(p));
+    }
+    maps.middleCols<2>(2 * p) = ridge(xp, yp, regularisation, 1);
+  });
+  return maps;
+}
+
 }  // namespace
 
 Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& model,
@@ -151,10 +175,16 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     CascadeStage st;
     st.cell = cell;
     st.grid = grid;
-    st.map = ridge(x, y, options.regularisation, threads);
+    st.local = s >= options.stages - options.local_stages;
+    if (st.local) {
+      st.reach = options.local_reach;
+      st.map = local_maps(faces, inputs, options.starts, grid, st.reach, options.regularisation,
+                          threads);
+    } else {
+      st.map = ridge(x, y, options.regularisation, threads);
+    }
     parallel_for(n, threads, [&](int i) {
-      const Eigen::VectorXf coefficients = st.map.transpose() * inputs[i].features;
-      estimates[i] = detail::apply_update(model, cascade.basis, inputs[i], coefficients);
+      estimates[i] = detail::apply_stage(model, cascade.basis, st, inputs[i], options.face_rms_px);
     });
     cascade.stages.push_back(std::move(st));
   }

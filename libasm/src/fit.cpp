@@ -49,15 +49,30 @@ Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source)
 
 namespace {
 
+struct CascadeFit {
+  Shape shape;
+  Shape before_local;  // the last run's estimate before its local stages (empty: none)
+};
+
 // The cascade from `start`, then `restarts` times from the mean shape at the last result's pose;
-// `source` is the runs' reduced photo.
-Shape cascade_with_restarts(const AsmModel& model, const cv::Mat& gray, const Shape& start,
-                            int restarts, FrameSource& source) {
+// `source` is the runs' reduced photo. The local stages refine only the last run: the others'
+// results only place the next start (on the validation split the same figures as local stages
+// in every run, for a third of their cost).
+CascadeFit cascade_with_restarts(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                                 int restarts, FrameSource& source) {
   const Shape mean = model.shape_model.mean_shape();
-  Shape estimate = run_cascade(model, gray, start, source);
-  for (int k = 0; k < restarts; ++k)
-    estimate = run_cascade(model, gray, align_similarity(mean, estimate).apply(mean), source);
-  return estimate;
+  Shape estimate = start;
+  for (int k = 0; k < restarts; ++k) {
+    estimate = run_cascade(model, gray, estimate, source, false);
+    estimate = align_similarity(mean, estimate).apply(mean);
+  }
+  CascadeFit r;
+  r.shape = run_cascade(model, gray, estimate, source, false);
+  if (model.cascade.options.local_stages > 0) {
+    r.before_local = r.shape;
+    r.shape = run_local_stages(model, gray, r.shape, source);
+  }
+  return r;
 }
 
 // Each search iteration moves the points a little: a few warm-started Gauss-Newton steps suffice.
@@ -77,12 +92,12 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     FitOptions one = options;
     one.start_scales.clear();
     FitResult best = fit(model, gray, start, one);
-    double best_cost = profile_cost(model, gray, best.shape, best.source);
+    double best_cost = profile_cost(model, gray, best.judged_shape(), best.source);
     best.profile_cost = best_cost;
     if (options.start_scales_above > 0 && best_cost <= options.start_scales_above) return best;
     for (double k : options.start_scales) {
       FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
-      const double cost = profile_cost(model, gray, other.shape, other.source);
+      const double cost = profile_cost(model, gray, other.judged_shape(), other.source);
       if (cost < best_cost) {
         best = std::move(other);
         best_cost = cost;
@@ -100,24 +115,29 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
   if (search != SearchMethod::kProfile) {
     const int restarts = options.cascade_restarts;
     FrameSource source;
-    Shape refined = cascade_with_restarts(model, gray, start, restarts, source);
+    CascadeFit refined = cascade_with_restarts(model, gray, start, restarts, source);
     if (options.mirror_average) {
       cv::Mat flipped;
       cv::flip(gray, flipped, 1);
       FrameSource flipped_source;
-      const Shape other = mirror_shape(
-          cascade_with_restarts(model, flipped, mirror_shape(start, model.scheme, gray.cols),
-                                restarts, flipped_source),
-          model.scheme, gray.cols);
-      refined = Shape::from_vector(0.5 * (refined.as_vector() + other.as_vector()));
+      const CascadeFit other = cascade_with_restarts(
+          model, flipped, mirror_shape(start, model.scheme, gray.cols), restarts, flipped_source);
+      auto average = [&](const Shape& a, const Shape& mirrored) {
+        const Shape b = mirror_shape(mirrored, model.scheme, gray.cols);
+        return Shape::from_vector(0.5 * (a.as_vector() + b.as_vector()));
+      };
+      refined.shape = average(refined.shape, other.shape);
+      if (refined.before_local.size() > 0)
+        refined.before_local = average(refined.before_local, other.before_local);
     }
     if (search == SearchMethod::kBoth) {
       FitOptions profile = options;
       profile.search = SearchMethod::kProfile;
-      return fit(model, gray, refined, profile);
+      return fit(model, gray, refined.shape, profile);
     }
     FitResult r;
-    r.shape = refined;
+    r.shape = refined.shape;
+    r.before_local = refined.before_local;
     r.status = FitStatus::kConverged;
     r.source = std::move(source);
     return r;

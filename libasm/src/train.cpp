@@ -52,6 +52,10 @@ std::string TrainOptions::describe() const {
     for (int s = 0; s < cascade.stages; ++s) o << (s ? "," : "") << cascade.cell(s);
     o << " cascade_face_rms_px=" << cascade.face_rms_px << " cascade_starts=" << cascade.starts
       << " cascade_regularisation=" << cascade.regularisation;
+    if (cascade.local_stages > 0) {
+      o << " cascade_local_stages=" << cascade.local_stages
+        << " cascade_local_reach=" << cascade.local_reach;
+    }
   }
   return o.str();
 }

@@ -96,15 +96,15 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
             << " failures at 0.08 with the misses); the cascade once " << s_once.mean << " ("
             << failures(once_errors) << "); without the rescue " << s_unrescued.mean << " ("
             << failures(unrescued_errors) << ")\n";
-  // Tolerances above the figures measured (1 not found; 0.0365 / 0.0337 / 1 failure, the miss;
-  // once 0.0401 / 5; without the rescue 0.0363 / 1, 2026-12-22, seventh session), for another
-  // machine's float rounding and OpenCV.
+  // Tolerances above the figures measured (1 not found; 0.0346 / 0.0316 / 1 failure, the miss;
+  // once 0.0382 / 4; without the rescue 0.0344 / 1, 2026-12-24, the model with local stages),
+  // for another machine's float rounding and OpenCV.
   EXPECT_LE(missed, 2);  // 97% of 87 found
-  EXPECT_LT(s.mean, 0.040);
-  EXPECT_LT(s.median, 0.036);
+  EXPECT_LT(s.mean, 0.037);
+  EXPECT_LT(s.median, 0.033);
   EXPECT_LE(failures(errors), 2);
   EXPECT_LT(s.mean, s_once.mean - 0.002);
   EXPECT_LT(failures(errors), failures(once_errors));
-  // The rescue changes one face here (0.056 -> 0.070): within 0.001 of the mean without it.
+  // The rescue changes one face here (0.0346 against 0.0344 without it, 2026-12-24): within 0.001.
   EXPECT_LT(std::abs(s.mean - s_unrescued.mean), 0.001);
 }

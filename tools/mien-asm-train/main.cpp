@@ -203,6 +203,12 @@ int main(int argc, char** argv) {
       "cells per side of each stage's HOG grid around a point, 2 (32 features) to 4 (SIFT's 128); "
       "comma-separated, the last repeats")("cascade-starts", cli::defaulted(&opt.cascade.starts),
                                            "perturbed starts per training face for the cascade")(
+      "cascade-local-stages", cli::defaulted(&opt.cascade.local_stages),
+      "the last this many of the stages move each point by the features around it alone (one map "
+      "per point, its moves not projected onto the shape model) instead of the whole shape by "
+      "every point's")(
+      "cascade-local-reach", cli::defaulted(&opt.cascade.local_reach),
+      "the points before and after each point whose cells a local stage also reads")(
       "cascade-affine-copies", cli::defaulted(&opt.cascade.affine_copies),
       "the cascade also learns from this many affine copies of every face (stretched and "
       "sheared beyond the similarity the working frame takes out)")(

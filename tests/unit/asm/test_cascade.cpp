@@ -289,25 +289,30 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
                                            0.5 * gray.cols, 0.55 * gray.rows)
         .apply(mean);
   };
-  const Shape good = fit(model, gray, placed(0.7), o).shape;  // checked by eye on the photo
-  const Shape plain = fit(model, gray, placed(1.0), o).shape;
+  // The costs judge each fit's shape before the cascade's local stages (judged_shape()).
+  const FitResult good_fit = fit(model, gray, placed(0.7), o);  // checked by eye on the photo
+  const FitResult plain_fit = fit(model, gray, placed(1.0), o);
+  const Shape &good = good_fit.shape, &plain = plain_fit.shape;
   o.start_scales = {0.7};
-  const Shape rescued = fit(model, gray, placed(1.0), o).shape;
+  const FitResult rescued_fit = fit(model, gray, placed(1.0), o);
+  const Shape& rescued = rescued_fit.shape;
   EXPECT_GT(mean_point_distance(plain, good), 5.0);
   EXPECT_LT(mean_point_distance(rescued, good), 0.5 * mean_point_distance(plain, good));
-  EXPECT_LE(profile_cost(model, gray, rescued), profile_cost(model, gray, plain));
+  EXPECT_LE(profile_cost(model, gray, rescued_fit.judged_shape()),
+            profile_cost(model, gray, plain_fit.judged_shape()));
   o.start_scales = {5.0};
   EXPECT_THROW(fit(model, gray, placed(1.0), o), mien::InvalidArgument);
   // Tried only above a profile cost: the wrong-sized start's first fit costs more than the good
   // one's, so a threshold between the two rescues it and one above both keeps the first fit.
   o.start_scales = {0.7};
-  const double good_cost = profile_cost(model, gray, good);
-  const double plain_cost = profile_cost(model, gray, plain);
+  const double good_cost = profile_cost(model, gray, good_fit.judged_shape());
+  const double plain_cost = profile_cost(model, gray, plain_fit.judged_shape());
   ASSERT_LT(good_cost, plain_cost);
   o.start_scales_above = 0.5 * (good_cost + plain_cost);
   const FitResult between = fit(model, gray, placed(1.0), o);
   EXPECT_LT(mean_point_distance(between.shape, good), 0.5 * mean_point_distance(plain, good));
-  EXPECT_EQ(between.profile_cost, profile_cost(model, gray, between.shape, between.source));
+  EXPECT_EQ(between.profile_cost,
+            profile_cost(model, gray, between.judged_shape(), between.source));
   o.start_scales_above = 2 * plain_cost;
   const FitResult above = fit(model, gray, placed(1.0), o);
   EXPECT_EQ(mean_point_distance(above.shape, plain), 0.0);

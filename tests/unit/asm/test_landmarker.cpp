@@ -54,7 +54,10 @@ TEST(Landmarker, ALargerBoxThatFitsLikeNoFaceIsPassedOver) {
   const LocateResult first = locate_landmarks(f.model, detector, f.gray, keep_first);
   ASSERT_TRUE(first.fit);
   EXPECT_FALSE(on_her_face(first.fit->shape));
-  EXPECT_GT(profile_cost(f.model, f.gray, first.fit->shape, first.fit->source),
+  // Judged by its shape before the cascade's local stages: refined, its points pulled onto the
+  // suit's edges, it would cost less (1.41, 2026-12-24).
+  ASSERT_EQ(first.fit->before_local.size(), f.model.n_points());
+  EXPECT_GT(profile_cost(f.model, f.gray, first.fit->judged_shape(), first.fit->source),
             LocateOptions{}.reject_above);
   const LocateResult r = locate_landmarks(f.model, detector, f.gray);
   ASSERT_TRUE(r.fit);
@@ -184,8 +187,8 @@ TEST(Landmarker, TheCostFromTheFitsSourceIsNearThePhotosCost) {
   const LocateResult r = locate_landmarks(f.model, detector, f.gray);
   ASSERT_TRUE(r.fit);
   ASSERT_FALSE(r.fit->source.region.empty());
-  const double from_source = profile_cost(f.model, f.gray, r.fit->shape, r.fit->source);
-  const double from_photo = profile_cost(f.model, f.gray, r.fit->shape);
+  const double from_source = profile_cost(f.model, f.gray, r.fit->judged_shape(), r.fit->source);
+  const double from_photo = profile_cost(f.model, f.gray, r.fit->judged_shape());
   EXPECT_EQ(r.fit->profile_cost, from_source);
   EXPECT_NEAR(from_source, from_photo, 0.02 * from_photo);
   // A source that lacks the shape's pixels is not used: the photo's cost, to the bit.
@@ -208,8 +211,8 @@ TEST(Landmarker, AFaceBoxTurnedTheWrongWayEndsOnTheUprightFace) {
   const FitResult turned_only =
       fit(f.model, f.gray,
           initial_shape(f.model, FaceBox(upright.box.box, 20.0), BoxSource::kDetector));
-  EXPECT_LE(profile_cost(f.model, f.gray, turned.fit->shape),
-            profile_cost(f.model, f.gray, turned_only.shape));
+  EXPECT_LE(profile_cost(f.model, f.gray, turned.fit->judged_shape()),
+            profile_cost(f.model, f.gray, turned_only.judged_shape()));
   const double eyes = cv::norm(upright.fit->shape.point(36) - upright.fit->shape.point(45));
   EXPECT_LT(mean_point_distance(turned.fit->shape, upright.fit->shape), 0.05 * eyes);
 }
@@ -242,7 +245,8 @@ TEST(Landmarker, AStartBoxOnPartOfTheFaceIsRescuedByLargerStarts) {
   EXPECT_GT(mean_point_distance(small.fit->shape, good.fit->shape), 0.3 * eyes);
   EXPECT_GT(rescued.rescue_scale, 1.0);
   EXPECT_LT(mean_point_distance(rescued.fit->shape, good.fit->shape), 0.1 * eyes);
-  EXPECT_LT(rescued.fit->profile_cost, 0.9 * profile_cost(f.model, f.gray, small.fit->shape));
+  EXPECT_LT(rescued.fit->profile_cost,
+            0.9 * profile_cost(f.model, f.gray, small.fit->judged_shape()));
 }
 
 // A rescue keeps a fit only with its centre within the start box grown to twice its size, so that

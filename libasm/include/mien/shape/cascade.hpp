@@ -39,16 +39,30 @@ struct CascadeOptions {
   // face's centre; 0: none.
   int affine_copies = 0;
   double affine_jitter = 0.08;
+  // The last `local_stages` of the stages move each point by the features around it alone (one
+  // map per point, from its own cells and those of the `local_reach` points before and after it
+  // in the scheme's order, to its two coordinates) instead of one map from every point's
+  // features to the whole shape. Their moves are not projected onto the shape model: they refine
+  // a model shape by at most kLocalMoveLimit face radii a point; 0: none.
+  int local_stages = 0;
+  int local_reach = 2;
   unsigned seed = 1;
   void validate() const;
   int cell(int stage) const { return cell_px[std::min<size_t>(stage, cell_px.size() - 1)]; }
   int grid_of(int stage) const { return grid[std::min<size_t>(stage, grid.size() - 1)]; }
 };
 
+// The largest move of a point in one local stage, times the face's RMS radius.
+constexpr double kLocalMoveLimit = 0.1;
+
 struct CascadeStage {
-  int cell = 8;         // HOG cell size, working pixels
-  int grid = 2;         // cells per side around each point
-  Eigen::MatrixXf map;  // (features + 1) x basis size: bias last
+  int cell = 8;  // HOG cell size, working pixels
+  int grid = 2;  // cells per side around each point
+  // Global: (features + 1) x basis size, bias last. Local: (point features + 1) x 2n, point p's
+  // map in columns 2p (x) and 2p + 1 (y).
+  Eigen::MatrixXf map;
+  bool local = false;
+  int reach = 0;  // local: the points before and after each point whose cells it also reads
 };
 
 struct Cascade {
@@ -88,8 +102,13 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
 // The same with a source kept between runs on the same photo: made here from `start` when
 // empty, else reused (restarts near the first run's result; on 0.3-1 MP HELEN photos a fit with
 // two restarts 5.4 -> 4.2 ms on one core).
+// Without `local_stages` the run stops before the local stages (the restarts' runs before the
+// last, whose results only place the next start).
 Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start,
-                  FrameSource& source);
+                  FrameSource& source, bool local_stages = true);
+// The local stages alone, from `start` (a global stages' result).
+Shape run_local_stages(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                       FrameSource& source);
 
 // Learns the cascade on the images of `entries` with landmarks (their flips too with `mirror`)
 // from model's shape model, scheme and face size. Throws InvalidArgument when fewer than 2 images

@@ -93,11 +93,16 @@ struct FitResult {
   double mean_move_px = 0.0;          // last iteration's mean point move, image pixels
   Eigen::VectorXd b;                  // shape parameters
   std::vector<int> level_iterations;  // coarsest first
-  // profile_cost of `shape` where the fit computed it (with start_scales), else NaN.
+  // The cascade's estimate before its local stages (a shape of the model; empty without local
+  // stages): what profile costs judge, so that the local stages' pull of points onto edges
+  // cannot make a fit off the face look like one (judged_shape()).
+  Shape before_local;
+  // profile_cost of judged_shape() where the fit computed it (with start_scales), else NaN.
   double profile_cost = std::numeric_limits<double>::quiet_NaN();
   // The cascade's: the photo reduced for its last stages (empty for the profile search), which
   // profile_cost may sample instead of reducing the photo again.
   FrameSource source;
+  const Shape& judged_shape() const { return before_local.size() > 0 ? before_local : shape; }
 };
 
 // Searches from `start` (image coordinates). `gray` is an 8-bit grey image.
