@@ -37,14 +37,17 @@ const Fixture& fixture() {
 }
 
 // The detector on the sample as it is (0.26 MP) and enlarged to 1024 x 1024 (1.05 MP): its cost
-// is mostly the reduced copy's, so it hardly grows with the photo; and on 1024 x 1024 of noise,
-// where no face is found and every pass runs (both cascades, padded, turned, the small faces').
-// One core: OpenCV's cascade would otherwise spread its scales over the cores.
+// is mostly the reduced copy's, so it hardly grows with the photo; on 1024 x 1024 of noise,
+// where no face is found and every pass runs (both cascades, padded, turned, the small faces');
+// and on the sample reduced to 280 x 280 (0.078 MP, as Yale's photos), whose copy is the photo
+// at 240 px: it costs about what the sample costs. One core: OpenCV's cascade would otherwise
+// spread its scales over the cores.
 void BM_Detect(benchmark::State& state) {
   const Fixture& f = fixture();
   FaceDetector detector(f.model.detector);
   cv::Mat image = f.gray;
   if (state.range(0) == 1) cv::resize(f.gray, image, cv::Size(1024, 1024), 0, 0, cv::INTER_CUBIC);
+  if (state.range(0) == 3) cv::resize(f.gray, image, cv::Size(280, 280), 0, 0, cv::INTER_AREA);
   if (state.range(0) == 2) {
     image.create(1024, 1024, CV_8U);
     cv::RNG(1).fill(image, cv::RNG::UNIFORM, 0, 256);
@@ -57,7 +60,7 @@ void BM_Detect(benchmark::State& state) {
                  (state.range(0) == 2 ? " noise (" : " image (") +
                  std::to_string(image.total() / 1e6).substr(0, 4) + " MP), one core");
 }
-BENCHMARK(BM_Detect)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Detect)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_Fit(benchmark::State& state) {
   const Fixture& f = fixture();
