@@ -41,7 +41,8 @@ std::set<std::string> dark_skinned(const std::string& london) {
 
 // Every fourth neutral London face and every dark-skinned one: tone within 3 grey levels, fine
 // texture in flat places at most 0.35 of the input's, the strongest edges' contrast at least
-// 0.9 of the input's on each face and 1.0 on average, no halo pixel.
+// 0.99 of the input's on each face (the least of all 140 London photos 1.003 with c2 2.7,
+// 2026-12-24: 0.01 for another machine's rounding) and 1.0 on average, no halo pixel.
 TEST(PortraitData, LondonFacesKeepTheirToneAndLoseTheirTexture) {
   const std::string root = test::data_root();
   if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset";
@@ -61,7 +62,7 @@ TEST(PortraitData, LondonFacesKeepTheirToneAndLoseTheirTexture) {
     const auto m = measure(image, image.substr(0, image.size() - 4) + ".pts");
     EXPECT_LE(m.tone_shift, 3.0) << image;
     EXPECT_LE(m.flat_texture, 0.35) << image;
-    EXPECT_GE(m.edge_contrast, 0.9) << image;
+    EXPECT_GE(m.edge_contrast, 0.99) << image;
     EXPECT_EQ(m.halo_fraction, 0.0) << image;
     edge_sum += m.edge_contrast;
     ++faces;

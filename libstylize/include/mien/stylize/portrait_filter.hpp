@@ -35,7 +35,10 @@ MIEN_ENUM_FUNCTIONS(PortraitStyle, kPortraitStyleNames, portrait_style_from_stri
 
 struct PortraitOptions {
   double c1 = 0.02;     // data weight w^d, >= 0: how far the result may drift from the input
-  double c2 = 2.5;      // contrast exaggeration of long edges, >= 1
+  // Contrast exaggeration of long edges, >= 1. 2.7 since 2026-12-24 (2.5 before): the least of
+  // 2.5, 2.6, 2.7, 2.8 and 3.0 that keeps the strongest edges' contrast at 1.0 of the input's or
+  // more on 95% of 155 HELEN training photos (docs/design-notes.md, "The portrait filter").
+  double c2 = 2.7;
   double sigma = 0.03;  // abstraction: edges with e' well below sigma lose their gradient
   bool grey = false;    // a grey portrait (the filtered luma alone)
   // c1 holds for a picture of this many pixels and is scaled by reference / pixels for another,
