@@ -35,6 +35,16 @@ shape::Shape ellipse(int n, double cx, double cy, double rx, double ry) {
   return s;
 }
 
+shape::Shape moved_about_centroid(const shape::Shape& s, double scale, double roll, double dx,
+                                  double dy) {
+  const Eigen::RowVector2d c = s.centroid();
+  const shape::Similarity to_origin =
+      shape::Similarity::from_scale_rotation(1.0, 0.0, -c.x(), -c.y());
+  const shape::Similarity back =
+      shape::Similarity::from_scale_rotation(scale, roll, c.x() + dx, c.y() + dy);
+  return (back * to_origin).apply(s);
+}
+
 shape::Similarity random_similarity(std::mt19937& rng) {
   std::uniform_real_distribution<double> scale(0.5, 2.0), angle(-M_PI, M_PI), shift(-50, 50);
   return shape::Similarity::from_scale_rotation(scale(rng), angle(rng), shift(rng), shift(rng));

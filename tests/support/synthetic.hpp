@@ -17,6 +17,10 @@ shape::Scheme ring_scheme(int n);
 // Points on an ellipse centred at (cx, cy), point 0 at the top, going clockwise.
 shape::Shape ellipse(int n, double cx, double cy, double rx, double ry);
 shape::Similarity random_similarity(std::mt19937& rng);
+// `s` scaled by `scale` and turned by `roll` (radians) about its centroid, then shifted by (dx,
+// dy): a start that is off by a known similarity.
+shape::Shape moved_about_centroid(const shape::Shape& s, double scale, double roll, double dx,
+                                  double dy);
 // A fresh empty folder under the system temp dir, removed when the test process ends.
 std::string temp_dir(const std::string& name);
 // A frontal 68-point face in the ibug68 order, drawn from simple curves: eye corners 88 px apart,

@@ -31,10 +31,7 @@ TrainOptions cascade_options() {
 
 // A start 10% too large, turned by 0.08 rad and shifted by (6, -5) px.
 Shape perturbed(const Shape& truth) {
-  const Eigen::RowVector2d c = truth.centroid();
-  const Similarity to_origin = Similarity::from_scale_rotation(1.0, 0.0, -c.x(), -c.y());
-  const Similarity back = Similarity::from_scale_rotation(1.1, 0.08, c.x() + 6, c.y() - 5);
-  return (back * to_origin).apply(truth);
+  return mien::test::moved_about_centroid(truth, 1.1, 0.08, 6, -5);
 }
 
 class CascadeOnStars : public ::testing::Test {

@@ -33,10 +33,7 @@ TrainOptions local_stage_options() {
 
 // A start 8% too large, turned by 0.06 rad and shifted by (4, -3) px.
 Shape slightly_off(const Shape& truth) {
-  const Eigen::RowVector2d c = truth.centroid();
-  const Similarity to_origin = Similarity::from_scale_rotation(1.0, 0.0, -c.x(), -c.y());
-  const Similarity back = Similarity::from_scale_rotation(1.08, 0.06, c.x() + 4, c.y() - 3);
-  return (back * to_origin).apply(truth);
+  return mien::test::moved_about_centroid(truth, 1.08, 0.06, 4, -3);
 }
 
 class LocalStagesOnStars : public ::testing::Test {
