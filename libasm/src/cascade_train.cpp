@@ -105,7 +105,7 @@ Eigen::MatrixXf ridge(const Eigen::MatrixXf& x, const Eigen::MatrixXf& y, double
 }
 
 // A local stage's maps: for each point, the ridge regression of its own residual (working frame)
-// on its own features and the bias.
+// on the features of the points within `reach` of it (local_features) and the bias.
 Eigen::MatrixXf local_maps(const std::vector<Face>& faces,
                            const std::vector<detail::StageInput>& inputs, int starts, int grid,
                            int reach, double regularisation, int threads) {
@@ -154,8 +154,10 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
   std::vector<Shape> source_made_at = estimates;
   for (int s = 0; s < options.stages; ++s) {
     const int cell = options.cell(s), grid = options.grid_of(s);
+    // A local stage reads its points' features from the inputs: no global design matrix.
+    const bool local = s >= options.stages - options.local_stages;
     const int d = model.n_points() * cascade_point_features(grid) + 1;
-    Eigen::MatrixXf x(n, d), y(n, q);
+    Eigen::MatrixXf x(local ? 0 : n, d), y(local ? 0 : n, q);
     std::vector<detail::StageInput> inputs(n);
     const std::string stage = "train: cascade stage " + std::to_string(s + 1);
     parallel_for_progress(n, threads, stage, progress, [&](int i, int) {
@@ -166,6 +168,7 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
       inputs[i] = detail::stage_input(model, options.face_rms_px, f.gray, estimates[i], cell, grid,
                                       source, &remade);
       if (remade) source_made_at[i] = estimates[i];
+      if (local) return;
       x.row(i) = inputs[i].features.transpose();
       const Eigen::VectorXf target =
           (inputs[i].to_frame.apply(f.truth).as_vector() - inputs[i].working.as_vector())
@@ -175,7 +178,7 @@ Cascade train_cascade(const std::vector<ListEntry>& entries, const AsmModel& mod
     CascadeStage st;
     st.cell = cell;
     st.grid = grid;
-    st.local = s >= options.stages - options.local_stages;
+    st.local = local;
     if (st.local) {
       st.reach = options.local_reach;
       st.map = local_maps(faces, inputs, options.starts, grid, st.reach, options.regularisation,
