@@ -21,6 +21,8 @@ check "fit --start-scales out of range" 2 "start_scales out of range: 9 (0.25..4
 check "fit --start-scales-above negative" 2 "start_scales_above out of range: -1 (0..1e6)" -- "$tools/mien-asm-fit" --out "$work/o" --start-scales 0.8 --start-scales-above -1 "$sample"
 check "fit --second-opinion-above negative" 2 "--second-opinion-above must be in 0..1e6" -- "$tools/mien-asm-fit" --out "$work/o" --second-opinion-above -1 "$sample"
 check "train --cascade-grid out of range" 2 "grid out of range: 9 (1..6)" -- "$tools/mien-asm-train" --data "$work" --cascade-stages 2 --cascade-grid 9 --out "$work/g.yml"
+check "train more local stages than stages" 2 "local_stages out of range: 3 (0..stages)" -- "$tools/mien-asm-train" --data "$work" --cascade-stages 2 --cascade-local-stages 3 --out "$work/l.yml"
+check "train --cascade-local-reach out of range" 2 "local_reach out of range: 9 (0..8)" -- "$tools/mien-asm-train" --data "$work" --cascade-stages 2 --cascade-local-stages 1 --cascade-local-reach 9 --out "$work/r.yml"
 
 # Good input: the sample face is found and fitted.
 check "fit sample" 0 "fitted 1 of 1" -- "$tools/mien-asm-fit" --model "$model" --out "$work/fit" --overlay "$sample"
