@@ -262,13 +262,16 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
   return run_cascade(model, gray, start, source);
 }
 
-Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start,
-                  FrameSource& source, bool local_stages) {
+namespace {
+
+// The stages of the kinds asked for, in order, from `start`.
+Shape run_stages(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                 FrameSource& source, bool global, bool local) {
   if (model.cascade.empty()) throw InvalidArgument("run_cascade: the model has no cascade");
   Shape estimate = start;
   const double face_rms_px = model.cascade.options.face_rms_px;
   for (const CascadeStage& stage : model.cascade.stages) {
-    if (stage.local && !local_stages) break;
+    if (!(stage.local ? local : global)) continue;
     const detail::StageInput in =
         detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);
     estimate = detail::apply_stage(model, model.cascade.basis, stage, in, face_rms_px);
@@ -276,17 +279,16 @@ Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start
   return estimate;
 }
 
+}  // namespace
+
+Shape run_cascade(const AsmModel& model, const cv::Mat& gray, const Shape& start,
+                  FrameSource& source, bool local_stages) {
+  return run_stages(model, gray, start, source, true, local_stages);
+}
+
 Shape run_local_stages(const AsmModel& model, const cv::Mat& gray, const Shape& start,
                        FrameSource& source) {
-  Shape estimate = start;
-  const double face_rms_px = model.cascade.options.face_rms_px;
-  for (const CascadeStage& stage : model.cascade.stages) {
-    if (!stage.local) continue;
-    const detail::StageInput in =
-        detail::stage_input(model, face_rms_px, gray, estimate, stage.cell, stage.grid, source);
-    estimate = detail::apply_stage(model, model.cascade.basis, stage, in, face_rms_px);
-  }
-  return estimate;
+  return run_stages(model, gray, start, source, false, true);
 }
 
 }  // namespace mien::shape

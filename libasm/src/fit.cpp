@@ -92,12 +92,12 @@ FitResult fit(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     FitOptions one = options;
     one.start_scales.clear();
     FitResult best = fit(model, gray, start, one);
-    double best_cost = profile_cost(model, gray, best.judged_shape(), best.source);
+    double best_cost = profile_cost(model, gray, best);
     best.profile_cost = best_cost;
     if (options.start_scales_above > 0 && best_cost <= options.start_scales_above) return best;
     for (double k : options.start_scales) {
       FitResult other = fit(model, gray, scaled_about_centroid(start, k), one);
-      const double cost = profile_cost(model, gray, other.judged_shape(), other.source);
+      const double cost = profile_cost(model, gray, other);
       if (cost < best_cost) {
         best = std::move(other);
         best_cost = cost;

@@ -49,6 +49,10 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
   return profile_cost(model, gray, shape, FrameSource{});
 }
 
+double profile_cost(const AsmModel& model, const cv::Mat& gray, const FitResult& fit) {
+  return profile_cost(model, gray, fit.judged_shape(), fit.source);
+}
+
 double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape,
                     const FrameSource& source) {
   const ProfileModel& pm = model.profiles;

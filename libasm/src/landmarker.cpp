@@ -61,9 +61,7 @@ bool find_box(FaceDetector& detector, const cv::Mat& gray, const LocateOptions& 
 
 // The fit's profile cost, computed unless the fit did.
 double cost_of(const AsmModel& model, const cv::Mat& gray, const FitResult& fit) {
-  return std::isfinite(fit.profile_cost)
-             ? fit.profile_cost
-             : profile_cost(model, gray, fit.judged_shape(), fit.source);
+  return std::isfinite(fit.profile_cost) ? fit.profile_cost : profile_cost(model, gray, fit);
 }
 
 // FitOptions::rescue_above: a fit that looks unlike a face is fitted again from larger starts;
@@ -87,7 +85,7 @@ void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
     if (!cv::Rect2d(b.x - b.width / 2, b.y - b.height / 2, 2 * b.width, 2 * b.height)
              .contains(cv::Point2d(c.x(), c.y())))
       continue;
-    other.profile_cost = profile_cost(model, gray, other.judged_shape(), other.source);
+    other.profile_cost = profile_cost(model, gray, other);
     if (other.profile_cost < wanted) {
       wanted = other.profile_cost;
       r.fit = std::move(other);
@@ -108,8 +106,8 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
   if (r.box.roll_deg != 0.0) {
     const FitResult upright =
         fit(model, gray, initial_shape(model, FaceBox(r.box.box, 0.0), source), options);
-    const double turned_cost = profile_cost(model, gray, r.fit->judged_shape(), r.fit->source);
-    const double upright_cost = profile_cost(model, gray, upright.judged_shape(), upright.source);
+    const double turned_cost = profile_cost(model, gray, *r.fit);
+    const double upright_cost = profile_cost(model, gray, upright);
     r.fit->profile_cost = turned_cost;
     if (upright_cost < turned_cost) {
       r.fit = upright;

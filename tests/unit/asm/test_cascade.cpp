@@ -308,8 +308,7 @@ TEST(Fit, StartScalesRescueAStartOfTheWrongSize) {
   o.start_scales_above = 0.5 * (good_cost + plain_cost);
   const FitResult between = fit(model, gray, placed(1.0), o);
   EXPECT_LT(mean_point_distance(between.shape, good), 0.5 * mean_point_distance(plain, good));
-  EXPECT_EQ(between.profile_cost,
-            profile_cost(model, gray, between.judged_shape(), between.source));
+  EXPECT_EQ(between.profile_cost, profile_cost(model, gray, between));
   o.start_scales_above = 2 * plain_cost;
   const FitResult above = fit(model, gray, placed(1.0), o);
   EXPECT_EQ(mean_point_distance(above.shape, plain), 0.0);

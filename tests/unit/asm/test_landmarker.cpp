@@ -57,8 +57,7 @@ TEST(Landmarker, ALargerBoxThatFitsLikeNoFaceIsPassedOver) {
   // Judged by its shape before the cascade's local stages: refined, its points pulled onto the
   // suit's edges, it would cost less (1.41, 2026-12-24).
   ASSERT_EQ(first.fit->before_local.size(), f.model.n_points());
-  EXPECT_GT(profile_cost(f.model, f.gray, first.fit->judged_shape(), first.fit->source),
-            LocateOptions{}.reject_above);
+  EXPECT_GT(profile_cost(f.model, f.gray, *first.fit), LocateOptions{}.reject_above);
   const LocateResult r = locate_landmarks(f.model, detector, f.gray);
   ASSERT_TRUE(r.fit);
   EXPECT_TRUE(on_her_face(r.fit->shape));
@@ -187,7 +186,7 @@ TEST(Landmarker, TheCostFromTheFitsSourceIsNearThePhotosCost) {
   const LocateResult r = locate_landmarks(f.model, detector, f.gray);
   ASSERT_TRUE(r.fit);
   ASSERT_FALSE(r.fit->source.region.empty());
-  const double from_source = profile_cost(f.model, f.gray, r.fit->judged_shape(), r.fit->source);
+  const double from_source = profile_cost(f.model, f.gray, *r.fit);
   const double from_photo = profile_cost(f.model, f.gray, r.fit->judged_shape());
   EXPECT_EQ(r.fit->profile_cost, from_source);
   EXPECT_NEAR(from_source, from_photo, 0.02 * from_photo);

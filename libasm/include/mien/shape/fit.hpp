@@ -119,6 +119,9 @@ double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& sha
 // for the fit's start, not its result).
 double profile_cost(const AsmModel& model, const cv::Mat& gray, const Shape& shape,
                     const FrameSource& source);
+// A fit's cost: of its judged_shape(), sampled from its source. Every choice between fits (start
+// sizes, second opinions, the rescue, the rejection of boxes) compares these.
+double profile_cost(const AsmModel& model, const cv::Mat& gray, const FitResult& fit);
 
 // The initial shape for a box of the given convention.
 Shape initial_shape(const AsmModel& model, const FaceBox& box, BoxSource source);
