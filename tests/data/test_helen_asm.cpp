@@ -98,10 +98,10 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
             << failures(unrescued_errors) << ")\n";
   // Tolerances above the figures measured (1 not found; 0.0346 / 0.0316 / 1 failure, the miss;
   // once 0.0382 / 4; without the rescue 0.0344 / 1, 2026-12-24, the model with local stages),
-  // for another machine's float rounding and OpenCV.
+  // for another machine's float rounding and OpenCV; the median at the aim itself.
   EXPECT_LE(missed, 2);  // 97% of 87 found
   EXPECT_LT(s.mean, 0.037);
-  EXPECT_LT(s.median, 0.033);
+  EXPECT_LE(s.median, 0.032);
   EXPECT_LE(failures(errors), 2);
   EXPECT_LT(s.mean, s_once.mean - 0.002);
   EXPECT_LT(failures(errors), failures(once_errors));
