@@ -1,10 +1,12 @@
 // mien-asm-fit: finds the landmarks of faces with a trained ASM (docs/cli.md).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -173,11 +175,22 @@ void check_outputs(const std::string& out, const std::string& report,
   }
 }
 
-// Prints every failure and the counts and mean times; returns the number of failures.
+// The middle value (the mean of the two middle ones for an even count); 0 for none.
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(mid), v.end());
+  if (v.size() % 2 == 1) return v[mid];
+  return 0.5 * (v[mid] + *std::max_element(v.begin(), v.begin() + std::ptrdiff_t(mid)));
+}
+
+// Prints every failure and the counts and mean and median times (a few hard faces, which the
+// rescue and the second opinions fit several times, pull the mean above the typical face's);
+// returns the number of failures.
 int print_summary(const std::string& tool, const std::vector<ItemResult>& results,
                   const std::string& out, bool detected_faces) {
-  int failed = 0, fitted = 0, detected = 0, faces = 0;
-  double det = 0, fitms = 0;
+  int failed = 0, fitted = 0, faces = 0;
+  std::vector<double> fit_ms, detect_ms;
   for (const ItemResult& r : results) {
     if (!r.ok) {
       ++failed;
@@ -186,13 +199,19 @@ int print_summary(const std::string& tool, const std::vector<ItemResult>& result
     }
     ++fitted;
     faces += r.faces;
-    fitms += r.fit_ms / r.faces;
-    if (detected_faces) ++detected, det += r.detect_ms;
+    fit_ms.push_back(r.fit_ms / r.faces);
+    if (detected_faces) detect_ms.push_back(r.detect_ms);
   }
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  };
   std::cout << "fitted " << fitted << " of " << results.size() << " images into " << out;
   if (faces != fitted) std::cout << " (" << faces << " faces)";
-  if (fitted > 0) std::cout << "; mean fit " << fitms / fitted << " ms a face";
-  if (detected > 0) std::cout << ", mean detection " << det / detected << " ms";
+  if (fitted > 0)
+    std::cout << "; fit " << mean(fit_ms) << " ms a face on average (median " << median_of(fit_ms)
+              << ")";
+  if (!detect_ms.empty())
+    std::cout << ", detection " << mean(detect_ms) << " ms (median " << median_of(detect_ms) << ")";
   std::cout << "\n";
   if (failed > 0) std::cout << "failed: " << failed << "\n";
   return failed;
