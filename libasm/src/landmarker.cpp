@@ -94,10 +94,9 @@ void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
   }
 }
 
-// `rescuable`: the box may hold part of the face (a detector's or a user's; an annotation's box
-// does not, and the protocol's fit from it measures the search alone).
+// The fit from `r.box` (no rescue: see fit_and_rescue).
 void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
-                  const FitOptions& options, LocateResult& r, bool rescuable = true) {
+                  const FitOptions& options, LocateResult& r) {
   const auto t0 = std::chrono::steady_clock::now();
   r.fit = fit(model, gray, initial_shape(model, r.box, source), options);
   // A face found only in the turned image may be an upright face the upright search missed: its
@@ -115,8 +114,18 @@ void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
       r.box.roll_deg = 0.0;
     }
   }
-  if (rescuable) rescue(model, gray, initial_shape(model, r.box, source), options, r);
   r.fit_ms = ms_since(t0);
+}
+
+// The rescue of the fit kept from `r.box`, once a face's box is chosen (a detector's or a
+// user's box may hold part of the face; an annotation's does not, and the protocol's fit from it
+// measures the search alone). Once, not for every box tried: the second opinions and the false
+// boxes are judged by the fits from their own starts, as the start sizes are.
+void rescue_kept(const AsmModel& model, const cv::Mat& gray, BoxSource source,
+                 const FitOptions& options, LocateResult& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  rescue(model, gray, initial_shape(model, r.box, source), options, r);
+  r.fit_ms += ms_since(t0);
 }
 
 bool rejects_false_boxes(const AsmModel& model, const LocateOptions& options) {
@@ -217,10 +226,11 @@ LocateResult locate_landmarks(const AsmModel& model, FaceDetector& detector, con
   if (!others.empty() && rejects_false_boxes(model, options)) {
     fit_the_largest_face(model, gray, options, others, r);
   } else {
-    fit_from_box(model, gray, source, options.fit, r, options.start != StartBox::kTruthBox);
+    fit_from_box(model, gray, source, options.fit, r);
   }
   if (source == BoxSource::kDetector && options.second_opinion_above > 0)
     second_opinion(model, detector, gray, options, truth, r);
+  if (source == BoxSource::kDetector) rescue_kept(model, gray, source, options.fit, r);
   return r;
 }
 
@@ -242,6 +252,7 @@ std::vector<LocateResult> locate_every_face(const AsmModel& model, FaceDetector&
       ++dropped;
       continue;
     }
+    rescue_kept(model, gray, BoxSource::kDetector, options.fit, r);
     out.push_back(std::move(r));
   }
   for (LocateResult& r : out) r.detect_ms = detect_ms / double(out.size());  // the one search
@@ -254,6 +265,7 @@ LocateResult locate_in_box(const AsmModel& model, const cv::Mat& gray, const Fac
   LocateResult r;
   r.box = box;
   fit_from_box(model, gray, source, options, r);
+  rescue_kept(model, gray, source, options, r);
   return r;
 }
 

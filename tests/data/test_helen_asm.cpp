@@ -96,8 +96,9 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
             << " failures at 0.08 with the misses); the cascade once " << s_once.mean << " ("
             << failures(once_errors) << "); without the rescue " << s_unrescued.mean << " ("
             << failures(unrescued_errors) << ")\n";
-  // Tolerances above the figures measured (1 not found; 0.0346 / 0.0316 / 1 failure, the miss;
-  // once 0.0382 / 4; without the rescue 0.0344 / 1, 2026-12-24, the model with local stages),
+  // Tolerances above the figures measured (1 not found; 0.0344 / 0.0316 / 1 failure, the miss;
+  // once 0.0381 / 4; without the rescue 0.0344 / 1, 2026-12-24, the model with local stages and
+  // the rescue once a face),
   // for another machine's float rounding and OpenCV; the median at the aim itself.
   EXPECT_LE(missed, 2);  // 97% of 87 found
   EXPECT_LT(s.mean, 0.037);
@@ -105,6 +106,7 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
   EXPECT_LE(failures(errors), 2);
   EXPECT_LT(s.mean, s_once.mean - 0.002);
   EXPECT_LT(failures(errors), failures(once_errors));
-  // The rescue changes one face here (0.0346 against 0.0344 without it, 2026-12-24): within 0.001.
+  // The rescue changes no face here since it runs once a face (2026-12-24; one, 0.0346 against
+  // 0.0344, when every box's fit was rescued): within 0.001.
   EXPECT_LT(std::abs(s.mean - s_unrescued.mean), 0.001);
 }

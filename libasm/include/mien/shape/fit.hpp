@@ -74,8 +74,9 @@ struct FitOptions {
   // A start box far too small (a detection of part of the face: a nose and mouth under a hat's
   // brim) leaves a small face-shaped fit inside the face, which costs more than a good fit.
   // Where a located fit's profile cost is above rescue_above (0: never), the landmarker
-  // (locate_landmarks from a detection, locate_every_face, locate_in_box; not fit() alone, nor
-  // the fit from an annotation's box, which measures the search alone) fits again from the
+  // (locate_landmarks from a detection, on the fit it keeps after the box choice and the second
+  // opinions; locate_every_face, each face; locate_in_box; not fit() alone, nor the fit from an
+  // annotation's box, which measures the search alone) fits again from the
   // start scaled by each of rescue_scales and keeps such a fit only where its cost is below the
   // first's by rescue_gain of it (a fit that merely grows over the same face costs a few percent
   // less) and its centre lies within the start box grown to twice its size (not another face's;
