@@ -94,7 +94,7 @@ void rescue(const AsmModel& model, const cv::Mat& gray, const Shape& start,
   }
 }
 
-// The fit from `r.box` (no rescue: see fit_and_rescue).
+// The fit from `r.box` (the rescue comes after, once a box is chosen: rescue_kept).
 void fit_from_box(const AsmModel& model, const cv::Mat& gray, BoxSource source,
                   const FitOptions& options, LocateResult& r) {
   const auto t0 = std::chrono::steady_clock::now();

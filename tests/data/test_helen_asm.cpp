@@ -97,9 +97,9 @@ TEST(HelenAsm, TheShippedModelOnTheHeldOutSplit) {
             << failures(once_errors) << "); without the rescue " << s_unrescued.mean << " ("
             << failures(unrescued_errors) << ")\n";
   // Tolerances above the figures measured (1 not found; 0.0344 / 0.0316 / 1 failure, the miss;
-  // once 0.0381 / 4; without the rescue 0.0344 / 1, 2026-12-24, the model with local stages and
-  // the rescue once a face),
-  // for another machine's float rounding and OpenCV; the median at the aim itself.
+  // once 0.0381 / 4; without the rescue 0.0344 / 1; 2026-12-24, the model with local stages and
+  // the rescue once a face), for another machine's float rounding and OpenCV; the median at the
+  // issue's aim itself.
   EXPECT_LE(missed, 2);  // 97% of 87 found
   EXPECT_LT(s.mean, 0.037);
   EXPECT_LE(s.median, 0.032);
