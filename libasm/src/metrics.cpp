@@ -132,15 +132,10 @@ ErrorSummary summarise_errors(const std::vector<double>& errors,
     const double m = fitted.size();
     s.mean = std::accumulate(fitted.begin(), fitted.end(), 0.0) / m;
     s.std = sample_sd(fitted);
-    auto median_of = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      const size_t k = v.size();
-      return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
-    };
-    s.median = median_of(fitted);
+    s.median = median(fitted);
     std::vector<double> deviations;
     for (double e : fitted) deviations.push_back(std::abs(e - s.median));
-    s.mad = median_of(deviations);
+    s.mad = median(deviations);
     s.max = *std::max_element(fitted.begin(), fitted.end());
   }
   auto rate = [&](double t) {

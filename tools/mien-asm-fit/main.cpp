@@ -1,5 +1,4 @@
 // mien-asm-fit: finds the landmarks of faces with a trained ASM (docs/cli.md).
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +19,7 @@
 #include "mien/core/error.hpp"
 #include "mien/core/image_io.hpp"
 #include "mien/core/parallel.hpp"
+#include "mien/core/statistics.hpp"
 #include "mien/shape/box_io.hpp"
 #include "mien/shape/landmark_io.hpp"
 #include "mien/shape/landmarker.hpp"
@@ -175,15 +175,6 @@ void check_outputs(const std::string& out, const std::string& report,
   }
 }
 
-// The middle value (the mean of the two middle ones for an even count); 0 for none.
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(mid), v.end());
-  if (v.size() % 2 == 1) return v[mid];
-  return 0.5 * (v[mid] + *std::max_element(v.begin(), v.begin() + std::ptrdiff_t(mid)));
-}
-
 // Prints every failure and the counts and mean and median times (a few hard faces, which the
 // rescue and the second opinions fit several times, pull the mean above the typical face's);
 // returns the number of failures.
@@ -208,10 +199,11 @@ int print_summary(const std::string& tool, const std::vector<ItemResult>& result
   std::cout << "fitted " << fitted << " of " << results.size() << " images into " << out;
   if (faces != fitted) std::cout << " (" << faces << " faces)";
   if (fitted > 0)
-    std::cout << "; fit " << mean(fit_ms) << " ms a face on average (median " << median_of(fit_ms)
-              << ")";
+    std::cout << "; fit " << mean(fit_ms) << " ms a face on average (median "
+              << mien::median(fit_ms) << ")";
   if (!detect_ms.empty())
-    std::cout << ", detection " << mean(detect_ms) << " ms (median " << median_of(detect_ms) << ")";
+    std::cout << ", detection " << mean(detect_ms) << " ms (median " << mien::median(detect_ms)
+              << ")";
   std::cout << "\n";
   if (failed > 0) std::cout << "failed: " << failed << "\n";
   return failed;

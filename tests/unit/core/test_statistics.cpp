@@ -9,3 +9,9 @@ TEST(Statistics, SampleStandardDeviation) {
   EXPECT_EQ(mien::sample_sd({7.0}), 0.0);
   EXPECT_EQ(mien::sample_sd({}), 0.0);
 }
+
+TEST(Statistics, Median) {
+  EXPECT_EQ(mien::median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_EQ(mien::median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_EQ(mien::median({}), 0.0);
+}
