@@ -31,7 +31,10 @@ run "$tools/mien-fap-learn" --config "$cfg" --set "$data/london" --set "$out/yal
   done
   echo "<h3>Learned T per expression and group (London + Yale, the paper's rule, Table 1 on ibug68)</h3>"
   echo "<p>mean_abs_t: mean |T| over the group's points along its axis, in its FAPU;"
-  echo "mean_spread: the mean standard deviation of T over subjects (<a href=\"table1/learned_t.csv\">CSV</a>).</p>"
+  echo "mean_spread: the mean standard deviation of T over subjects; agreement: the mean inner"
+  echo "product of two subjects' own moves over the mean squared move (1: alike, 0: unrelated; left"
+  echo "out one subject at a time, the others' mean beats no move above 1/agreement_subjects)"
+  echo "(<a href=\"table1/learned_t.csv\">CSV</a>).</p>"
   csv_table "$out/learned_t.csv"
   commands_html
 } >"$out/section.html"

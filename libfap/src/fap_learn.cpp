@@ -84,35 +84,55 @@ struct NeutralFrame {
   UnitSizes mean_units;
 };
 
-// LearnOptions::shrink: from the subjects' own (paired) moves, whatever the rule.
-void shrink_towards_zero(const FapTable& table, const BySubject& expressed_by_subject,
-                         const NeutralFrame& neutral, double weight, ExpressionTable& e) {
-  std::vector<Eigen::VectorXd> own_x, own_y;
+// Each subject's own move: from its own neutral face to its expression, in its own units (eq 7
+// per subject). Subjects without a neutral face are left out.
+struct OwnMoves {
+  std::vector<Eigen::VectorXd> x, y;
+};
+OwnMoves own_moves(const FapTable& table, const BySubject& expressed_by_subject,
+                   const BySubject& neutral_by_subject) {
+  OwnMoves moves;
   for (const auto& [subject, shapes] : expressed_by_subject) {
-    const auto n = neutral.by_subject->find(subject);
-    if (n == neutral.by_subject->end()) continue;
+    const auto n = neutral_by_subject.find(subject);
+    if (n == neutral_by_subject.end()) continue;
     const Shape own = mean_of(n->second);
     Eigen::VectorXd tx, ty;
     displacement(own, mean_of(shapes), unit_sizes(table.scheme, table.units, own), tx, ty);
-    own_x.push_back(tx);
-    own_y.push_back(ty);
+    moves.x.push_back(tx);
+    moves.y.push_back(ty);
   }
-  if (own_x.size() < 2) return;
-  const double n = double(own_x.size());
+  return moves;
+}
+
+// LearnOptions::shrink: from the subjects' own (paired) moves, whatever the rule.
+void shrink_towards_zero(const OwnMoves& own, double weight, ExpressionTable& e) {
+  if (own.x.size() < 2) return;
+  const double n = double(own.x.size());
   auto mean = [&](const std::vector<Eigen::VectorXd>& v) {
     Eigen::VectorXd m = Eigen::VectorXd::Zero(v.front().size());
     for (const auto& x : v) m += x;
     return Eigen::VectorXd(m / n);
   };
-  auto shrink = [&](Eigen::VectorXd& t, const std::vector<Eigen::VectorXd>& own) {
-    const Eigen::VectorXd s = spread(own, mean(own));
+  auto shrink = [&](Eigen::VectorXd& t, const std::vector<Eigen::VectorXd>& moves) {
+    const Eigen::VectorXd s = spread(moves, mean(moves));
     for (int k = 0; k < t.size(); ++k) {
       const double t2 = t[k] * t[k], noise = weight * s[k] * s[k] / n;
       if (t2 + noise > 0) t[k] *= t2 / (t2 + noise);
     }
   };
-  shrink(e.tx, own_x);
-  shrink(e.ty, own_y);
+  shrink(e.tx, own.x);
+  shrink(e.ty, own.y);
+}
+
+// Every face in the table's reference frame by its rigid points (eq 6), by expression and subject.
+std::map<std::string, BySubject> aligned_by_expression(const FapTable& table,
+                                                       const std::vector<LabelledShape>& set) {
+  std::map<std::string, BySubject> aligned;
+  for (const auto& s : set) {
+    const Shape a = rigid_alignment(table.scheme, s.shape, table.reference).apply(s.shape);
+    aligned[s.expression][s.subject].push_back(a);
+  }
+  return aligned;
 }
 
 // eq 7 for one expression, from the aligned shapes of its subjects.
@@ -159,7 +179,8 @@ ExpressionTable learn_expression(const FapTable& table, const std::string& name,
   e.spread_x = spread(per_x, e.tx);
   e.spread_y = spread(per_y, e.ty);
   if (options.shrink > 0)
-    shrink_towards_zero(table, expressed_by_subject, neutral, options.shrink, e);
+    shrink_towards_zero(own_moves(table, expressed_by_subject, *neutral.by_subject), options.shrink,
+                        e);
   return e;
 }
 
@@ -175,12 +196,7 @@ FapTable learn_fap_table(const shape::Scheme& scheme, const std::vector<Labelled
   options.validate();
   check_shapes(scheme, set);
   FapTable table = table_frame(scheme, set, options);
-  // Every face in the reference frame, by its rigid points (eq 6's "aligned in one frame").
-  std::map<std::string, BySubject> aligned;
-  for (const auto& s : set) {
-    const Shape a = rigid_alignment(scheme, s.shape, table.reference).apply(s.shape);
-    aligned[s.expression][s.subject].push_back(a);
-  }
+  std::map<std::string, BySubject> aligned = aligned_by_expression(table, set);
   std::vector<std::string> wanted = options.expressions;
   if (wanted.empty()) {
     for (const auto& [name, _] : aligned)
@@ -216,6 +232,35 @@ GroupStatistics group_statistics(const FapTable& table, const ExpressionTable& e
   s.mean_t /= n, s.mean_abs_t /= n, s.mean_spread /= n;
   s.unit = g.axis == "x" ? table.units.x[g.points.front()] : table.units.y[g.points.front()];
   return s;
+}
+
+MoveAgreement move_agreement(const FapTable& table, const std::vector<LabelledShape>& set,
+                             const std::string& expression,
+                             const std::vector<shape::FapGroup>& groups) {
+  check_shapes(table.scheme, set);
+  if (table.reference.size() != table.scheme.n_points)
+    throw InvalidArgument("move_agreement: the table has no reference shape");
+  auto aligned = aligned_by_expression(table, set);
+  const auto expressed = aligned.find(expression);
+  if (expressed == aligned.end() || expression == "neutral")
+    throw InvalidArgument("move_agreement: the expression set has no '" + expression + "' faces");
+  const OwnMoves own = own_moves(table, expressed->second, aligned["neutral"]);
+  MoveAgreement a;
+  a.subjects = int(own.x.size());
+  if (a.subjects < 2) return a;
+  // Over the groups' coordinates: sum_{i != j} <d_i, d_j> = |sum d|^2 - sum |d|^2.
+  double squares = 0, total_squared = 0;
+  for (const auto& g : groups) {
+    const auto& moves = g.axis == "x" ? own.x : own.y;
+    for (int p : g.points) {
+      double sum = 0;
+      for (const auto& d : moves) sum += d[p], squares += d[p] * d[p];
+      total_squared += sum * sum;
+    }
+  }
+  const double n = double(a.subjects);
+  if (squares > 0) a.agreement = (total_squared - squares) / ((n - 1) * squares);
+  return a;
 }
 
 }  // namespace mien::fap

@@ -91,16 +91,39 @@ std::string table1_csv(const mien::shape::Scheme& scheme) {
   return out.str();
 }
 
+// Whether each expression's move carries to a new face: the agreement of the subjects' own moves
+// over every group (fap_learn.hpp), and a warning where the mean of the others' moves would do
+// worse than no move on a left-out subject.
+void print_agreement(const std::string& tool, const FapTable& t,
+                     const std::vector<LabelledShape>& set) {
+  std::cout << "Agreement of the subjects' own moves over every group (1: alike, 0: unrelated; "
+               "the mean move carries to a left-out subject above 1/n):\n";
+  for (const auto& e : t.expressions) {
+    const MoveAgreement a = move_agreement(t, set, e.name, t.scheme.fap_groups);
+    if (a.subjects < 2) continue;
+    std::ostringstream figures;
+    figures << std::fixed << std::setprecision(2) << a.agreement << " over " << a.subjects
+            << " subjects (1/n " << 1.0 / a.subjects << ")";
+    std::cout << "  " << e.name << ": " << figures.str() << "\n";
+    if (a.agreement <= 1.0 / a.subjects)
+      std::cerr << tool << ": warning: " << e.name << ": the subjects' own moves do not agree, "
+                << figures.str() << ": held out, its mean move is expected to do worse than none\n";
+  }
+}
+
 // The learned T per expression and group: mean |T| over the group's points along its axis, the
-// mean spread over subjects, and the mean signed T.
-std::string groups_csv(const FapTable& t) {
+// mean spread over subjects, the mean signed T, and the agreement of the subjects' own moves.
+std::string groups_csv(const FapTable& t, const std::vector<LabelledShape>& set) {
   std::ostringstream out;
-  out << "expression,subjects,fap,group,axis,unit,mean_abs_t,mean_t,mean_spread\n";
+  out << "expression,subjects,fap,group,axis,unit,mean_abs_t,mean_t,mean_spread,agreement,"
+         "agreement_subjects\n";
   for (const auto& e : t.expressions) {
     for (const auto& g : t.scheme.fap_groups) {
       const GroupStatistics st = group_statistics(t, e, g);
+      const MoveAgreement a = move_agreement(t, set, e.name, {g});
       out << e.name << "," << e.n_subjects << "," << g.id << "," << g.name << "," << g.axis << ","
-          << st.unit << "," << st.mean_abs_t << "," << st.mean_t << "," << st.mean_spread << "\n";
+          << st.unit << "," << st.mean_abs_t << "," << st.mean_t << "," << st.mean_spread << ","
+          << a.agreement << "," << a.subjects << "\n";
     }
   }
   return out.str();
@@ -305,7 +328,8 @@ int main(int argc, char** argv) {
       print_lids(lids);
     }
     mien::fap_learn::check_saved_outputs(save_landmarks_dir, overlay_dir, samples, sets);
-    FapTable table = learn_fap_table(scheme, labelled_shapes(samples), lo);
+    const std::vector<LabelledShape> shapes = labelled_shapes(samples);
+    FapTable table = learn_fap_table(scheme, shapes, lo);
     table.provenance =
         mien::provenance_now(cli::version_string(tool.name()), samples_digest(samples));
     if (!no_textures) {
@@ -317,9 +341,10 @@ int main(int argc, char** argv) {
               << " subjects\n";
     print_table1(scheme);
     print_learned(table);
+    print_agreement(tool.name(), table, shapes);
     print_textures(table.textures);
     if (!table1_path.empty()) mien::write_text_atomically(table1_path, table1_csv(scheme));
-    if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table));
+    if (!groups_path.empty()) mien::write_text_atomically(groups_path, groups_csv(table, shapes));
     std::cout << "wrote " << out << "\n";
     if (!report_path.empty())
       write_report(report_path, samples, lids,

@@ -43,4 +43,22 @@ struct GroupStatistics {
 GroupStatistics group_statistics(const FapTable& table, const ExpressionTable& expression,
                                  const shape::FapGroup& group);
 
+// How far the subjects agree on an expression's move, over the coordinates of `groups` (each
+// group's points along its axis): the mean inner product of two different subjects' own moves
+// (from their own neutral face, in their own units) over the mean squared move. 1: every subject
+// moves alike; about 0: the moves are unrelated, and their mean is noise; below 0: they disagree.
+// It tells whether a learned move carries to a face the set never saw: left out one subject at a
+// time, the mean of the other subjects' moves is nearer the left-out subject's move than no move
+// at all (summed squared error over the subjects) exactly when the agreement exceeds 1 / n, and a
+// shrunken mean can be only when it exceeds 0. Subjects without a neutral face do not count.
+struct MoveAgreement {
+  double agreement = 0;  // 0 with fewer than two subjects or no move
+  int subjects = 0;      // with the expression and a neutral face
+};
+// `table` gives the frame and units (the table learned from `set`). Throws InvalidArgument for a
+// set the scheme does not fit or that lacks the expression.
+MoveAgreement move_agreement(const FapTable& table, const std::vector<LabelledShape>& set,
+                             const std::string& expression,
+                             const std::vector<shape::FapGroup>& groups);
+
 }  // namespace mien::fap
