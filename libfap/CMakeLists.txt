@@ -7,6 +7,7 @@ add_library(mien_fap
   src/fap_learn.cpp
   src/fap_table_io.cpp
   src/fapu.cpp
+  src/foreshortening.cpp
   src/image_similarity.cpp
   src/mesh.cpp
   src/mu.cpp

@@ -250,13 +250,17 @@ PYBIND11_MODULE(mien, m) {
       .def(
           "apply",
           [](const fap::FapTable& t, const PointArray& neutral, const std::string& expression,
-             double mu) {
+             double mu, bool foreshorten) {
             fap::ApplyOptions o;
             o.mu_x = o.mu_y = mu;
+            o.foreshorten = foreshorten;
             return to_points(fap::apply_expression(t, t.find(expression), to_shape(neutral), o));
           },
           py::arg("neutral"), py::arg("expression"), py::arg("mu") = 1.0,
-          "the expression's landmarks for a neutral face (eq 8), exaggeration mu");
+          py::arg("foreshorten") = true,
+          "the expression's landmarks for a neutral face (eq 8), exaggeration mu; foreshorten: "
+          "each side's x moves scaled by that side's foreshortening (--foreshortening sides), "
+          "False for eq 8 as printed");
   m.def(
       "load_fap_table",
       [](const std::optional<std::string>& path) {
@@ -284,11 +288,12 @@ PYBIND11_MODULE(mien, m) {
       "synthesise",
       [](const ImageArray& photo, const PointArray& neutral, const std::string& expression,
          const std::optional<fap::FapTable>& table, double mu, const std::string& texture,
-         bool plain_mesh) {
+         bool plain_mesh, bool foreshorten) {
         const fap::FapTable t = table ? *table : fap::load_fap_table(shipped("fap_default.yml"));
         portrait::PipelineOptions o;
         o.expressions = {fap::normalise_expression(expression)};
         o.mu.mu_x = o.mu.mu_y = mu;
+        o.mu.foreshorten = foreshorten;
         o.texture = fap::texture_mode_from_string(texture);
         o.stylize = false;
         o.synthesis.eye_skin = !plain_mesh;
@@ -306,9 +311,11 @@ PYBIND11_MODULE(mien, m) {
       },
       py::arg("photo"), py::arg("neutral"), py::arg("expression"), py::arg("table") = py::none(),
       py::arg("mu") = 1.0, py::arg("texture") = "all", py::arg("plain_mesh") = false,
+      py::arg("foreshorten") = true,
       "the expression photo as mien-portrait makes it (eq 8-11, the fold limit, the learned ratio "
       "image and mouth interior; texture: all, ratio, mouth or none; plain_mesh: the landmarks' "
-      "mesh alone, without the finer one around the eyes, as --plain-mesh) and its landmarks, from "
+      "mesh alone, without the finer one around the eyes, as --plain-mesh; foreshorten: as "
+      "--foreshortening sides) and its landmarks, from "
       "the neutral photo and its landmarks (default table: the shipped fap_default.yml)");
   m.def(
       "stylize",

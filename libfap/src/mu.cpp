@@ -7,6 +7,7 @@
 #include "mien/core/error.hpp"
 #include "mien/fap/face_frame.hpp"
 #include "mien/fap/fapu.hpp"
+#include "mien/fap/foreshortening.hpp"
 
 namespace mien::fap {
 
@@ -40,8 +41,11 @@ shape::Shape apply_expression(const FapTable& table, const ExpressionTable& expr
     if (borrowed) borrowed->push_back(name);
   }
   const UnitSizes sizes = unit_sizes(table.scheme, table.units, units);
+  const std::vector<double> side = options.foreshorten
+                                       ? side_foreshortening(table.scheme, moved, table.reference)
+                                       : std::vector<double>(size_t(n), 1.0);
   for (int k = 0; k < n; ++k) {
-    moved.set(k, moved.x(k) + expression.tx[k] * sizes.x[k] * options.mu_x,
+    moved.set(k, moved.x(k) + expression.tx[k] * sizes.x[k] * side[size_t(k)] * options.mu_x,
               moved.y(k) + expression.ty[k] * sizes.y[k] * options.mu_y);
   }
   return to_frame.inverse().apply(moved);

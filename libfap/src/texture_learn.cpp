@@ -260,7 +260,9 @@ void TextureLearnOptions::validate() const {
 }
 
 shape::Shape canonical_expression(const FapTable& table, const ExpressionTable& expression) {
-  return apply_expression(table, expression, table.reference);
+  ApplyOptions as_learned;  // the mean face is frontal: its move as the table has it
+  as_learned.foreshorten = false;
+  return apply_expression(table, expression, table.reference, as_learned);
 }
 
 TextureFrame texture_frame_for(const FapTable& table, double scale) {

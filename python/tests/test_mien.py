@@ -173,6 +173,8 @@ def test_learn_a_table_from_london():
     neutral = mien.read_pts(str(pathlib.Path(DATA) / "london" / "neutral" / "001.pts"))
     happy = table.apply(neutral, "happy")
     assert happy[54, 0] - happy[48, 0] > neutral[54, 0] - neutral[48, 0]
+    # A frontal studio face is not foreshortened: eq 8 as printed, to the bit.
+    np.testing.assert_array_equal(happy, table.apply(neutral, "happy", foreshorten=False))
 
 
 @needs_data

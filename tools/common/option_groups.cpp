@@ -106,7 +106,10 @@ void add_mu_options(po::options_description& desc, MuOptionGroup& g, bool lists)
   desc.add_options()("mu", defaulted(&g.mu),
                      (what + "exaggeration factor(s) (eq 8), mu_x = mu_y").c_str())(
       "mu-x", po::value(&g.mu_x), (what + "mu_x (with --mu-y, pairwise)").c_str())(
-      "mu-y", po::value(&g.mu_y), (what + "mu_y (with --mu-x, pairwise)").c_str());
+      "mu-y", po::value(&g.mu_y), (what + "mu_y (with --mu-x, pairwise)").c_str())(
+      "foreshortening", defaulted(&g.foreshortening),
+      "sides (each side's x moves scaled by how foreshortened that side of the face is: a turned "
+      "face's far side moves less) or off (eq 8 as printed, both sides alike)");
 }
 
 std::vector<fap::ApplyOptions> MuOptionGroup::resolve(const po::variables_map& vm) const {
@@ -122,7 +125,12 @@ std::vector<fap::ApplyOptions> MuOptionGroup::resolve(const po::variables_map& v
     if (xs.size() != ys.size()) throw UsageError("--mu-x and --mu-y differ in length");
     for (size_t i = 0; i < xs.size(); ++i) out.push_back({xs[i], ys[i]});
   }
-  for (const auto& a : out) a.validate();
+  if (foreshortening != "sides" && foreshortening != "off")
+    throw UsageError("--foreshortening must be sides or off, not '" + foreshortening + "'");
+  for (auto& a : out) {
+    a.foreshorten = foreshortening == "sides";
+    a.validate();
+  }
   return out;
 }
 

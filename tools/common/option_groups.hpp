@@ -37,9 +37,9 @@ struct FitOptionGroup {
 };
 void add_fit_options(po::options_description& desc, FitOptionGroup& group);
 
-// --mu LIST | --mu-x LIST --mu-y LIST (eq 8): one rule for every tool.
+// --mu LIST | --mu-x LIST --mu-y LIST (eq 8), --foreshortening: one rule for every tool.
 struct MuOptionGroup {
-  std::string mu = "1", mu_x, mu_y;
+  std::string mu = "1", mu_x, mu_y, foreshortening = "sides";
   // Pairs (mu_x, mu_y), validated. Throws UsageError for contradictions or bad numbers.
   std::vector<fap::ApplyOptions> resolve(const po::variables_map& vm) const;
 };
