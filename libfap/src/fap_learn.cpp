@@ -135,12 +135,32 @@ std::map<std::string, BySubject> aligned_by_expression(const FapTable& table,
   return aligned;
 }
 
+// The mean-shape rule's neutral for one expression: the mean neutral face of the subjects that
+// show it. With one set laid out as JAFFE (every subject neutral and expressive) that is every
+// neutral face, as the paper has it; with sets pooled, an expression only some show (Yale's sad
+// beside London's smiles) is not measured against the other subjects' faces, whose mean differs
+// from its own subjects' by more than the expression moves (the sad jaw by 0.2 MNSO). All neutral
+// faces where none of its subjects has one.
+NeutralFrame neutral_of_subjects(const FapTable& table, const BySubject& expressed_by_subject,
+                                 const NeutralFrame& all) {
+  std::vector<Shape> own;
+  for (const auto& [subject, _] : expressed_by_subject) {
+    const auto n = all.by_subject->find(subject);
+    if (n != all.by_subject->end()) own.insert(own.end(), n->second.begin(), n->second.end());
+  }
+  if (own.empty()) return all;
+  NeutralFrame f{all.by_subject, mean_of(own), UnitSizes()};
+  f.mean_units = unit_sizes(table.scheme, table.units, f.mean);
+  return f;
+}
+
 // eq 7 for one expression, from the aligned shapes of its subjects.
 ExpressionTable learn_expression(const FapTable& table, const std::string& name,
-                                 const BySubject& expressed_by_subject, const NeutralFrame& neutral,
+                                 const BySubject& expressed_by_subject, const NeutralFrame& all,
                                  const LearnOptions& options) {
   ExpressionTable e;
   e.name = name;
+  const NeutralFrame neutral = neutral_of_subjects(table, expressed_by_subject, all);
   std::vector<Eigen::VectorXd> per_x, per_y;
   std::vector<Shape> all_expressed;
   for (const auto& [subject, shapes] : expressed_by_subject) {
@@ -173,7 +193,8 @@ ExpressionTable learn_expression(const FapTable& table, const std::string& name,
     e.tx /= double(per_x.size());
     e.ty /= double(per_y.size());
   } else {
-    // The paper: the mean over all images of the expression against the mean neutral.
+    // The paper: the mean over all images of the expression against the mean neutral (of the
+    // expression's subjects).
     displacement(neutral.mean, mean_of(all_expressed), neutral.mean_units, e.tx, e.ty);
   }
   e.spread_x = spread(per_x, e.tx);

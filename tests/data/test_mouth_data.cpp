@@ -1,6 +1,7 @@
 // Real faces: a neutral smile's own teeth, warm-lit and yellowish (the teeth test misses them),
 // between inner lips apart by a third of the outer lips' area, are the person's interior. With
-// the shipped table at mu 1, sad leaves them as warped (a black slit was cut across them), and
+// the shipped table at mu 1, sad leaves them as warped (a black slit was cut across them; since
+// 2026-12-24 its move does not open the mouth at all), and
 // happy and surprised keep them under the upper lip, neither learned teeth nor the learned cavity
 // laid over them (HELEN 103770709_1, a test-split photo, with its hand-placed landmarks).
 #include <gtest/gtest.h>
@@ -28,11 +29,15 @@ TEST(MouthData, AWarmLitSmilesOwnTeethAreNeitherCutNorCovered) {
     const shape::Shape target = apply_expression(table, table.find(name), neutral, mu);
     const TextureRequest texture = texture_request(table, name, mu, TextureMode::kAll);
     const Synthesis s = synthesise_expression(photo, table.scheme, neutral, target, {}, &texture);
-    EXPECT_LT(s.mouth.teeth_fraction, 0.02) << name;  // the teeth test misses them
-    EXPECT_TRUE(s.mouth.own_interior) << name;
     EXPECT_FALSE(s.mouth.learned) << name;
     if (name == "sad") {
       EXPECT_FALSE(s.mouth.applied);  // nothing shaded: the warp as it is
+    }
+    if (s.mouth.opening_area > 0) {  // where it opens the mouth, the opening is its own
+      EXPECT_LT(s.mouth.teeth_fraction, 0.02) << name;  // the teeth test misses them
+      EXPECT_TRUE(s.mouth.own_interior) << name;
+    } else {
+      EXPECT_EQ(name, "sad");  // the smile and the surprise open it
     }
   }
 }

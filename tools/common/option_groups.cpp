@@ -139,8 +139,8 @@ void add_learn_options(po::options_description& desc, LearnOptionGroup& g,
   desc.add_options()(
       "rule", defaulted(&g.rule),
       (prefix +
-       "mean-shape (the paper's: mean expression shape vs mean neutral shape) or paired (each "
-       "subject's own displacement, averaged)")
+       "mean-shape (the paper's: mean expression shape vs the mean neutral shape of the same "
+       "subjects) or paired (each subject's own displacement, averaged)")
           .c_str())(
       "fapu", defaulted(&g.fapu),
       (prefix + "units: paper (each group's FAPU, Table 1), inter-ocular (ESO for all), "

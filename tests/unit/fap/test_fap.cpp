@@ -162,6 +162,30 @@ TEST(Learn, BothRulesRecoverTUnderSubjectVariation) {
   EXPECT_GT(m.find("happy").spread_y.maxCoeff(), 1e-3);
 }
 
+TEST(Learn, PooledSetsMeasureEachExpressionAgainstItsOwnSubjectsNeutralFaces) {
+  // Two sets, as the default table pools London and Yale: one shows happy, the other, whose
+  // faces have a longer jaw and a lower mouth, shows sad. Each expression's T is its own
+  // subjects' move; measured against all neutral faces, sad would carry the sets' difference.
+  const PointUnits units = point_units(ibug68(), FapuMode::kPaper);
+  Eigen::VectorXd tx, ty;
+  known_t(units, tx, ty);
+  auto set = synthetic_set(6, 0.0, units, tx, ty);
+  const Eigen::VectorXd sad_x = -0.5 * tx, sad_y = 0.7 * ty;
+  Shape other = test::face68(0, 0);
+  for (int k = 0; k < 17; ++k) other.set(k, other.x(k), other.y(k) + 10);
+  for (int k = 48; k < 68; ++k) other.set(k, other.x(k), other.y(k) + 4);
+  for (int s = 0; s < 4; ++s) {
+    const std::string id = "other" + std::to_string(s);
+    set.push_back({id, "neutral", other});
+    set.push_back({id, "sad", express(other, units, sad_x, sad_y)});
+  }
+  const FapTable t = learn_fap_table(ibug68(), set, {});
+  EXPECT_LT((t.find("happy").tx - tx).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((t.find("happy").ty - ty).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((t.find("sad").tx - sad_x).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((t.find("sad").ty - sad_y).cwiseAbs().maxCoeff(), 1e-6);
+}
+
 TEST(Apply, Eq8RoundTripAndMuScalesTheMove) {
   const PointUnits units = point_units(ibug68(), FapuMode::kPaper);
   Eigen::VectorXd tx, ty;

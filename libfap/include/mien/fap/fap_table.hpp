@@ -18,6 +18,7 @@ namespace mien::fap {
 
 enum class LearnRule {
   kMeanShape,  // the paper's: mean aligned expression shape minus mean aligned neutral shape
+               // (of the subjects that show the expression, fap_learn.cpp)
   kPaired,     // each subject's own neutral -> expression displacement, averaged over subjects
 };
 inline constexpr EnumNames<LearnRule, 3> kLearnRuleNames{{{LearnRule::kMeanShape, "mean-shape"},
