@@ -18,6 +18,11 @@ const fap::FapTable& shipped_table() {
   return t;
 }
 
+const shape::Scheme& ibug68_scheme() {
+  static const shape::Scheme s = shape::find_scheme("ibug68");
+  return s;
+}
+
 cv::Mat sample_photo(const std::string& name, int flags) {
   return cv::imread(source_dir() + "/data/samples/" + name, flags);
 }

@@ -6,6 +6,7 @@
 
 #include "mien/fap/fap_table.hpp"
 #include "mien/shape/asm_model.hpp"
+#include "mien/shape/scheme.hpp"
 
 namespace mien::test {
 
@@ -13,6 +14,7 @@ namespace mien::test {
 std::string source_dir();
 const shape::AsmModel& shipped_model();  // models/asm_helen68.yml
 const fap::FapTable& shipped_table();    // models/fap_default.yml
+const shape::Scheme& ibug68_scheme();    // models/schemes: the data's point order
 // data/samples/<name>, 8-bit BGR (or grey with cv::IMREAD_GRAYSCALE).
 cv::Mat sample_photo(const std::string& name, int flags);
 

@@ -6,6 +6,7 @@
 #include "mien/fap/fap_learn.hpp"
 #include "mien/fap/foreshortening.hpp"
 #include "mien/fap/mu.hpp"
+#include "shipped.hpp"
 #include "synthetic.hpp"
 
 using namespace mien;
@@ -13,11 +14,6 @@ using namespace mien::fap;
 using shape::Shape;
 
 namespace {
-
-const shape::Scheme& turn_scheme() {
-  static const shape::Scheme s = shape::find_scheme("ibug68");
-  return s;
-}
 
 // The synthetic face (symmetric about x = 0) with its left half widened and its right half
 // narrowed about the midline, as a turn shows them.
@@ -34,24 +30,25 @@ FapTable smile_table() {
   Shape smile = neutral;
   smile.set(48, neutral.x(48) - 5, neutral.y(48) - 3);
   smile.set(54, neutral.x(54) + 5, neutral.y(54) - 3);
-  return learn_fap_table(turn_scheme(), {{"a", "neutral", neutral},
-                                         {"a", "happy", smile},
-                                         {"b", "neutral", neutral},
-                                         {"b", "happy", smile}});
+  return learn_fap_table(test::ibug68_scheme(), {{"a", "neutral", neutral},
+                                                 {"a", "happy", smile},
+                                                 {"b", "neutral", neutral},
+                                                 {"b", "happy", smile}});
 }
 
 }  // namespace
 
 TEST(Foreshortening, AFrontalFaceKeepsEveryMoveAsItIs) {
   const Shape face = test::face68(0, 0);
-  for (double f : side_foreshortening(turn_scheme(), face, face)) EXPECT_EQ(f, 1.0);
+  for (double f : side_foreshortening(test::ibug68_scheme(), face, face)) EXPECT_EQ(f, 1.0);
   // Up to kFrontalAsymmetry a side's difference is the face's own.
-  for (double f : side_foreshortening(turn_scheme(), turned(1.1, 0.9), face)) EXPECT_EQ(f, 1.0);
+  for (double f : side_foreshortening(test::ibug68_scheme(), turned(1.1, 0.9), face))
+    EXPECT_EQ(f, 1.0);
 }
 
 TEST(Foreshortening, ATurnedFacesSidesTakeTheirDifferenceBeyondAFrontalOnes) {
   const Shape face = test::face68(0, 0);
-  const std::vector<double> f = side_foreshortening(turn_scheme(), turned(1.5, 0.5), face);
+  const std::vector<double> f = side_foreshortening(test::ibug68_scheme(), turned(1.5, 0.5), face);
   // Mouth corners 25 px from the midline: 37.5 and 12.5 on the turned face, 0.5 either side of
   // the mean, less the frontal 0.12.
   const double near = 1 + (0.5 - kFrontalAsymmetry), far = 1 - (0.5 - kFrontalAsymmetry);
@@ -67,7 +64,7 @@ TEST(Foreshortening, ATurnedFacesSidesTakeTheirDifferenceBeyondAFrontalOnes) {
 
 TEST(Foreshortening, ASideHiddenPastTheMidlineIsBounded) {
   const Shape face = test::face68(0, 0);
-  const std::vector<double> f = side_foreshortening(turn_scheme(), turned(1.0, 0.02), face);
+  const std::vector<double> f = side_foreshortening(test::ibug68_scheme(), turned(1.0, 0.02), face);
   EXPECT_EQ(f[54], kMinSideFactor);
   EXPECT_EQ(f[48], kMaxSideFactor);
 }
@@ -85,13 +82,14 @@ TEST(Foreshortening, Eq8MovesATurnedFacesFarCornerLessAndAFrontalOneAsPrinted) {
   // In the table's frame (eq 8 moves there): the corners' x moves as printed are alike, with the
   // sides in the ratio of the sides' factors on the face in that frame.
   const Shape face = turned(1.5, 0.5);
-  const shape::Similarity to_frame = rigid_alignment(turn_scheme(), face, table.reference);
+  const shape::Similarity to_frame = rigid_alignment(test::ibug68_scheme(), face, table.reference);
   const Shape in_frame = to_frame.apply(face);
   const Shape with_sides = to_frame.apply(apply_expression(table, smile, face, sides));
   const Shape without = to_frame.apply(apply_expression(table, smile, face, printed));
   auto out = [&](const Shape& s, int k) { return std::abs(s.x(k) - in_frame.x(k)); };
   EXPECT_NEAR(out(without, 48) / out(without, 54), 1.0, 1e-9);
-  const std::vector<double> f = side_foreshortening(turn_scheme(), in_frame, table.reference);
+  const std::vector<double> f =
+      side_foreshortening(test::ibug68_scheme(), in_frame, table.reference);
   EXPECT_GT(f[48], 1.3);
   EXPECT_LT(f[54], 0.7);
   EXPECT_NEAR(out(with_sides, 48) / out(with_sides, 54), f[48] / f[54], 1e-9);

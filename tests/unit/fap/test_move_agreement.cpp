@@ -6,6 +6,7 @@
 
 #include "mien/core/error.hpp"
 #include "mien/fap/fap_learn.hpp"
+#include "shipped.hpp"
 #include "synthetic.hpp"
 
 using namespace mien;
@@ -13,11 +14,6 @@ using namespace mien::fap;
 using shape::Shape;
 
 namespace {
-
-const shape::Scheme& agreement_scheme() {
-  static const shape::Scheme s = shape::find_scheme("ibug68");
-  return s;
-}
 
 // Every subject has the same neutral face (so the same units); subject i's "sad" face moves the
 // mouth points (48-67) by moves[i] pixels, x then y per point.
@@ -38,8 +34,8 @@ std::vector<LabelledShape> set_of(const std::vector<Eigen::VectorXd>& moves) {
 MoveAgreement agreement_of(const std::vector<LabelledShape>& set) {
   LearnOptions paired;
   paired.rule = LearnRule::kPaired;
-  const FapTable table = learn_fap_table(agreement_scheme(), set, paired);
-  return move_agreement(table, set, "sad", agreement_scheme().fap_groups);
+  const FapTable table = learn_fap_table(test::ibug68_scheme(), set, paired);
+  return move_agreement(table, set, "sad", test::ibug68_scheme().fap_groups);
 }
 
 // Summed over the subjects, the squared distance (in units, over the groups' coordinates) from
@@ -53,9 +49,9 @@ void held_out_errors(const std::vector<LabelledShape>& set, int subjects, double
   for (int i = 0; i < subjects; ++i) {
     std::vector<LabelledShape> others(set), own(set.begin() + 2 * i, set.begin() + 2 * i + 2);
     others.erase(others.begin() + 2 * i, others.begin() + 2 * i + 2);
-    const ExpressionTable rest = learn_fap_table(agreement_scheme(), others, paired).find("sad");
-    const ExpressionTable self = learn_fap_table(agreement_scheme(), own, paired).find("sad");
-    for (const auto& g : agreement_scheme().fap_groups)
+    const ExpressionTable rest = learn_fap_table(test::ibug68_scheme(), others, paired).find("sad");
+    const ExpressionTable self = learn_fap_table(test::ibug68_scheme(), own, paired).find("sad");
+    for (const auto& g : test::ibug68_scheme().fap_groups)
       for (int p : g.points) {
         const double d = g.axis == "x" ? self.tx[p] : self.ty[p];
         const double m = g.axis == "x" ? rest.tx[p] : rest.ty[p];
@@ -119,8 +115,9 @@ TEST(MoveAgreement, AMissingExpressionIsAnError) {
   const auto set = set_of({move, move});
   LearnOptions paired;
   paired.rule = LearnRule::kPaired;
-  const FapTable table = learn_fap_table(agreement_scheme(), set, paired);
-  EXPECT_THROW(move_agreement(table, set, "happy", agreement_scheme().fap_groups), InvalidArgument);
-  EXPECT_THROW(move_agreement(table, set, "neutral", agreement_scheme().fap_groups),
+  const FapTable table = learn_fap_table(test::ibug68_scheme(), set, paired);
+  EXPECT_THROW(move_agreement(table, set, "happy", test::ibug68_scheme().fap_groups),
+               InvalidArgument);
+  EXPECT_THROW(move_agreement(table, set, "neutral", test::ibug68_scheme().fap_groups),
                InvalidArgument);
 }
