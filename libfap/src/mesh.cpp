@@ -14,8 +14,11 @@ namespace {
 // A triangle whose doubled area falls below this (px^2) counts as collapsed.
 constexpr double kMinArea2 = 1e-6;
 // A neutral triangle thinner than this (px, its smallest height) holds no texture to mirror: the
-// lips of a closed mouth meet in such slivers, and the order of their points is noise.
-constexpr double kSliverThickness = 1.0;
+// lips of a closed mouth meet in such slivers, and the order of their points is noise. 2 px since
+// 2026-12-24 (1 before): the corners of closed lips, fitted or hand-placed, leave slivers 1-2 px
+// thick that a wide opening flips, and the fold limit then held the whole mouth back (13 of 258
+// syntheses of the HELEN test photos fold-limited at 1 px, 3 at 2; docs/design-notes.md).
+constexpr double kSliverThickness = 2.0;
 
 }  // namespace
 

@@ -152,6 +152,19 @@ TEST(Mesh, FoldOverIsCaughtAndLimited) {
   EXPECT_TRUE(folded_triangles(s.mesh, moved_vertices(s.mesh, s.shape)).empty());
 }
 
+// A neutral triangle under 2 px thick (closed lips' corners meet in such slivers, the order of
+// their points noise at 1 px of landmark error) holds no texture to mirror: its flip is no fold.
+TEST(Mesh, ASliverUnderTwoPixelsThickDoesNotFold) {
+  for (const double height : {1.5, 3.0}) {
+    Mesh mesh;
+    mesh.n_landmarks = 3;
+    mesh.vertices = {{0, 0}, {40, 0}, {20, height}};
+    mesh.triangles = {{0, 1, 2}};
+    const std::vector<cv::Point2d> flipped = {{0, 0}, {40, 0}, {20, -10}};
+    EXPECT_EQ(folded_triangles(mesh, flipped).empty(), height < 2.0) << height;
+  }
+}
+
 TEST(Mouth, OpenedMouthIsShadedNotStretched) {
   // Pale skin with red lips, the mouth closed: the inner lips meet on y = 240.
   shape::Shape face = test::face68();
