@@ -215,3 +215,42 @@ TEST(FapData, YaleWinkLidsFromThePhotosCloseOneEye) {
   EXPECT_GT(wink_found, 1.5 * open_found);
   EXPECT_GT(wink_found / open_found, wink_given / open_given);
 }
+
+// London and Yale pooled, as the default table learns: Yale's expressions, which London's
+// subjects do not show, are Yale's own moves (before 2026-12-24 they were measured against all 82
+// neutral faces, and sad's, sleepy's and wink's jaw rose by 0.14-0.19 MNSO).
+TEST(FapData, PooledSetsKeepEachExpressionItsOwnSubjectsMove) {
+  const std::string root = test::data_root();
+  if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
+  const shape::Scheme scheme = shape::find_scheme("ibug68-extended");
+  const LoadedSet yale_set = load(yale(root));
+  LoadedSet pooled = load(read_expression_set(root + "/london"));
+  pooled.shapes.insert(pooled.shapes.end(), yale_set.shapes.begin(), yale_set.shapes.end());
+  const FapTable alone = learn_fap_table(scheme, yale_set.shapes, {});
+  const FapTable both = learn_fap_table(scheme, pooled.shapes, {});
+  EXPECT_EQ(both.find("happy").n_subjects, 82);
+  for (const std::string name : {"sad", "sleepy", "surprised", "wink"}) {
+    const double dx = (both.find(name).tx - alone.find(name).tx).cwiseAbs().maxCoeff();
+    const double dy = (both.find(name).ty - alone.find(name).ty).cwiseAbs().maxCoeff();
+    std::cout << name << ": pooled against Yale alone, largest |T| difference " << dx << " (x), "
+              << dy << " (y)\n";
+    EXPECT_LT(std::max(dx, dy), 0.01) << name;  // measured 0.0018-0.0031; 0.19 before
+  }
+}
+
+// Whether a learned move carries to a new face: Yale's eleven sad faces do not agree on theirs
+// (agreement under 1/n: held out, their mean does worse than no move), its surprised faces do.
+TEST(FapData, YaleSadMovesDoNotAgreeItsSurprisedOnesDo) {
+  const std::string root = test::data_root();
+  if (root.empty()) GTEST_SKIP() << "MIEN_DATA is unset: real-data test skipped";
+  const shape::Scheme scheme = shape::find_scheme("ibug68-extended");
+  const LoadedSet set = load(yale(root));
+  const FapTable t = learn_fap_table(scheme, set.shapes, {});
+  const MoveAgreement sad = move_agreement(t, set.shapes, "sad", scheme.fap_groups);
+  const MoveAgreement surprised = move_agreement(t, set.shapes, "surprised", scheme.fap_groups);
+  std::cout << "agreement: sad " << sad.agreement << " over " << sad.subjects << ", surprised "
+            << surprised.agreement << " over " << surprised.subjects << "\n";
+  EXPECT_EQ(sad.subjects, 11);
+  EXPECT_LT(sad.agreement, 1.0 / sad.subjects);  // measured -0.06
+  EXPECT_GT(surprised.agreement, 0.5);           // measured 0.82
+}
