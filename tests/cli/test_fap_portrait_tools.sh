@@ -59,6 +59,7 @@ check "learn with the smiles' lids from the photos" 0 "lids from the photos, hap
 grep -q '"upper_closed"' "$work/t_lids.json" && ok || fail "the report has no lid fits"
 check "learn the small set" 0 "Table 1" -- "$tools/mien-fap-learn" --set "$work/set" --out "$work/t.yml" --sources
 grep -q "happy  *3" "$work/out.txt" && ok || fail "learn: happy should have 3 subjects"
+grep -q "happy: .* over 3 subjects" "$work/out.txt" && ok || fail "learn: no agreement of the subjects' moves"
 grep -qF "smiling/a.png" "$work/out.txt" && ok || fail "learn --sources lists the images"
 [ -s "$work/t.yml" ] && ok || fail "learn wrote no table"
 
@@ -95,6 +96,8 @@ check "missing set" 1 "$work/nothing: cannot open expression set" -- "$tools/mie
 check "eval warp needs --fap or --learn" 2 "exactly one of --fap and --learn" -- "$tools/mien-eval" warp --set "$work/set" --out "$work/ew"
 check "eval warp --learn" 0 "happy" -- "$tools/mien-eval" warp --set "$work/set" --learn --mu 1,2 --out "$work/ew" -q
 for f in report.json cases.csv summary.csv sheet.png; do [ -s "$work/ew/$f" ] && ok || fail "eval warp: no $f"; done
+grep -q '"agreement"' "$work/ew/report.json" && ok || fail "eval warp --learn: no agreement in report.json"
+head -1 "$work/g_saved.csv" | grep -q ',agreement,agreement_subjects$' && ok || fail "--groups: no agreement columns"
 [ "$(grep -c '^happy,' "$work/ew/summary.csv")" = 2 ] && ok || fail "eval warp: summary should have a row per mu"
 check "eval warp --refine-lids without --learn" 2 "it needs --learn" -- "$tools/mien-eval" warp \
   --set "$work/set" --fap "$work/t.yml" --refine-lids smiling --out "$work/ew3"

@@ -19,6 +19,7 @@
 #include "eval.hpp"
 #include "mien/core/atomic_file.hpp"
 #include "mien/core/error.hpp"
+#include "mien/fap/fap_learn.hpp"
 #include "mien/fap/fap_table_io.hpp"
 #include "mien/fap/labelled_set.hpp"
 #include "mien/fap/warp_evaluation.hpp"
@@ -366,6 +367,28 @@ void usable_samples(const std::vector<mien::fap::LoadedSample>& samples,
   }
 }
 
+// With --learn: whether each expression's move can carry to a held-out subject at all, the
+// agreement of the subjects' own moves over the scheme's groups (fap_learn.hpp), on the set the
+// tables learn from. Printed, and kept in report.json under "agreement".
+nlohmann::json agreement_report(const mien::shape::Scheme& scheme,
+                                const std::vector<LabelledShape>& set, const LearnOptions& learn) {
+  nlohmann::json j = nlohmann::json::object();
+  const FapTable table = learn_fap_table(scheme, set, learn);
+  for (const auto& e : table.expressions) {
+    const MoveAgreement a = move_agreement(table, set, e.name, scheme.fap_groups);
+    if (a.subjects < 2) continue;
+    j[e.name] = {{"agreement", a.agreement}, {"subjects", a.subjects}};
+    std::cout << "agreement of the subjects' own moves, " << e.name << ": " << std::fixed
+              << std::setprecision(2) << a.agreement << " over " << a.subjects << " subjects"
+              << (a.agreement <= 1.0 / a.subjects ? " (at most 1/n: held out, the mean move is "
+                                                    "expected to do worse than none)"
+                                                  : "")
+              << "\n"
+              << std::defaultfloat;
+  }
+  return j;
+}
+
 // The report of the cases (of one run, or of all parts merged); exit 3 if some were not scored.
 int report_cases(const std::string& out, const std::vector<ScoredCase>& scored,
                  const nlohmann::json& header, int sheet_rows) {
@@ -502,6 +525,9 @@ int eval_warp(int argc, char** argv) {
     j["rule"] = learn ? learn_group.rule : to_string(table.rule);
     j["fapu"] = learn ? learn_group.fapu : to_string(table.fapu_mode);
     if (!fap_path.empty()) j["fap"] = fap_path;
+    if (learn)
+      j["agreement"] =
+          agreement_report(scheme, learn_from.empty() ? set : learn_from, options.loso.learn);
     j["texture"] = texture;
     j["sets"] = sets;
     if (shard_text.empty()) return report_cases(out, scored, j, sheet_rows);
