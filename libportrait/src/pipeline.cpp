@@ -1,5 +1,6 @@
 #include "mien/portrait/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <opencv2/imgproc.hpp>
@@ -77,6 +78,13 @@ void Pipeline::make_expressions(const cv::Mat& photo, PipelineResult& result) co
     }
     result.frames.push_back(std::move(f));
   }
+  // The method takes a neutral face: one whose mouth is open or shows its teeth (a smile) gets
+  // each expression on top of its own, and says so.
+  if (std::any_of(result.frames.begin() + 1, result.frames.end(),
+                  [](const Frame& f) { return f.mouth.own_teeth || f.mouth.own_interior; }))
+    result.warnings.push_back(
+        "expressions: the photo's mouth is open or shows its teeth (not a neutral face?): each "
+        "expression is added to the face's own");
   result.mean_face_units = borrowed;
   if (!borrowed.empty()) {
     std::string names;

@@ -88,6 +88,23 @@ TEST(Pipeline, ClosedEyesAreMadeWithTheMeanFacesIrisUnitAndSaySo) {
   EXPECT_TRUE(said);
 }
 
+// The method takes a neutral face: the astronaut, who smiles with her teeth, is told that her
+// expressions are added to her smile; the London sample's closed mouth is not.
+TEST(Pipeline, AFaceThatShowsItsTeethIsToldItIsNotNeutral) {
+  const Fixture& f = fixture();
+  PipelineOptions o;
+  o.stylize = false;
+  Pipeline pipeline(f.table, &f.model, o);
+  auto said = [](const PipelineResult& r) {
+    for (const auto& w : r.warnings)
+      if (w.find("not a neutral face") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(said(pipeline.run(f.photo)));
+  const cv::Mat london = mien::test::sample_photo("london_010_neutral.jpg", cv::IMREAD_COLOR);
+  EXPECT_FALSE(said(pipeline.run(london)));
+}
+
 TEST(Pipeline, RefusesWhatItCannotMake) {
   const Fixture& f = fixture();
   PipelineOptions o;
