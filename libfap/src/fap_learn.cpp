@@ -139,8 +139,8 @@ std::map<std::string, BySubject> aligned_by_expression(const FapTable& table,
 // show it. With one set laid out as JAFFE (every subject neutral and expressive) that is every
 // neutral face, as the paper has it; with sets pooled, an expression only some show (Yale's sad
 // beside London's smiles) is not measured against the other subjects' faces, whose mean differs
-// from its own subjects' by more than the expression moves (the sad jaw by 0.2 MNSO). All neutral
-// faces where none of its subjects has one.
+// from its own subjects' by more than the expression moves (Yale's sad jaw by 0.16 MNSO). All
+// neutral faces where none of its subjects has one.
 NeutralFrame neutral_of_subjects(const FapTable& table, const BySubject& expressed_by_subject,
                                  const NeutralFrame& all) {
   std::vector<Shape> own;
@@ -282,6 +282,16 @@ MoveAgreement move_agreement(const FapTable& table, const std::vector<LabelledSh
   const double n = double(a.subjects);
   if (squares > 0) a.agreement = (total_squared - squares) / ((n - 1) * squares);
   return a;
+}
+
+std::vector<std::pair<std::string, MoveAgreement>> move_agreements(
+    const FapTable& table, const std::vector<LabelledShape>& set) {
+  std::vector<std::pair<std::string, MoveAgreement>> out;
+  for (const auto& e : table.expressions) {
+    const MoveAgreement a = move_agreement(table, set, e.name, table.scheme.fap_groups);
+    if (a.subjects >= 2) out.emplace_back(e.name, a);
+  }
+  return out;
 }
 
 }  // namespace mien::fap

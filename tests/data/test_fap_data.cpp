@@ -252,5 +252,7 @@ TEST(FapData, YaleSadMovesDoNotAgreeItsSurprisedOnesDo) {
             << surprised.agreement << " over " << surprised.subjects << "\n";
   EXPECT_EQ(sad.subjects, 11);
   EXPECT_LT(sad.agreement, 1.0 / sad.subjects);  // measured -0.06
-  EXPECT_GT(surprised.agreement, 0.5);           // measured 0.82
+  EXPECT_FALSE(sad.carries());
+  EXPECT_TRUE(surprised.carries());
+  EXPECT_GT(surprised.agreement, 0.5);  // measured 0.82
 }

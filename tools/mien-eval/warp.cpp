@@ -373,16 +373,13 @@ void usable_samples(const std::vector<mien::fap::LoadedSample>& samples,
 nlohmann::json agreement_report(const mien::shape::Scheme& scheme,
                                 const std::vector<LabelledShape>& set, const LearnOptions& learn) {
   nlohmann::json j = nlohmann::json::object();
-  const FapTable table = learn_fap_table(scheme, set, learn);
-  for (const auto& e : table.expressions) {
-    const MoveAgreement a = move_agreement(table, set, e.name, scheme.fap_groups);
-    if (a.subjects < 2) continue;
-    j[e.name] = {{"agreement", a.agreement}, {"subjects", a.subjects}};
-    std::cout << "agreement of the subjects' own moves, " << e.name << ": " << std::fixed
+  for (const auto& [name, a] : move_agreements(learn_fap_table(scheme, set, learn), set)) {
+    j[name] = {{"agreement", a.agreement}, {"subjects", a.subjects}};
+    std::cout << "agreement of the subjects' own moves, " << name << ": " << std::fixed
               << std::setprecision(2) << a.agreement << " over " << a.subjects << " subjects"
-              << (a.agreement <= 1.0 / a.subjects ? " (at most 1/n: held out, the mean move is "
-                                                    "expected to do worse than none)"
-                                                  : "")
+              << (a.carries() ? ""
+                              : " (at most 1/n: held out, the mean move is expected to do "
+                                "worse than none)")
               << "\n"
               << std::defaultfloat;
   }

@@ -98,15 +98,13 @@ void print_agreement(const std::string& tool, const FapTable& t,
                      const std::vector<LabelledShape>& set) {
   std::cout << "Agreement of the subjects' own moves over every group (1: alike, 0: unrelated; "
                "the mean move carries to a left-out subject above 1/n):\n";
-  for (const auto& e : t.expressions) {
-    const MoveAgreement a = move_agreement(t, set, e.name, t.scheme.fap_groups);
-    if (a.subjects < 2) continue;
+  for (const auto& [name, a] : move_agreements(t, set)) {
     std::ostringstream figures;
     figures << std::fixed << std::setprecision(2) << a.agreement << " over " << a.subjects
             << " subjects (1/n " << 1.0 / a.subjects << ")";
-    std::cout << "  " << e.name << ": " << figures.str() << "\n";
-    if (a.agreement <= 1.0 / a.subjects)
-      std::cerr << tool << ": warning: " << e.name << ": the subjects' own moves do not agree, "
+    std::cout << "  " << name << ": " << figures.str() << "\n";
+    if (!a.carries())
+      std::cerr << tool << ": warning: " << name << ": the subjects' own moves do not agree, "
                 << figures.str() << ": held out, its mean move is expected to do worse than none\n";
   }
 }

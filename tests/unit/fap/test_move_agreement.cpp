@@ -103,7 +103,8 @@ TEST(MoveAgreement, TellsWhetherTheOthersMeanBeatsNoMoveOnALeftOutSubject) {
     EXPECT_EQ(a.agreement > 1.0 / n, mean_error < no_move_error)
         << "trial " << trial << ": agreement " << a.agreement << ", n " << n << ", held out "
         << mean_error << " against " << no_move_error;
-    ++(a.agreement > 1.0 / n ? carried : not_carried);
+    EXPECT_EQ(a.carries(), mean_error < no_move_error) << "trial " << trial;
+    ++(a.carries() ? carried : not_carried);
   }
   EXPECT_GT(carried, 0);
   EXPECT_GT(not_carried, 0);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mien/fap/fap_table.hpp"
@@ -54,11 +55,17 @@ GroupStatistics group_statistics(const FapTable& table, const ExpressionTable& e
 struct MoveAgreement {
   double agreement = 0;  // 0 with fewer than two subjects or no move
   int subjects = 0;      // with the expression and a neutral face
+  // The mean of the others' moves beats no move on a left-out subject (agreement above 1 / n).
+  bool carries() const { return subjects >= 2 && agreement > 1.0 / subjects; }
 };
 // `table` gives the frame and units (the table learned from `set`). Throws InvalidArgument for a
 // set the scheme does not fit or that lacks the expression.
 MoveAgreement move_agreement(const FapTable& table, const std::vector<LabelledShape>& set,
                              const std::string& expression,
                              const std::vector<shape::FapGroup>& groups);
+// Every expression of `table` seen on two or more subjects with a neutral face, in the table's
+// order, with its agreement over all the scheme's groups.
+std::vector<std::pair<std::string, MoveAgreement>> move_agreements(
+    const FapTable& table, const std::vector<LabelledShape>& set);
 
 }  // namespace mien::fap
